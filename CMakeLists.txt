@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(voxplan VERSION 0.1.0 DESCRIPTION "Assembly order planning for voxel structures built by robot teams"
+        LANGUAGES CXX)
+
+option(VOXPLAN_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(VOXPLAN_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(VOXPLAN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(VOXPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+if(VOXPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(cmake/VoxplanHelpers.cmake)
+
+# Libraries, in dependency order: geometry <- graphs <- planning, io on top, apps last.
+add_subdirectory(geometry)
+add_subdirectory(graphs)
+add_subdirectory(planning)
+add_subdirectory(io)
+add_subdirectory(apps)
+
+if(VOXPLAN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(VOXPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(VOXPLAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+# Installation: headers, libraries and a package config so `find_package(voxplan)` works.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS voxplan_geometry voxplan_graphs voxplan_planning voxplan_io
+        EXPORT voxplanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS voxplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(part geometry graphs planning io)
+  install(DIRECTORY ${part}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT voxplanTargets NAMESPACE voxplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/voxplan)
+configure_package_config_file(cmake/voxplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/voxplanConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/voxplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/voxplanConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/voxplanConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/voxplanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/voxplan)

@@ -1,0 +1,197 @@
+#include "voxplan/geometry/shape_analysis.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <tuple>
+
+#include "voxplan/geometry/connectivity.hpp"
+
+namespace voxplan::geometry {
+
+namespace {
+
+constexpr std::int32_t kSky = std::numeric_limits<std::int32_t>::max() / 2;
+
+// Union-find with path halving and union by size.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n), size_(n, 1) {
+    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  }
+  std::size_t find(std::size_t a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (size_[a] < size_[b]) std::swap(a, b);
+    parent_[b] = a;
+    size_[a] += size_[b];
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+  std::vector<std::size_t> size_;
+};
+
+struct EmptyInterval {
+  std::int32_t low;
+  std::int32_t high;  // kSky for the interval open to the sky
+};
+
+struct Column {
+  std::int32_t x;
+  std::int32_t y;
+  std::size_t first_interval;
+  std::size_t interval_count;
+};
+
+// Euler characteristic of the voxel-centre cubical complex of `configuration`, and of its z = 1 layer.
+struct EulerCounts {
+  std::int64_t solid = 0;
+  std::int64_t bottom_layer = 0;
+};
+
+EulerCounts euler_counts(const Configuration& configuration) {
+  EulerCounts result;
+  auto has = [&](VoxelId v) { return v != kNoVoxel; };
+  auto step = [&](VoxelId v, Direction d) { return has(v) ? configuration.neighbour(v, d) : kNoVoxel; };
+  std::int64_t vertices = 0, edges = 0, squares = 0, cubes = 0;
+  std::int64_t layer_vertices = 0, layer_edges = 0, layer_squares = 0;
+  for (VoxelId v = 0; v < configuration.size(); ++v) {
+    const bool bottom = configuration.cell(v).z == 1;
+    const VoxelId px = step(v, Direction::plus_x), py = step(v, Direction::plus_y),
+                  pz = step(v, Direction::plus_z);
+    const VoxelId pxy = step(px, Direction::plus_y), pxz = step(px, Direction::plus_z),
+                  pyz = step(py, Direction::plus_z), pxyz = step(pxy, Direction::plus_z);
+    ++vertices;
+    edges += has(px) + has(py) + has(pz);
+    const bool square_xy = has(px) && has(py) && has(pxy);
+    squares += square_xy + (has(px) && has(pz) && has(pxz)) + (has(py) && has(pz) && has(pyz));
+    cubes += square_xy && has(pz) && has(pxz) && has(pyz) && has(pxyz);
+    if (bottom) {
+      ++layer_vertices;
+      layer_edges += has(px) + has(py);
+      layer_squares += square_xy;
+    }
+  }
+  result.solid = vertices - edges + squares - cubes;
+  result.bottom_layer = layer_vertices - layer_edges + layer_squares;
+  return result;
+}
+
+}  // namespace
+
+ShapeAnalysis analyse_shape(const Configuration& configuration) {
+  ShapeAnalysis result;
+  const std::size_t n = configuration.size();
+
+  for (VoxelId v = 0; v < n; ++v) {
+    const Cell& c = configuration.cell(v);
+    if (c.z >= 2 && configuration.neighbour(v, Direction::minus_z) == kNoVoxel) {
+      result.overhangs.push_back(v);
+    }
+  }
+  std::sort(result.overhangs.begin(), result.overhangs.end(), [&](VoxelId a, VoxelId b) {
+    return configuration.cell(a) < configuration.cell(b);
+  });
+
+  // Columns of the footprint and the empty intervals in each.
+  std::vector<VoxelId> by_column(n);
+  std::iota(by_column.begin(), by_column.end(), VoxelId{0});
+  std::sort(by_column.begin(), by_column.end(), [&](VoxelId a, VoxelId b) {
+    const Cell &p = configuration.cell(a), &q = configuration.cell(b);
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  });
+  std::vector<Column> columns;
+  std::vector<EmptyInterval> intervals;
+  for (std::size_t i = 0; i < n;) {
+    const Cell& first = configuration.cell(by_column[i]);
+    Column column{first.x, first.y, intervals.size(), 0};
+    std::int32_t next_empty = 1;
+    for (; i < n && configuration.cell(by_column[i]).x == first.x &&
+           configuration.cell(by_column[i]).y == first.y;
+         ++i) {
+      const std::int32_t z = configuration.cell(by_column[i]).z;
+      if (z > next_empty) intervals.push_back({next_empty, z - 1});
+      next_empty = z + 1;
+    }
+    intervals.push_back({next_empty, kSky});
+    column.interval_count = intervals.size() - column.first_interval;
+    columns.push_back(column);
+  }
+  detail::CellHashMap column_index;
+  column_index.reserve(columns.size());
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    column_index.insert({columns[k].x, columns[k].y, 0}, static_cast<std::uint32_t>(k));
+  }
+
+  const std::size_t outside = intervals.size();
+  DisjointSets sets(intervals.size() + 1);
+  for (const Column& column : columns) {
+    const std::size_t top = column.first_interval + column.interval_count - 1;
+    sets.unite(top, outside);
+    bool beside_open_column = false;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (dx == 0 && dy == 0) continue;
+        const std::uint32_t other = column_index.find({column.x + dx, column.y + dy, 0});
+        if (other == detail::CellHashMap::kAbsent) {
+          beside_open_column = true;
+          continue;
+        }
+        // Each unordered pair of neighbouring columns is scanned once.
+        if (std::make_pair(dx, dy) < std::make_pair(0, 0)) continue;
+        const Column& b = columns[other];
+        std::size_t j = b.first_interval;
+        const std::size_t b_end = b.first_interval + b.interval_count;
+        for (std::size_t i = column.first_interval; i <= top; ++i) {
+          const EmptyInterval& ia = intervals[i];
+          while (j < b_end && intervals[j].high < ia.low - 1) ++j;
+          for (std::size_t k = j; k < b_end && intervals[k].low <= ia.high + 1; ++k) sets.unite(i, k);
+        }
+      }
+    }
+    if (beside_open_column) {
+      for (std::size_t i = column.first_interval; i <= top; ++i) sets.unite(i, outside);
+    }
+  }
+
+  // Cavities: interval components not joined to the outside.
+  const std::size_t outside_root = sets.find(outside);
+  std::vector<std::size_t> cavity_of_root(intervals.size() + 1, SIZE_MAX);
+  std::vector<Cell> representatives;
+  for (const Column& column : columns) {
+    for (std::size_t i = column.first_interval; i < column.first_interval + column.interval_count; ++i) {
+      const std::size_t root = sets.find(i);
+      if (root == outside_root) continue;
+      const Cell lowest{column.x, column.y, intervals[i].low};
+      if (cavity_of_root[root] == SIZE_MAX) {
+        cavity_of_root[root] = representatives.size();
+        representatives.push_back(lowest);
+      } else {
+        Cell& r = representatives[cavity_of_root[root]];
+        r = std::min(r, lowest);
+      }
+      result.cavity_cells += static_cast<std::uint64_t>(intervals[i].high - intervals[i].low + 1);
+    }
+  }
+  std::sort(representatives.begin(), representatives.end());
+  result.sealed_cavities = representatives.size();
+  result.cavity_representatives = std::move(representatives);
+
+  // Betti numbers of the solid S ∪ B (voxels and base): chi(S ∪ B) = chi(S) + chi(B) - chi(L1)
+  // because the cells of the complex joining the base to the layer z = 1 mirror that layer.
+  const EulerCounts euler = euler_counts(configuration);
+  result.euler_characteristic = euler.solid + 1 - euler.bottom_layer;
+  const auto components =
+      1 + static_cast<std::int64_t>(analyse_grounded_connectivity(configuration).floating_components);
+  result.through_holes =
+      components + static_cast<std::int64_t>(result.sealed_cavities) - result.euler_characteristic;
+  return result;
+}
+
+}  // namespace voxplan::geometry

@@ -1,0 +1,20 @@
+// The error of every reader in io/: one line naming the source and the problem.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace voxplan::io {
+
+/// Thrown by readers for unreadable files and malformed or invalid content. `what()` is one line:
+/// "<source>: <problem>".
+class FormatError : public std::runtime_error {
+ public:
+  FormatError(const std::string& source, const std::string& problem)
+      : std::runtime_error(source + ": " + problem) {}
+};
+
+/// The whole content of a file. @throws FormatError if it cannot be opened or read.
+std::string read_text_file(const std::string& path);
+
+}  // namespace voxplan::io

@@ -1,0 +1,19 @@
+#include "voxplan/io/format_error.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace voxplan::io {
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path, std::string("cannot open file: ") + std::strerror(errno));
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw FormatError(path, "cannot read file");
+  return std::move(content).str();
+}
+
+}  // namespace voxplan::io

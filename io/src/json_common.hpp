@@ -1,0 +1,77 @@
+// Shared helpers of the JSON readers in io/ (private to the library).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "voxplan/geometry/lattice.hpp"
+#include "voxplan/io/format_error.hpp"
+
+namespace voxplan::io::detail {
+
+using Json = nlohmann::json;
+
+/// Parses JSON text. @throws FormatError "malformed JSON: ..." with nlohmann's position.
+inline Json parse_json(const std::string& text, const std::string& source) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    std::string what = e.what();
+    if (const auto end = what.find("] "); what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
+      what.erase(0, end + 2);
+    }
+    throw FormatError(source, "malformed JSON: " + what);
+  }
+}
+
+/// The member `key` of object `j` (at `path`). @throws FormatError if `j` is no object or lacks it.
+inline const Json& member(const Json& j, const char* key, const std::string& path,
+                          const std::string& source) {
+  if (!j.is_object()) throw FormatError(source, path + " is not an object");
+  const auto it = j.find(key);
+  if (it == j.end()) throw FormatError(source, "missing \"" + std::string(key) + "\" in " + path);
+  return *it;
+}
+
+/// An integer coordinate within +/-kMaxCoordinate. @throws FormatError naming `path`.
+inline std::int32_t coordinate(const Json& j, const std::string& path, const std::string& source) {
+  if (!j.is_number_integer()) {
+    throw FormatError(source, path + " is not an integer (" + j.dump() + ")");
+  }
+  if (j.is_number_unsigned() ? j.get<std::uint64_t>() > std::uint64_t{geometry::kMaxCoordinate}
+                             : (j.get<std::int64_t>() > geometry::kMaxCoordinate ||
+                                j.get<std::int64_t>() < -geometry::kMaxCoordinate)) {
+    throw FormatError(source, path + " = " + j.dump() + " is out of range (|coordinate| <= " +
+                                  std::to_string(geometry::kMaxCoordinate) + ")");
+  }
+  return static_cast<std::int32_t>(j.get<std::int64_t>());
+}
+
+/// An array of exactly `n` integer coordinates. @throws FormatError naming `path`.
+template <std::size_t N>
+std::array<std::int32_t, N> coordinates(const Json& j, const std::string& path, const std::string& source) {
+  if (!j.is_array() || j.size() != N) {
+    throw FormatError(source, path + " is not an array of " + std::to_string(N) + " integers (" +
+                                  j.dump().substr(0, 60) + ")");
+  }
+  std::array<std::int32_t, N> result{};
+  for (std::size_t i = 0; i < N; ++i) result[i] = coordinate(j[i], path + "[" + std::to_string(i) + "]", source);
+  return result;
+}
+
+/// A cell [x, y, z] at `path`.
+inline geometry::Cell cell(const Json& j, const std::string& path, const std::string& source) {
+  const auto [x, y, z] = coordinates<3>(j, path, source);
+  return {x, y, z};
+}
+
+/// An array at `path`. @throws FormatError if not an array.
+inline const Json& array(const Json& j, const std::string& path, const std::string& source) {
+  if (!j.is_array()) throw FormatError(source, path + " is not an array");
+  return j;
+}
+
+}  // namespace voxplan::io::detail

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs everything voxplan needs to build, test and render its figures on Debian 12 (run as root).
+# Debian packages only; nothing is downloaded from anywhere else.
+set -euo pipefail
+packages=(
+  g++ cmake ninja-build ccache       # toolchain
+  libboost-graph-dev                 # Boost.Graph: slice graph, G_C, GraphViz output
+  nlohmann-json3-dev                 # scenario / order JSON
+  libgtest-dev                       # GoogleTest (tests/)
+  graphviz                           # `dot -Tsvg` renders the DOT files the CLI writes
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
