@@ -1,1 +1,31 @@
+include(GoogleTest)
 
+# voxplan_add_test(<name> <source>... LIBS <target>...): one GoogleTest executable, tests discovered.
+function(voxplan_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    VOXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOXPLAN_BINARY="$<TARGET_FILE:voxplan>")
+  voxplan_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+voxplan_add_test(test_geometry
+  geometry/test_lattice.cpp geometry/test_configuration.cpp geometry/test_connectivity.cpp
+  geometry/test_shape_analysis.cpp
+  LIBS voxplan::geometry)
+voxplan_add_test(test_graphs
+  graphs/test_slice_graph.cpp graphs/test_ground_reachability.cpp graphs/test_pillar_contraction.cpp
+  graphs/test_node_order.cpp graphs/test_workload.cpp graphs/test_order_verifier.cpp
+  graphs/test_build_order_properties.cpp
+  LIBS voxplan::graphs)
+voxplan_add_test(test_planning
+  planning/test_scenario.cpp planning/test_team_assignment.cpp
+  LIBS voxplan::planning)
+voxplan_add_test(test_io
+  io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp
+  LIBS voxplan::io)
+voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
+add_dependencies(test_apps voxplan)

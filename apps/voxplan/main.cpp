@@ -142,10 +142,10 @@ int run_order(const Arguments& args) {
 
 int run_verify_order(const Arguments& args) {
   if (args.positional.size() != 2) throw UsageError("verify-order takes SCENARIO and ORDER_JSON");
-  const planning::Scenario scenario = io::read_scenario(args.positional[0]);
-  const io::OrderFile file = io::read_order(args.positional[1]);
   const std::uint64_t samples = args.number("--samples", 100);
   const std::uint64_t seed = args.number("--seed", 1);
+  const planning::Scenario scenario = io::read_scenario(args.positional[0]);
+  const io::OrderFile file = io::read_order(args.positional[1]);
 
   auto report = [](const std::string& what, const graphs::OrderVerdict& verdict) {
     if (verdict) {

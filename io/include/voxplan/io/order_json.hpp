@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "voxplan/graphs/build_order.hpp"
+#include "voxplan/io/format_error.hpp"
 
 namespace voxplan::io {
 

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "voxplan/io/format_error.hpp"
 #include "voxplan/planning/scenario.hpp"
 
 namespace voxplan::io {

@@ -1,0 +1,125 @@
+// The voxplan command line, run as a user would: exit codes, one-line errors, files it writes.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+struct CommandResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Files private to the running test, so tests can run in parallel.
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "voxplan_cli_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+         "_" + name;
+}
+
+CommandResult voxplan(const std::string& arguments) {
+  const std::string out = temp("stdout"), err = temp("stderr");
+  const std::string cmd = std::string(VOXPLAN_BINARY) + " " + arguments + " > " + out + " 2> " + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string write_temp(const std::string& name, const std::string& content) {
+  const std::string path = temp(name);
+  std::ofstream(path) << content;
+  return path;
+}
+
+std::string example(const std::string& name) { return std::string(VOXPLAN_SOURCE_DIR) + "/examples/" + name; }
+
+// Bad input: exit code 2 and exactly one line on stderr that names the problem.
+void expect_bad_input(const std::string& arguments, const std::string& problem) {
+  const CommandResult r = voxplan(arguments);
+  EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+}
+
+TEST(Cli, OrderAndVerifyEveryExample) {
+  for (const char* name : {"block_6x6x6", "four_pillars_3x3x6", "nine_pillars_2x2x6", "fig3_hanging_layers"}) {
+    const std::string json = temp(std::string(name) + ".order.json"), dot = temp(std::string(name) + ".dot"),
+                      slices = temp(std::string(name) + ".slices.dot");
+    const CommandResult order = voxplan("order " + example(std::string(name) + ".json") + " --json " + json +
+                              " --dot " + dot + " --slice-dot " + slices);
+    ASSERT_EQ(order.exit_code, 0) << order.err;
+    if (std::string(name) != "fig3_hanging_layers") {
+      EXPECT_NE(order.out.find(": 216 voxels"), std::string::npos) << order.out;
+    }
+    for (const char* line : {"slice graph:", "flips:", "G_C:", "holes:", "overhangs:", "time:"}) {
+      EXPECT_NE(order.out.find(line), std::string::npos) << line;
+    }
+    const CommandResult verify = voxplan("verify-order " + example(std::string(name) + ".json") + " " + json);
+    EXPECT_EQ(verify.exit_code, 0) << verify.out;
+    EXPECT_NE(verify.out.find("verdict: valid"), std::string::npos);
+    EXPECT_NE(slurp(dot).find("digraph"), std::string::npos);
+    EXPECT_NE(slurp(slices).find("digraph"), std::string::npos);
+  }
+}
+
+TEST(Cli, Fig3ReportsItsFlips) {
+  const CommandResult r = voxplan("order " + example("fig3_hanging_layers.json"));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("flips: 2"), std::string::npos) << r.out;
+}
+
+TEST(Cli, VerifyOrderFindsATamperedOrder) {
+  const std::string scenario = write_temp("row.json", R"({"voxels": [[0,0,1],[1,0,1],[2,0,1]]})");
+  const std::string bad = write_temp("row.order.json", R"({"order": [[0,0,1],[2,0,1],[1,0,1]]})");
+  const CommandResult r = voxplan("verify-order " + scenario + " " + bad);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("tight_gap"), std::string::npos) << r.out;
+  const std::string dag = write_temp("row.dag.json", R"({"order": [[0,0,1],[1,0,1],[2,0,1]],
+      "nodes": [{"id": 0, "voxels": [[0,0,1]], "predecessors": []}, {"id": 1, "voxels": [[2,0,1]], "predecessors": []},
+                {"id": 2, "voxels": [[1,0,1]], "predecessors": [0]}]})");
+  const CommandResult r2 = voxplan("verify-order " + scenario + " " + dag);
+  EXPECT_EQ(r2.exit_code, 1);
+  EXPECT_NE(r2.out.find("every interleaving): INVALID"), std::string::npos) << r2.out;
+}
+
+TEST(Cli, BadInputUnreadableFile) { expect_bad_input("order /nonexistent.json", "cannot open file"); }
+TEST(Cli, BadInputMalformedJson) { expect_bad_input("order " + write_temp("m.json", "{\"voxels\": [[0,0,1]"), "malformed JSON"); }
+TEST(Cli, BadInputNonInteger) {
+  expect_bad_input("order " + write_temp("f.json", R"({"voxels": [[0,0,1.5]]})"), "is not an integer");
+}
+TEST(Cli, BadInputDuplicate) {
+  expect_bad_input("order " + write_temp("d.json", R"({"voxels": [[0,0,1],[0,0,1]]})"), "duplicate voxel");
+}
+TEST(Cli, BadInputBelowTheFirstLayer) { expect_bad_input("order " + write_temp("z.json", R"({"voxels": [[0,0,0]]})"), "z < 1"); }
+TEST(Cli, BadInputEmpty) { expect_bad_input("order " + write_temp("e.json", R"({"voxels": []})"), "empty"); }
+TEST(Cli, BadInputFloatingVoxels) {
+  expect_bad_input("order " + write_temp("fl.json", R"({"voxels": [[0,0,1],[4,4,3]]})"),
+                   "not connected to the base: (4, 4, 3)");
+}
+TEST(Cli, BadUsage) {
+  expect_bad_input("", "missing command");
+  expect_bad_input("frobnicate", "unknown command");
+  expect_bad_input("order", "takes one SCENARIO");
+  expect_bad_input("order " + example("block_6x6x6.json") + " --bogus 1", "unknown option");
+  expect_bad_input("order " + example("block_6x6x6.json") + " --json", "needs a value");
+  expect_bad_input("verify-order " + example("block_6x6x6.json"), "takes SCENARIO and ORDER_JSON");
+  expect_bad_input("verify-order a b --samples x", "non-negative integer");
+}
+TEST(Cli, BadOrderFile) {
+  expect_bad_input("verify-order " + example("block_6x6x6.json") + " " + write_temp("bo.json", R"({"nodes": []})"),
+                   "missing \"order\"");
+}
+TEST(Cli, UnwritableOutputKeepsNothingHalfWritten) {
+  expect_bad_input("order " + example("block_6x6x6.json") + " --json /nonexistent/dir/o.json", "cannot open for writing");
+}
+
+}  // namespace

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include "common.hpp"
+#include "voxplan/graphs/node_order.hpp"
+
+namespace voxplan::graphs {
+namespace {
+
+using testing::box;
+using testing::join;
+using testing::minus;
+
+BuildOrder build(const std::vector<Cell>& cells, Configuration& configuration) {
+  configuration = Configuration(cells);
+  BuildOrder b = compute_build_order(configuration);
+  test::expect_valid_build(configuration, b);
+  return b;
+}
+
+TEST(NodeOrder, Fig3BuildsTheHangingLayersFromTheBeamDown) {
+  Configuration c;
+  const BuildOrder b = build(test::fig3_cells(), c);
+  EXPECT_LT(test::position_of(c, b, {5, 0, 4}), test::position_of(c, b, {5, 0, 3}));
+  EXPECT_LT(test::position_of(c, b, {5, 0, 3}), test::position_of(c, b, {5, 0, 2}));
+}
+
+TEST(NodeOrder, SealedHollowBox) {
+  Configuration c;
+  build(minus(box(0, 0, 1, 4, 4, 4), box(1, 1, 2, 2, 2, 2)), c);
+}
+
+TEST(NodeOrder, RingWithAThroughHole) {
+  Configuration c;
+  std::vector<Cell> cells = minus(box(0, 0, 3, 5, 5, 1), box(1, 1, 3, 3, 3, 1));
+  cells = join(cells, box(0, 0, 1, 1, 1, 2));
+  build(cells, c);
+}
+
+TEST(NodeOrder, ColumnHangingFromABeamIsBuiltTopDown) {
+  Configuration c;
+  std::vector<Cell> cells = join(box(0, 0, 1, 1, 1, 5), box(1, 0, 5, 4, 1, 1));  // post and beam
+  cells = join(cells, box(4, 0, 2, 1, 1, 3));                                    // the column
+  const BuildOrder b = build(cells, c);
+  for (int z = 2; z < 5; ++z) {
+    EXPECT_LT(test::position_of(c, b, {4, 0, z + 1}), test::position_of(c, b, {4, 0, z}));
+  }
+}
+
+TEST(NodeOrder, MushroomCapGrowsFromItsStem) {
+  Configuration c;
+  const std::vector<Cell> cells = join({{2, 2, 1}, {2, 2, 2}}, box(0, 0, 3, 5, 5, 1));
+  const BuildOrder b = build(cells, c);
+  const std::size_t centre = test::position_of(c, b, {2, 2, 3});
+  for (const Cell& cap : box(0, 0, 3, 5, 5, 1)) EXPECT_LE(centre, test::position_of(c, b, cap));
+}
+
+TEST(NodeOrder, RepairsARowThatTheBfsReachesFromBothEnds) {
+  // A ring layer held by one post under the middle of its front side: the BFS from the post
+  // reaches the back side from both ends, and (2, 2, 2) would close a unit-wide gap.
+  Configuration c;
+  std::vector<Cell> cells = minus(box(0, 0, 2, 5, 3, 1), box(1, 1, 2, 3, 1, 1));
+  cells.push_back({2, 0, 1});
+  build(cells, c);
+}
+
+TEST(NodeOrder, AccountsForBuiltNeighboursOutsideTheNode) {
+  // A slab on two posts and a third post that ends just below it: the slab is built after all three
+  // posts, and must be seeded on a voxel touching them, never sandwiching anything.
+  Configuration c;
+  std::vector<Cell> cells = join(box(0, 0, 1, 1, 1, 3), box(4, 0, 1, 1, 1, 3));
+  cells = join(cells, box(2, 0, 1, 1, 1, 3));
+  cells = join(cells, box(0, 0, 4, 5, 1, 1));
+  build(cells, c);
+}
+
+TEST(NodeOrder, RefusesAVoxelSandwichedBetweenBuiltSlices) {
+  // Force a slice to have built slices both below and above it (which Lemma 1 rules out for G_C):
+  // the guard names the voxel instead of producing an invalid order.
+  const Configuration c(box(0, 0, 1, 1, 1, 3));
+  SliceGraph s = build_slice_graph(c);
+  const SliceId middle = s.slice_of[c.find({0, 0, 2})], top = s.slice_of[c.find({0, 0, 3})];
+  boost::remove_edge(middle, top, s.graph);
+  boost::add_edge(top, middle, s.graph);
+  const SliceId bottom = s.slice_of[c.find({0, 0, 1})];
+  boost::add_edge(bottom, top, s.graph);  // keep the top reachable
+  std::vector<NodeId> node_of_slice;
+  DependencyGraph g = contract_pillars(s, node_of_slice);
+  try {
+    order_node_voxels(c, s, g);
+    FAIL() << "no exception";
+  } catch (const UnbuildableConfiguration& e) {
+    ASSERT_EQ(e.offending().size(), 1u);
+    EXPECT_EQ(e.offending()[0], (Cell{0, 0, 2}));
+    EXPECT_NE(std::string(e.what()).find("(0, 0, 2)"), std::string::npos);
+  }
+}
+
+TEST(NodeOrder, FloatingVoxelsAreNamed) {
+  try {
+    compute_build_order(Configuration({{0, 0, 1}, {3, 3, 3}, {3, 4, 3}}));
+    FAIL() << "no exception";
+  } catch (const UnbuildableConfiguration& e) {
+    EXPECT_EQ(e.offending().size(), 2u);
+    EXPECT_NE(std::string(e.what()).find("not connected to the base"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("(3, 3, 3)"), std::string::npos);
+  }
+}
+
+TEST(NodeOrder, EmptyConfigurationHasAnEmptyOrder) {
+  const BuildOrder b = compute_build_order(Configuration());
+  EXPECT_TRUE(b.order.empty());
+  EXPECT_EQ(boost::num_vertices(b.graph), 0u);
+}
+
+}  // namespace
+}  // namespace voxplan::graphs
