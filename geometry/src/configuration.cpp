@@ -5,9 +5,7 @@
 namespace voxplan::geometry {
 
 Configuration::Configuration(std::vector<Cell> voxels) : cells_(std::move(voxels)) {
-  index_.reserve(cells_.size());
-  for (std::size_t i = 0; i < cells_.size(); ++i) {
-    const Cell& c = cells_[i];
+  for (const Cell& c : cells_) {
     if (!is_within_limits(c)) {
       throw InvalidConfiguration("voxel " + to_string(c) + " lies outside the coordinate limit +/-" +
                                  std::to_string(kMaxCoordinate));
@@ -16,6 +14,10 @@ Configuration::Configuration(std::vector<Cell> voxels) : cells_(std::move(voxels
       throw InvalidConfiguration("voxel " + to_string(c) +
                                  " has z < 1 (the base plane is z = 0; voxels stand at z >= 1)");
     }
+  }
+  index_.prepare(cells_);
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    const Cell& c = cells_[i];
     const auto id = static_cast<VoxelId>(i);
     if (index_.insert(c, id) != id) throw InvalidConfiguration("duplicate voxel " + to_string(c));
   }

@@ -6,12 +6,13 @@ namespace voxplan::geometry {
 
 namespace {
 
-// Marks every voxel reachable from `frontier` (already marked) with `label`. O(size of the component).
+// Marks every voxel reachable from `frontier` (already marked) with `label`, breadth first (which
+// walks memory far more sequentially than a depth-first stack on large inputs); clears `frontier`.
+// O(size of the component).
 void flood(const Configuration& configuration, std::vector<VoxelId>& frontier,
            std::vector<std::uint32_t>& label_of, std::uint32_t label) {
-  while (!frontier.empty()) {
-    const VoxelId v = frontier.back();
-    frontier.pop_back();
+  for (std::size_t head = 0; head < frontier.size(); ++head) {
+    const VoxelId v = frontier[head];
     for (Direction d : kDirections) {
       const VoxelId w = configuration.neighbour(v, d);
       if (w != kNoVoxel && label_of[w] == 0) {
@@ -20,6 +21,7 @@ void flood(const Configuration& configuration, std::vector<VoxelId>& frontier,
       }
     }
   }
+  frontier.clear();
 }
 
 }  // namespace

@@ -123,8 +123,11 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
     column.interval_count = intervals.size() - column.first_interval;
     columns.push_back(column);
   }
-  detail::CellHashMap column_index;
-  column_index.reserve(columns.size());
+  std::vector<Cell> column_cells;
+  column_cells.reserve(columns.size());
+  for (const Column& column : columns) column_cells.push_back({column.x, column.y, 0});
+  detail::CellIndex column_index;
+  column_index.prepare(column_cells);
   for (std::size_t k = 0; k < columns.size(); ++k) {
     column_index.insert({columns[k].x, columns[k].y, 0}, static_cast<std::uint32_t>(k));
   }
@@ -139,7 +142,7 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
       for (int dy = -1; dy <= 1; ++dy) {
         if (dx == 0 && dy == 0) continue;
         const std::uint32_t other = column_index.find({column.x + dx, column.y + dy, 0});
-        if (other == detail::CellHashMap::kAbsent) {
+        if (other == detail::CellIndex::kAbsent) {
           beside_open_column = true;
           continue;
         }

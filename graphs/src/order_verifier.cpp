@@ -1,8 +1,8 @@
 #include "voxplan/graphs/order_verifier.hpp"
 
+#include <algorithm>
 #include <random>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace voxplan::graphs {
 
@@ -12,15 +12,67 @@ using geometry::to_string;
 
 namespace {
 
-struct CellHash {
-  std::size_t operator()(const Cell& c) const noexcept {
-    std::uint64_t h = static_cast<std::uint32_t>(c.x);
-    h = h * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint32_t>(c.y);
-    h = h * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint32_t>(c.z);
-    return static_cast<std::size_t>(h ^ (h >> 29));
+// Cell -> 32-bit value table of the verifier: a flat array over the target's bounding box (grown by
+// one cell) when that is compact, a std::unordered_map otherwise. Deliberately its own code, not the
+// engine's cell index, so that a fault there cannot hide a fault of the engine.
+class CellTable {
+ public:
+  static constexpr std::uint32_t kAbsent = 0xFFFFFFFFu;
+
+  explicit CellTable(std::span<const Cell> cells) {
+    if (cells.empty()) return;
+    lo_ = hi_ = cells.front();
+    for (const Cell& c : cells) {
+      lo_ = {std::min(lo_.x, c.x), std::min(lo_.y, c.y), std::min(lo_.z, c.z)};
+      hi_ = {std::max(hi_.x, c.x), std::max(hi_.y, c.y), std::max(hi_.z, c.z)};
+    }
+    lo_ = lo_ - Cell{1, 1, 1};
+    hi_ = hi_ + Cell{1, 1, 1};
+    const auto side = [](std::int32_t a, std::int32_t b) { return static_cast<std::uint64_t>(b - a) + 1; };
+    nx_ = side(lo_.x, hi_.x);
+    ny_ = side(lo_.y, hi_.y);
+    const std::uint64_t volume = nx_ * ny_ * side(lo_.z, hi_.z);
+    if (volume <= 8 * cells.size() + 4096) {
+      dense_.assign(volume, kAbsent);
+    } else {
+      sparse_.reserve(cells.size());
+    }
   }
+
+  std::uint32_t get(const Cell& c) const {
+    if (!dense_.empty()) return inside(c) ? dense_[offset(c)] : kAbsent;
+    const auto it = sparse_.find(key(c));
+    return it == sparse_.end() ? kAbsent : it->second;
+  }
+  void set(const Cell& c, std::uint32_t value) {
+    if (!dense_.empty()) {
+      dense_[offset(c)] = value;  // callers only set cells of the target, which lie inside
+    } else {
+      sparse_[key(c)] = value;
+    }
+  }
+
+ private:
+  bool inside(const Cell& c) const {
+    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y && c.z <= hi_.z;
+  }
+  std::size_t offset(const Cell& c) const {
+    return static_cast<std::size_t>((static_cast<std::uint64_t>(c.z - lo_.z) * ny_ +
+                                     static_cast<std::uint64_t>(c.y - lo_.y)) * nx_ +
+                                    static_cast<std::uint64_t>(c.x - lo_.x));
+  }
+  static std::uint64_t key(const Cell& c) {
+    // Coordinates are within +/-2^20 (the Configuration's limit), neighbours within one more.
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x) & 0x3FFFFF) << 44) ^
+           (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.y) & 0x3FFFFF) << 22) ^
+           (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.z) & 0x3FFFFF));
+  }
+
+  Cell lo_, hi_;
+  std::uint64_t nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> dense_;
+  std::unordered_map<std::uint64_t, std::uint32_t> sparse_;
 };
-using CellSet = std::unordered_set<Cell, CellHash>;
 
 OrderVerdict fault_at(OrderFault fault, std::size_t step, const Cell& cell, const std::string& what) {
   return {fault, step, cell, "step " + std::to_string(step) + ": " + to_string(cell) + " " + what};
@@ -45,14 +97,17 @@ std::string to_string(OrderFault fault) {
 }
 
 OrderVerdict verify_order(const geometry::Configuration& target, std::span<const Cell> sequence) {
-  const CellSet wanted(target.cells().begin(), target.cells().end());
-  CellSet placed;
-  placed.reserve(sequence.size());
-  auto occupied = [&](const Cell& c) { return c.z == 0 || placed.count(c) != 0; };
+  // step_of[c]: kUnplaced for target cells not placed yet, the step for placed ones, absent otherwise.
+  constexpr std::uint32_t kUnplaced = CellTable::kAbsent - 1;
+  CellTable step_of(target.cells());
+  for (const Cell& c : target.cells()) step_of.set(c, kUnplaced);
+  std::size_t placed = 0;
   for (std::size_t step = 0; step < sequence.size(); ++step) {
     const Cell& c = sequence[step];
-    if (wanted.count(c) == 0) return fault_at(OrderFault::not_in_target, step, c, "is not in the target");
-    if (placed.count(c) != 0) return fault_at(OrderFault::placed_twice, step, c, "is placed twice");
+    const std::uint32_t state = step_of.get(c);
+    if (state == CellTable::kAbsent) return fault_at(OrderFault::not_in_target, step, c, "is not in the target");
+    if (state != kUnplaced) return fault_at(OrderFault::placed_twice, step, c, "is placed twice");
+    auto occupied = [&](const Cell& n) { return n.z == 0 || step_of.get(n) < kUnplaced; };
     bool attached = false;
     for (Axis a : geometry::kAxes) {
       const bool low = occupied(geometry::neighbour(c, geometry::direction(a, false)));
@@ -64,13 +119,12 @@ OrderVerdict verify_order(const geometry::Configuration& target, std::span<const
       attached = attached || low || high;
     }
     if (!attached) return fault_at(OrderFault::not_attached, step, c, "is attached to nothing");
-    placed.insert(c);
+    step_of.set(c, static_cast<std::uint32_t>(step));
+    ++placed;
   }
-  if (placed.size() != wanted.size()) {
+  if (placed != target.size()) {
     for (const Cell& c : target.cells()) {
-      if (placed.count(c) == 0) {
-        return fault_at(OrderFault::missing, sequence.size(), c, "is never placed");
-      }
+      if (step_of.get(c) == kUnplaced) return fault_at(OrderFault::missing, sequence.size(), c, "is never placed");
     }
   }
   return {};
@@ -108,26 +162,28 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
   }
   if (sorted != count) return {OrderFault::cyclic, 0, {}, "the node dependencies contain a cycle"};
 
-  std::unordered_map<Cell, std::pair<std::size_t, std::size_t>, CellHash> where;  // node, position
+  // slot_of[c]: index of c in the concatenation of the nodes' voxel lists.
+  std::vector<std::size_t> node_at, position_at;
   std::vector<Cell> concatenated;
   for (std::size_t v = 0; v < count; ++v) {
     for (std::size_t i = 0; i < nodes[v].voxels.size(); ++i) {
-      where.emplace(nodes[v].voxels[i], std::make_pair(v, i));
       concatenated.push_back(nodes[v].voxels[i]);
+      node_at.push_back(v);
+      position_at.push_back(i);
     }
   }
-  // Partition: reuse the sequence checks for membership and duplicates only.
-  {
-    const CellSet wanted(target.cells().begin(), target.cells().end());
-    CellSet seen;
-    for (std::size_t k = 0; k < concatenated.size(); ++k) {
-      const Cell& c = concatenated[k];
-      if (wanted.count(c) == 0) return fault_at(OrderFault::not_in_target, k, c, "is not in the target");
-      if (!seen.insert(c).second) return fault_at(OrderFault::placed_twice, k, c, "is in two nodes");
-    }
-    for (const Cell& c : target.cells()) {
-      if (seen.count(c) == 0) return fault_at(OrderFault::missing, concatenated.size(), c, "is in no node");
-    }
+  constexpr std::uint32_t kInNoNode = CellTable::kAbsent - 1;
+  CellTable slot_of(target.cells());
+  for (const Cell& c : target.cells()) slot_of.set(c, kInNoNode);
+  for (std::size_t k = 0; k < concatenated.size(); ++k) {
+    const Cell& c = concatenated[k];
+    const std::uint32_t state = slot_of.get(c);
+    if (state == CellTable::kAbsent) return fault_at(OrderFault::not_in_target, k, c, "is not in the target");
+    if (state != kInNoNode) return fault_at(OrderFault::placed_twice, k, c, "is in two nodes");
+    slot_of.set(c, static_cast<std::uint32_t>(k));
+  }
+  for (const Cell& c : target.cells()) {
+    if (slot_of.get(c) == kInNoNode) return fault_at(OrderFault::missing, concatenated.size(), c, "is in no node");
   }
 
   // Relation of every other node to v: ancestor (surely complete), descendant (surely not started),
@@ -157,9 +213,9 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
       const Cell& c = nodes[v].voxels[i];
       auto occupancy = [&](const Cell& n) {
         if (n.z == 0) return Occupancy::always;
-        const auto it = where.find(n);
-        if (it == where.end()) return Occupancy::never;
-        const auto [w, position] = it->second;
+        const std::uint32_t slot = slot_of.get(n);
+        if (slot >= kInNoNode) return Occupancy::never;
+        const std::size_t w = node_at[slot], position = position_at[slot];
         if (w == v) return position < i ? Occupancy::always : Occupancy::never;
         if (ancestor_of[w] == v) return Occupancy::always;
         if (descendant_of[w] == v) return Occupancy::never;

@@ -15,11 +15,18 @@ SliceGraph build_slice_graph(const Configuration& configuration) {
   SliceGraph result;
   result.slice_of.assign(n, kUnassigned);
 
+  // The voxels in (z, y, x) order: pack() preserves that order numerically. Inputs that are already
+  // sorted (as generated files usually are) skip the sort.
   std::vector<VoxelId> sorted(n);
-  std::iota(sorted.begin(), sorted.end(), VoxelId{0});
-  std::sort(sorted.begin(), sorted.end(), [&](VoxelId a, VoxelId b) {
-    return configuration.cell(a) < configuration.cell(b);
-  });
+  const auto cells = configuration.cells();
+  if (std::is_sorted(cells.begin(), cells.end())) {
+    std::iota(sorted.begin(), sorted.end(), VoxelId{0});
+  } else {
+    std::vector<std::pair<std::uint64_t, VoxelId>> keyed(n);
+    for (VoxelId v = 0; v < n; ++v) keyed[v] = {geometry::pack(cells[v]), v};
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < n; ++i) sorted[i] = keyed[i].second;
+  }
 
   // Components per layer: a flood fill over the in-layer neighbours from each unassigned voxel.
   for (const VoxelId start : sorted) {

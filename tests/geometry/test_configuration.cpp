@@ -54,3 +54,19 @@ TEST(Configuration, RejectsCellsBeyondTheCoordinateLimit) {
 
 }  // namespace
 }  // namespace voxplan::geometry
+
+namespace voxplan::geometry {
+namespace {
+
+TEST(Configuration, SparseConfigurationsUseTheHashedIndexWithTheSameAnswers) {
+  const Configuration sparse({{0, 0, 1}, {1000, -1000, 1}, {1000, -1000, 2}, {1001, -1000, 2}});
+  EXPECT_EQ(sparse.find({1000, -1000, 2}), 2u);
+  EXPECT_EQ(sparse.find({1000, -1000, 3}), kNoVoxel);
+  EXPECT_EQ(sparse.neighbour(1, Direction::plus_z), 2u);
+  EXPECT_EQ(sparse.neighbour(2, Direction::plus_x), 3u);
+  EXPECT_EQ(sparse.neighbour(0, Direction::plus_x), kNoVoxel);
+  EXPECT_THROW(Configuration({{0, 0, 1}, {5000, 0, 1}, {0, 0, 1}}), InvalidConfiguration);
+}
+
+}  // namespace
+}  // namespace voxplan::geometry

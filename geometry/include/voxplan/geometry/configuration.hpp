@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "voxplan/geometry/detail/cell_hash_map.hpp"
+#include "voxplan/geometry/detail/cell_index.hpp"
 #include "voxplan/geometry/lattice.hpp"
 
 namespace voxplan::geometry {
@@ -15,7 +15,7 @@ namespace voxplan::geometry {
 /// Dense id of a voxel of a Configuration, 0 .. size()-1.
 using VoxelId = std::uint32_t;
 /// "No voxel here" in neighbour tables.
-inline constexpr VoxelId kNoVoxel = detail::CellHashMap::kAbsent;
+inline constexpr VoxelId kNoVoxel = detail::CellIndex::kAbsent;
 
 /// Thrown when a voxel set is not a valid configuration (duplicate cell, z < 1, out of limits).
 /// The message names the offending cell.
@@ -38,7 +38,8 @@ class Configuration {
  public:
   Configuration() = default;
 
-  /// Builds the configuration and its neighbour table.
+  /// Builds the configuration, its cell index (a flat array over the bounding box when the voxels
+  /// fill at least 1/8 of it, a hash table otherwise) and its neighbour table.
   /// @throws InvalidConfiguration naming the first cell that is duplicated, has z < 1, or lies
   ///         outside +/-kMaxCoordinate.
   /// Complexity: expected O(n) for n voxels.
@@ -73,7 +74,7 @@ class Configuration {
  private:
   std::vector<Cell> cells_;
   std::vector<std::array<VoxelId, 6>> neighbours_;
-  detail::CellHashMap index_;
+  detail::CellIndex index_;
 };
 
 }  // namespace voxplan::geometry

@@ -1,0 +1,156 @@
+// Benchmark of the build-order pipeline (§III.A–B) on solid blocks of 10^4, 10^5 and 10^6 voxels,
+// phase by phase, and of reading the same blocks as scenario JSON (what the CLI adds).
+//
+//   bench_build_order [--repeat R] [--csv FILE]
+//
+// Prints a table; with --csv also writes one row per block and phase (best of R runs, seconds).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "voxplan/geometry/connectivity.hpp"
+#include "voxplan/graphs/build_order.hpp"
+#include "voxplan/graphs/node_order.hpp"
+#include "voxplan/graphs/topological_order.hpp"
+#include "voxplan/graphs/workload.hpp"
+#include "voxplan/io/scenario_json.hpp"
+
+namespace {
+
+using namespace voxplan;
+using Clock = std::chrono::steady_clock;
+
+struct Block {
+  int sx, sy, sz;
+  std::size_t size() const { return static_cast<std::size_t>(sx) * sy * sz; }
+  std::string name() const {
+    return std::to_string(sx) + "x" + std::to_string(sy) + "x" + std::to_string(sz);
+  }
+};
+
+std::vector<geometry::Cell> cells_of(const Block& b) {
+  std::vector<geometry::Cell> cells;
+  cells.reserve(b.size());
+  for (int z = 1; z <= b.sz; ++z)
+    for (int y = 0; y < b.sy; ++y)
+      for (int x = 0; x < b.sx; ++x) cells.push_back({x, y, z});
+  return cells;
+}
+
+std::string scenario_json(const std::vector<geometry::Cell>& cells) {
+  std::ostringstream out;
+  out << "{\"name\": \"block\", \"voxels\": [";
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    out << (i ? "," : "") << "[" << cells[i].x << "," << cells[i].y << "," << cells[i].z << "]";
+  }
+  out << "]}";
+  return out.str();
+}
+
+double seconds(const std::function<void()>& f) {
+  const auto start = Clock::now();
+  f();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct Phases {
+  double index = 0, grounding = 0, slices = 0, flips = 0, contraction = 0, node_orders = 0,
+         workloads = 0, total_order = 0, pipeline = 0, verify = 0, read_json = 0;
+};
+
+Phases measure(const Block& block) {
+  Phases p;
+  const std::vector<geometry::Cell> cells = cells_of(block);
+  geometry::Configuration c;
+  p.index = seconds([&] { c = geometry::Configuration(cells); });
+  p.grounding = seconds([&] { (void)geometry::analyse_grounded_connectivity(c); });
+  graphs::SliceGraph s;
+  p.slices = seconds([&] { s = graphs::build_slice_graph(c); });
+  std::vector<graphs::FlippedEdge> flipped;
+  p.flips = seconds([&] { graphs::make_reachable_from_ground(s, flipped); });
+  std::vector<graphs::NodeId> node_of_slice;
+  graphs::DependencyGraph g;
+  p.contraction = seconds([&] { g = graphs::contract_pillars(s, node_of_slice); });
+  p.node_orders = seconds([&] { graphs::order_node_voxels(c, s, g); });
+  p.workloads = seconds([&] {
+    graphs::compute_workloads(g);
+    graphs::compute_levels(g);
+  });
+  std::vector<graphs::VoxelId> order;
+  p.total_order = seconds([&] { order = graphs::total_voxel_order(g); });
+  p.pipeline = seconds([&] { (void)graphs::compute_build_order(c, {.verify = false}); });
+  std::vector<geometry::Cell> sequence;
+  for (const auto v : order) sequence.push_back(c.cell(v));
+  p.verify = seconds([&] {
+    if (!graphs::verify_order(c, sequence)) throw std::runtime_error("benchmark order is invalid");
+  });
+  const std::string text = scenario_json(cells);
+  p.read_json = seconds([&] { (void)io::parse_scenario(text, "block.json"); });
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 3;
+  std::string csv;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--csv") csv = argv[i + 1];
+    else {
+      std::cerr << "usage: bench_build_order [--repeat R] [--csv FILE]\n";
+      return 2;
+    }
+  }
+  const std::vector<Block> blocks = {{25, 20, 20}, {50, 50, 40}, {100, 100, 100}};
+  std::vector<Phases> best;
+  for (const Block& b : blocks) {
+    Phases m;
+    for (int r = 0; r < repeat; ++r) {
+      const Phases p = measure(b);
+      if (r == 0 || p.pipeline < m.pipeline) m = p;
+    }
+    best.push_back(m);
+  }
+
+  std::printf("%-12s %9s | %9s %9s %9s %9s %9s %9s %9s %9s | %10s %8s | %9s %9s\n", "block", "voxels",
+              "index", "slices", "flips", "contract", "node ord", "workload", "total", "pipeline",
+              "pipeline", "ns/voxel", "verify", "read JSON");
+  std::printf("(grounding: see CSV)\n");
+  std::printf("%-12s %9s | %9s %9s %9s %9s %9s %9s %9s %9s | %10s %8s | %9s %9s\n", "", "", "ms", "ms",
+              "ms", "ms", "ms", "ms", "ms", "ms", "(no index)", "", "ms", "ms");
+  std::ofstream out;
+  if (!csv.empty()) {
+    out.open(csv);
+    out << "block,voxels,repeat,phase,seconds\n";
+  }
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const Phases& p = best[i];
+    const double n = static_cast<double>(blocks[i].size());
+    std::printf("%-12s %9zu | %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f | %10s %8.1f | %9.2f %9.2f\n",
+                blocks[i].name().c_str(), blocks[i].size(), p.index * 1e3, p.slices * 1e3, p.flips * 1e3,
+                p.contraction * 1e3, p.node_orders * 1e3, p.workloads * 1e3, p.total_order * 1e3,
+                p.pipeline * 1e3, "", p.pipeline / n * 1e9, p.verify * 1e3, p.read_json * 1e3);
+    if (out) {
+      const std::pair<const char*, double> rows[] = {
+          {"index", p.index},       {"grounding", p.grounding}, {"slice_graph", p.slices},
+          {"flips", p.flips},       {"contraction", p.contraction}, {"node_orders", p.node_orders},
+          {"workloads", p.workloads}, {"total_order", p.total_order}, {"pipeline", p.pipeline},
+          {"verify", p.verify},     {"read_json", p.read_json}};
+      for (const auto& [phase, s] : rows) {
+        out << blocks[i].name() << "," << blocks[i].size() << "," << repeat << "," << phase << "," << s << "\n";
+      }
+    }
+  }
+  const double growth = best[2].pipeline / best[1].pipeline;
+  std::printf("\npipeline 10^6 / 10^5 = %.2f (linear growth would be 10; goal: <= 12)\n", growth);
+  std::printf("pipeline + index for 10^6 voxels: %.3f s (goal: <= 1 s)\n", best[2].pipeline + best[2].index);
+  return 0;
+}
