@@ -35,3 +35,8 @@ write("nine_pillars_2x2x6", "Paper configuration 3: nine 2x2 pillars, 6 high, 6 
 fig3 = [[0, 0, z] for z in range(1, 5)] + [[x, 0, 4] for x in range(1, 6)]
 fig3 += [[x, 0, 3] for x in range(3, 6)] + [[5, 0, 2]]
 write("fig3_hanging_layers", "Like the paper's Fig. 3: layers hanging from a beam, built after flipping", fig3)
+# A bridge: two 2x2 towers carry a deck at z = 5; a 2x1 curtain hangs from the deck's middle down to
+# z = 2, and a small tower stands on the deck. G_C branches, merges and has flipped (hanging) nodes.
+bridge = box(0, 0, 2, 2, 4) + box(8, 0, 2, 2, 4) + box(0, 0, 10, 2, 1, z0=5)
+bridge += box(4, 0, 2, 1, 3, z0=2) + box(4, 1, 2, 1, 2, z0=6)
+write("bridge_with_curtain", "Two towers, a deck, a curtain hanging from the deck and a turret on it", bridge)

@@ -29,3 +29,8 @@ voxplan_add_test(test_io
   LIBS voxplan::io)
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)
+
+# A separate project can find_package(voxplan) from an installed tree and link it.
+add_test(NAME Install.FindPackageFromAnotherProject
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)

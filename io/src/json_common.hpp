@@ -27,6 +27,15 @@ inline Json parse_json(const std::string& text, const std::string& source) {
   }
 }
 
+/// A short description of a value for messages: scalars as written, containers by their type only
+/// (serialising an arbitrary container could recurse as deep as the input is nested).
+inline std::string describe(const Json& j) {
+  if (j.is_structured()) return std::string("a JSON ") + j.type_name();
+  std::string text = j.dump();
+  if (text.size() > 40) text = text.substr(0, 40) + "...";
+  return text;
+}
+
 /// The member `key` of object `j` (at `path`). @throws FormatError if `j` is no object or lacks it.
 inline const Json& member(const Json& j, const char* key, const std::string& path,
                           const std::string& source) {
@@ -39,7 +48,7 @@ inline const Json& member(const Json& j, const char* key, const std::string& pat
 /// An integer coordinate within +/-kMaxCoordinate. @throws FormatError naming `path`.
 inline std::int32_t coordinate(const Json& j, const std::string& path, const std::string& source) {
   if (!j.is_number_integer()) {
-    throw FormatError(source, path + " is not an integer (" + j.dump() + ")");
+    throw FormatError(source, path + " is not an integer (" + describe(j) + ")");
   }
   if (j.is_number_unsigned() ? j.get<std::uint64_t>() > std::uint64_t{geometry::kMaxCoordinate}
                              : (j.get<std::int64_t>() > geometry::kMaxCoordinate ||
@@ -55,7 +64,7 @@ template <std::size_t N>
 std::array<std::int32_t, N> coordinates(const Json& j, const std::string& path, const std::string& source) {
   if (!j.is_array() || j.size() != N) {
     throw FormatError(source, path + " is not an array of " + std::to_string(N) + " integers (" +
-                                  j.dump().substr(0, 60) + ")");
+                                  (j.is_array() ? std::to_string(j.size()) + " entries" : describe(j)) + ")");
   }
   std::array<std::int32_t, N> result{};
   for (std::size_t i = 0; i < N; ++i) result[i] = coordinate(j[i], path + "[" + std::to_string(i) + "]", source);

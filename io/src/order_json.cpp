@@ -102,7 +102,7 @@ OrderFile parse_order(const std::string& text, const std::string& source) {
     const Json& id = detail::member(nodes[i], "id", path, source);
     if (!id.is_number_integer()) throw FormatError(source, path + ".id is not an integer");
     if (!position_of_id.emplace(id.get<std::int64_t>(), i).second) {
-      throw FormatError(source, path + ".id " + id.dump() + " is used twice");
+      throw FormatError(source, path + ".id " + detail::describe(id) + " is used twice");
     }
   }
   result.nodes.resize(nodes.size());

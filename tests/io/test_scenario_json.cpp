@@ -69,3 +69,25 @@ TEST(ScenarioJson, UnreadableFile) {
 
 }  // namespace
 }  // namespace voxplan::io
+
+namespace voxplan::io {
+namespace {
+
+TEST(ScenarioJson, DeeplyNestedValuesGetAnErrorNotACrash) {
+  const std::string deep(100000, '[');
+  EXPECT_TRUE(mentions(error_of("{\"voxels\": " + deep + std::string(100000, ']') + "}"), "voxels[0] is not an array of 3"));
+  EXPECT_TRUE(mentions(error_of("{\"voxels\": [[0, 0, " + deep + std::string(100000, ']') + "]]}"),
+                       "voxels[0][2] is not an integer (a JSON array)"));
+}
+
+TEST(ScenarioJson, DirectoryIsNotAFile) {
+  try {
+    read_scenario("/");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_TRUE(mentions(e.what(), "is a directory"));
+  }
+}
+
+}  // namespace
+}  // namespace voxplan::io
