@@ -61,7 +61,9 @@ double seconds(const std::function<void()>& f) {
 
 struct Phases {
   double index = 0, grounding = 0, slices = 0, flips = 0, contraction = 0, node_orders = 0,
-         workloads = 0, total_order = 0, pipeline = 0, verify = 0, read_json = 0;
+         workloads = 0, total_order = 0, verify = 0, read_json = 0;
+  double full = 0;           // Configuration + compute_build_order without self-verification
+  double full_verified = 0;  // Configuration + compute_build_order as the CLI runs it (verified)
 };
 
 Phases measure(const Block& block) {
@@ -84,7 +86,8 @@ Phases measure(const Block& block) {
   });
   std::vector<graphs::VoxelId> order;
   p.total_order = seconds([&] { order = graphs::total_voxel_order(g); });
-  p.pipeline = seconds([&] { (void)graphs::compute_build_order(c, {.verify = false}); });
+  p.full = seconds([&] { (void)graphs::compute_build_order(geometry::Configuration(cells), {.verify = false}); });
+  p.full_verified = seconds([&] { (void)graphs::compute_build_order(geometry::Configuration(cells)); });
   std::vector<geometry::Cell> sequence;
   for (const auto v : order) sequence.push_back(c.cell(v));
   p.verify = seconds([&] {
@@ -115,17 +118,15 @@ int main(int argc, char** argv) {
     Phases m;
     for (int r = 0; r < repeat; ++r) {
       const Phases p = measure(b);
-      if (r == 0 || p.pipeline < m.pipeline) m = p;
+      if (r == 0 || p.full < m.full) m = p;
     }
     best.push_back(m);
   }
 
-  std::printf("%-12s %9s | %9s %9s %9s %9s %9s %9s %9s %9s | %10s %8s | %9s %9s\n", "block", "voxels",
-              "index", "slices", "flips", "contract", "node ord", "workload", "total", "pipeline",
-              "pipeline", "ns/voxel", "verify", "read JSON");
-  std::printf("(grounding: see CSV)\n");
-  std::printf("%-12s %9s | %9s %9s %9s %9s %9s %9s %9s %9s | %10s %8s | %9s %9s\n", "", "", "ms", "ms",
-              "ms", "ms", "ms", "ms", "ms", "ms", "(no index)", "", "ms", "ms");
+  std::printf("best of %d runs, milliseconds; 'full' = Configuration (index) + compute_build_order\n\n", repeat);
+  std::printf("%-12s %8s | %7s %7s %7s %7s %7s %7s %7s %7s | %8s %8s %8s | %8s %9s\n", "block", "voxels",
+              "index", "ground", "slices", "flips", "contr", "nodeord", "work", "total", "full",
+              "ns/voxel", "+verify", "verify", "read JSON");
   std::ofstream out;
   if (!csv.empty()) {
     out.open(csv);
@@ -134,23 +135,25 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const Phases& p = best[i];
     const double n = static_cast<double>(blocks[i].size());
-    std::printf("%-12s %9zu | %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f | %10s %8.1f | %9.2f %9.2f\n",
-                blocks[i].name().c_str(), blocks[i].size(), p.index * 1e3, p.slices * 1e3, p.flips * 1e3,
-                p.contraction * 1e3, p.node_orders * 1e3, p.workloads * 1e3, p.total_order * 1e3,
-                p.pipeline * 1e3, "", p.pipeline / n * 1e9, p.verify * 1e3, p.read_json * 1e3);
+    std::printf("%-12s %8zu | %7.2f %7.2f %7.2f %7.3f %7.3f %7.2f %7.3f %7.2f | %8.2f %8.1f %8.2f | %8.2f %9.2f\n",
+                blocks[i].name().c_str(), blocks[i].size(), p.index * 1e3, p.grounding * 1e3, p.slices * 1e3,
+                p.flips * 1e3, p.contraction * 1e3, p.node_orders * 1e3, p.workloads * 1e3,
+                p.total_order * 1e3, p.full * 1e3, p.full / n * 1e9, p.full_verified * 1e3, p.verify * 1e3,
+                p.read_json * 1e3);
     if (out) {
       const std::pair<const char*, double> rows[] = {
           {"index", p.index},       {"grounding", p.grounding}, {"slice_graph", p.slices},
           {"flips", p.flips},       {"contraction", p.contraction}, {"node_orders", p.node_orders},
-          {"workloads", p.workloads}, {"total_order", p.total_order}, {"pipeline", p.pipeline},
+          {"workloads", p.workloads}, {"total_order", p.total_order}, {"full", p.full}, {"full_verified", p.full_verified},
           {"verify", p.verify},     {"read_json", p.read_json}};
       for (const auto& [phase, s] : rows) {
         out << blocks[i].name() << "," << blocks[i].size() << "," << repeat << "," << phase << "," << s << "\n";
       }
     }
   }
-  const double growth = best[2].pipeline / best[1].pipeline;
-  std::printf("\npipeline 10^6 / 10^5 = %.2f (linear growth would be 10; goal: <= 12)\n", growth);
-  std::printf("pipeline + index for 10^6 voxels: %.3f s (goal: <= 1 s)\n", best[2].pipeline + best[2].index);
+  std::printf("\nfull pipeline, 10^6 / 10^5 voxels: %.2fx (linear would be 10x; goal: <= 12x); verified: %.2fx\n",
+              best[2].full / best[1].full, best[2].full_verified / best[1].full_verified);
+  std::printf("full pipeline for 10^6 voxels: %.3f s, verified %.3f s (goal: <= 1 s on one core)\n", best[2].full,
+              best[2].full_verified);
   return 0;
 }

@@ -6,7 +6,6 @@
 namespace voxplan::graphs {
 
 using geometry::Direction;
-using geometry::kLayerDirections;
 using geometry::kNoVoxel;
 
 SliceGraph build_slice_graph(const Configuration& configuration) {
@@ -28,29 +27,36 @@ SliceGraph build_slice_graph(const Configuration& configuration) {
     for (std::size_t i = 0; i < n; ++i) sorted[i] = keyed[i].second;
   }
 
-  // Components per layer: a flood fill over the in-layer neighbours from each unassigned voxel.
-  for (const VoxelId start : sorted) {
-    if (result.slice_of[start] != kUnassigned) continue;
-    const auto id = static_cast<SliceId>(boost::add_vertex(result.graph));
-    SliceNode& node = result.graph[id];
-    node.z = configuration.cell(start).z;
-    result.slice_of[start] = id;
-    node.voxels.push_back(start);
-    for (std::size_t head = 0; head < node.voxels.size(); ++head) {
-      const VoxelId v = node.voxels[head];
-      for (Direction d : kLayerDirections) {
-        const VoxelId w = configuration.neighbour(v, d);
-        if (w != kNoVoxel && result.slice_of[w] == kUnassigned) {
-          result.slice_of[w] = id;
-          node.voxels.push_back(w);
-        }
-      }
+  // Components per layer in one sequential pass: in (z, y, x) order the -x and -y neighbours of a
+  // voxel come before it, so a union-find over those two links finds the 4-connected components.
+  // The representative of each set is its earliest voxel in that order (union keeps the smaller
+  // position), which fixes the slice ids and keeps each slice's voxels sorted by (y, x).
+  std::vector<std::uint32_t> position(n), parent(n);
+  for (std::uint32_t i = 0; i < n; ++i) position[sorted[i]] = i;
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    parent[i] = i;
+    for (const Direction d : {Direction::minus_x, Direction::minus_y}) {
+      const VoxelId w = configuration.neighbour(sorted[i], d);
+      if (w == kNoVoxel) continue;
+      const std::uint32_t a = find(position[w]), b = find(i);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   }
-
-  // Keep each slice's voxels in (y, x) order: the order the repair of §III.B visits violators in.
-  for (SliceId s = 0; s < boost::num_vertices(result.graph); ++s) result.graph[s].voxels.clear();
-  for (const VoxelId v : sorted) result.graph[result.slice_of[v]].voxels.push_back(v);
+  std::vector<SliceId> slice_of_root(n, kUnassigned);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t root = find(i);
+    if (slice_of_root[root] == kUnassigned) {
+      slice_of_root[root] = static_cast<SliceId>(boost::add_vertex(result.graph));
+      result.graph[slice_of_root[root]].z = configuration.cell(sorted[i]).z;
+    }
+    const SliceId id = slice_of_root[root];
+    result.slice_of[sorted[i]] = id;
+    result.graph[id].voxels.push_back(sorted[i]);
+  }
 
   // Edges upwards, deduplicated with a per-target stamp of the last source that added it.
   const std::size_t slice_count = boost::num_vertices(result.graph);

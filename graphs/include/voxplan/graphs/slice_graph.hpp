@@ -37,7 +37,9 @@ struct SliceGraph {
 ///
 /// Node ids follow the cells in (z, y, x) order of each component's lowest voxel, so the graph does
 /// not depend on the order the voxels were listed in.
-/// Complexity: O(n) for n voxels, plus O(n log n) to sort the voxels once into (z, y, x) order.
+/// Method: one pass in (z, y, x) order with a union-find over the -x and -y links.
+/// Complexity: O(n α(n)) for n voxels, plus O(n log n) to sort the voxels into (z, y, x) order
+/// (skipped when they are given in that order).
 SliceGraph build_slice_graph(const Configuration& configuration);
 
 }  // namespace voxplan::graphs
