@@ -111,7 +111,9 @@ int run_order(const Arguments& args) {
   const auto plan_start = Clock::now();
   const graphs::BuildOrder build = graphs::compute_build_order(scenario.target);
   const double order_seconds = seconds_since(plan_start);
+  const auto shape_start = Clock::now();
   const geometry::ShapeAnalysis shape = geometry::analyse_shape(scenario.target);
+  const double shape_seconds = seconds_since(shape_start);
 
   std::cout << "scenario " << scenario.name << ": " << scenario.target.size() << " voxels\n"
             << "slice graph: " << boost::num_vertices(build.slices.graph) << " nodes, "
@@ -121,8 +123,8 @@ int run_order(const Arguments& args) {
             << "holes: " << shape.sealed_cavities << " sealed cavities (" << shape.cavity_cells
             << " cells), " << shape.through_holes << " through-holes; overhangs: "
             << shape.overhangs.size() << "\n";
-  std::printf("time: %.3f ms to order (verified), %.3f ms to read the scenario\n", order_seconds * 1e3,
-              read_seconds * 1e3);
+  std::printf("time: %.3f ms to order (verified), %.3f ms to analyse holes, %.3f ms to read the scenario\n",
+              order_seconds * 1e3, shape_seconds * 1e3, read_seconds * 1e3);
   std::fflush(stdout);
 
   if (const auto path = args.option("--json")) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
-#include <tuple>
 
 #include "voxplan/geometry/connectivity.hpp"
 
@@ -99,37 +98,44 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
     return configuration.cell(a) < configuration.cell(b);
   });
 
-  // Columns of the footprint and the empty intervals in each.
-  std::vector<VoxelId> by_column(n);
-  std::iota(by_column.begin(), by_column.end(), VoxelId{0});
-  std::sort(by_column.begin(), by_column.end(), [&](VoxelId a, VoxelId b) {
-    const Cell &p = configuration.cell(a), &q = configuration.cell(b);
-    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
-  });
+  // Columns of the footprint: voxels bucketed by (x, y) with a counting pass, each bucket sorted by z
+  // (already sorted when the input is in (z, y, x) order). Then the empty intervals of each column.
+  detail::CellIndex column_index;
+  {
+    std::vector<Cell> footprint;
+    footprint.reserve(n);
+    for (const Cell& c : configuration.cells()) footprint.push_back({c.x, c.y, 0});
+    column_index.prepare(footprint);
+  }
+  std::vector<std::uint32_t> column_of(n);
   std::vector<Column> columns;
+  for (VoxelId v = 0; v < n; ++v) {
+    const Cell& c = configuration.cell(v);
+    const auto next = static_cast<std::uint32_t>(columns.size());
+    column_of[v] = column_index.insert({c.x, c.y, 0}, next);
+    if (column_of[v] == next) columns.push_back({c.x, c.y, 0, 0});
+  }
+  std::vector<std::size_t> bucket_start(columns.size() + 1, 0);
+  for (VoxelId v = 0; v < n; ++v) ++bucket_start[column_of[v] + 1];
+  for (std::size_t k = 0; k < columns.size(); ++k) bucket_start[k + 1] += bucket_start[k];
+  std::vector<std::int32_t> heights(n);
+  {
+    std::vector<std::size_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (VoxelId v = 0; v < n; ++v) heights[fill[column_of[v]]++] = configuration.cell(v).z;
+  }
   std::vector<EmptyInterval> intervals;
-  for (std::size_t i = 0; i < n;) {
-    const Cell& first = configuration.cell(by_column[i]);
-    Column column{first.x, first.y, intervals.size(), 0};
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const auto first = heights.begin() + static_cast<std::ptrdiff_t>(bucket_start[k]);
+    const auto last = heights.begin() + static_cast<std::ptrdiff_t>(bucket_start[k + 1]);
+    if (!std::is_sorted(first, last)) std::sort(first, last);
+    columns[k].first_interval = intervals.size();
     std::int32_t next_empty = 1;
-    for (; i < n && configuration.cell(by_column[i]).x == first.x &&
-           configuration.cell(by_column[i]).y == first.y;
-         ++i) {
-      const std::int32_t z = configuration.cell(by_column[i]).z;
-      if (z > next_empty) intervals.push_back({next_empty, z - 1});
-      next_empty = z + 1;
+    for (auto it = first; it != last; ++it) {
+      if (*it > next_empty) intervals.push_back({next_empty, *it - 1});
+      next_empty = *it + 1;
     }
     intervals.push_back({next_empty, kSky});
-    column.interval_count = intervals.size() - column.first_interval;
-    columns.push_back(column);
-  }
-  std::vector<Cell> column_cells;
-  column_cells.reserve(columns.size());
-  for (const Column& column : columns) column_cells.push_back({column.x, column.y, 0});
-  detail::CellIndex column_index;
-  column_index.prepare(column_cells);
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    column_index.insert({columns[k].x, columns[k].y, 0}, static_cast<std::uint32_t>(k));
+    columns[k].interval_count = intervals.size() - columns[k].first_interval;
   }
 
   const std::size_t outside = intervals.size();

@@ -31,12 +31,13 @@ struct ShapeAnalysis {
 /// corners (26-connectivity) — the consistent pair of digital topology, and the physical one: air (or
 /// a robot's view) passes a diagonal gap between two voxels that touch only along an edge.
 ///
-/// Method: empty space is represented per occupied (x, y) column as maximal empty z-intervals (at
+/// Method: empty space is represented per occupied (x, y) column (voxels bucketed by a counting pass) as maximal empty z-intervals (at
 /// most one more than the column's voxels); intervals of the eight neighbouring columns are joined by
 /// a merge scan in a union-find, and every column beside an unoccupied column or open to the sky
 /// belongs to the outside. Through-holes follow from the Euler characteristic of the voxel-centre
 /// cubical complex (V - E + F - C) corrected for the base: b1 = b0 + b2 - chi.
-/// Complexity: O(n log n) for n voxels (sorting the columns); independent of the bounding-box volume.
+/// Complexity: expected O(n) for n voxels (plus sorting each column by z, skipped when the input is
+/// in (z, y, x) order); independent of the bounding-box volume.
 ShapeAnalysis analyse_shape(const Configuration& configuration);
 
 }  // namespace voxplan::geometry
