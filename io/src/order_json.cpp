@@ -3,7 +3,7 @@
 #include <charconv>
 #include <unordered_map>
 
-#include "json_common.hpp"
+#include "json_cells.hpp"
 
 namespace voxplan::io {
 
@@ -85,13 +85,10 @@ void write_order_json(std::ostream& out, const geometry::Configuration& configur
 }
 
 OrderFile parse_order(const std::string& text, const std::string& source) {
-  const Json doc = detail::parse_json(text, source);
+  const detail::CellDocument document = detail::parse_cell_document(text, source, {"order", "nodes/#/voxels"});
+  const Json& doc = document.dom;
   OrderFile result;
-  const Json& order = detail::array(detail::member(doc, "order", "the order file", source), "\"order\"", source);
-  result.order.reserve(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    result.order.push_back(detail::cell(order[i], "order[" + std::to_string(i) + "]", source));
-  }
+  result.order = detail::cell_list(document, detail::member(doc, "order", "the order file", source), "\"order\"", source);
   const auto nodes_it = doc.find("nodes");
   if (nodes_it == doc.end()) return result;
   const Json& nodes = detail::array(*nodes_it, "\"nodes\"", source);
@@ -108,11 +105,8 @@ OrderFile parse_order(const std::string& text, const std::string& source) {
   result.nodes.resize(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string path = "nodes[" + std::to_string(i) + "]";
-    const Json& voxels = detail::array(detail::member(nodes[i], "voxels", path, source), path + ".voxels", source);
-    for (std::size_t k = 0; k < voxels.size(); ++k) {
-      result.nodes[i].voxels.push_back(
-          detail::cell(voxels[k], path + ".voxels[" + std::to_string(k) + "]", source));
-    }
+    result.nodes[i].voxels = detail::cell_list(document, detail::member(nodes[i], "voxels", path, source),
+                                               path + ".voxels", source);
     const Json& predecessors =
         detail::array(detail::member(nodes[i], "predecessors", path, source), path + ".predecessors", source);
     for (const Json& p : predecessors) {

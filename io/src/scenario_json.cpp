@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "json_common.hpp"
+#include "json_cells.hpp"
 
 namespace voxplan::io {
 
@@ -18,7 +18,8 @@ planning::BaseCell base_cell(const Json& j, const std::string& path, const std::
 }  // namespace
 
 planning::Scenario parse_scenario(const std::string& text, const std::string& source) {
-  const Json doc = detail::parse_json(text, source);
+  const detail::CellDocument document = detail::parse_cell_document(text, source, {"voxels"});
+  const Json& doc = document.dom;
   if (!doc.is_object()) throw FormatError(source, "a scenario must be a JSON object");
 
   std::string name = std::filesystem::path(source).stem().string();
@@ -27,13 +28,9 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
     name = it->get<std::string>();
   }
 
-  const Json& voxels = detail::array(detail::member(doc, "voxels", "the scenario", source), "\"voxels\"", source);
-  if (voxels.empty()) throw FormatError(source, "the configuration is empty (\"voxels\" has no entries)");
-  std::vector<geometry::Cell> cells;
-  cells.reserve(voxels.size());
-  for (std::size_t i = 0; i < voxels.size(); ++i) {
-    cells.push_back(detail::cell(voxels[i], "voxels[" + std::to_string(i) + "]", source));
-  }
+  std::vector<geometry::Cell> cells =
+      detail::cell_list(document, detail::member(doc, "voxels", "the scenario", source), "\"voxels\"", source);
+  if (cells.empty()) throw FormatError(source, "the configuration is empty (\"voxels\" has no entries)");
 
   std::optional<planning::BaseRectangle> base;
   if (const auto it = doc.find("base"); it != doc.end()) {

@@ -44,3 +44,24 @@ TEST(OrderJson, RejectsBadFiles) {
 
 }  // namespace
 }  // namespace voxplan::io
+
+namespace voxplan::io {
+namespace {
+
+TEST(OrderJson, ErrorsNameTheJsonPath) {
+  try {
+    parse_order(R"({"order": [], "nodes": [{"id": 0, "voxels": [[0,0,1],[1,0,"x"]], "predecessors": []}]})", "o.json");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("nodes[0].voxels[1][2] is not an integer (\"x\")"), std::string::npos) << e.what();
+  }
+  try {
+    parse_order(R"({"order": 5})", "o.json");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"order\" is not an array"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace voxplan::io

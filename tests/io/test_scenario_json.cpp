@@ -75,7 +75,7 @@ namespace {
 
 TEST(ScenarioJson, DeeplyNestedValuesGetAnErrorNotACrash) {
   const std::string deep(100000, '[');
-  EXPECT_TRUE(mentions(error_of("{\"voxels\": " + deep + std::string(100000, ']') + "}"), "voxels[0] is not an array of 3"));
+  EXPECT_TRUE(mentions(error_of("{\"voxels\": " + deep + std::string(100000, ']') + "}"), "voxels[0][0] is not an integer (a JSON array)"));
   EXPECT_TRUE(mentions(error_of("{\"voxels\": [[0, 0, " + deep + std::string(100000, ']') + "]]}"),
                        "voxels[0][2] is not an integer (a JSON array)"));
 }
