@@ -3,7 +3,8 @@
 //
 //   bench_build_order [--repeat R] [--csv FILE]
 //
-// Prints a table; with --csv also writes one row per block and phase (best of R runs, seconds).
+// Prints a table; with --csv also writes one row per block and phase (best of R runs, seconds), and
+// the first run's full pipeline as `full_cold`.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +21,10 @@
 #include "voxplan/graphs/topological_order.hpp"
 #include "voxplan/graphs/workload.hpp"
 #include "voxplan/io/scenario_json.hpp"
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace {
 
@@ -112,18 +117,27 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // Keep freed memory in the process, so that repeated runs measure the algorithms and not the
+  // kernel's first touch of fresh pages (about 10 us per 4 KiB page on the VMs we run on). The first
+  // run of each block is reported separately as the cold figure.
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   const std::vector<Block> blocks = {{25, 20, 20}, {50, 50, 40}, {100, 100, 100}};
-  std::vector<Phases> best;
+  std::vector<Phases> best, cold;
   for (const Block& b : blocks) {
     Phases m;
     for (int r = 0; r < repeat; ++r) {
       const Phases p = measure(b);
+      if (r == 0) cold.push_back(p);
       if (r == 0 || p.full < m.full) m = p;
     }
     best.push_back(m);
   }
 
-  std::printf("best of %d runs, milliseconds; 'full' = Configuration (index) + compute_build_order\n\n", repeat);
+  std::printf("best of %d runs (warm memory), milliseconds; 'full' = Configuration (index) + compute_build_order\n\n",
+              repeat);
   std::printf("%-12s %8s | %7s %7s %7s %7s %7s %7s %7s %7s | %8s %8s %8s | %8s %9s\n", "block", "voxels",
               "index", "ground", "slices", "flips", "contr", "nodeord", "work", "total", "full",
               "ns/voxel", "+verify", "verify", "read JSON");
@@ -149,11 +163,15 @@ int main(int argc, char** argv) {
       for (const auto& [phase, s] : rows) {
         out << blocks[i].name() << "," << blocks[i].size() << "," << repeat << "," << phase << "," << s << "\n";
       }
+      out << blocks[i].name() << "," << blocks[i].size() << ",1,full_cold," << cold[i].full << "\n";
     }
   }
   std::printf("\nfull pipeline, 10^6 / 10^5 voxels: %.2fx (linear would be 10x; goal: <= 12x); verified: %.2fx\n",
               best[2].full / best[1].full, best[2].full_verified / best[1].full_verified);
   std::printf("full pipeline for 10^6 voxels: %.3f s, verified %.3f s (goal: <= 1 s on one core)\n", best[2].full,
               best[2].full_verified);
+  std::printf("first (cold-memory) run of the full pipeline:");
+  for (std::size_t i = 0; i < blocks.size(); ++i) std::printf(" %s %.2f ms;", blocks[i].name().c_str(), cold[i].full * 1e3);
+  std::printf("\n");
   return 0;
 }

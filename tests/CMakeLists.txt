@@ -30,7 +30,10 @@ voxplan_add_test(test_io
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)
 
-# A separate project can find_package(voxplan) from an installed tree and link it.
+# A separate project can find_package(voxplan) from an installed tree and link it. (Not in sanitizer
+# builds: the installed static libraries would need the sanitizer runtime in the consumer too.)
+if(NOT VOXPLAN_SANITIZE)
 add_test(NAME Install.FindPackageFromAnotherProject
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)
+endif()

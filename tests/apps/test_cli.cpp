@@ -51,23 +51,27 @@ void expect_bad_input(const std::string& arguments, const std::string& problem) 
 }
 
 TEST(Cli, OrderAndVerifyEveryExample) {
-  for (const char* name : {"block_6x6x6", "four_pillars_3x3x6", "nine_pillars_2x2x6", "fig3_hanging_layers"}) {
-    const std::string json = temp(std::string(name) + ".order.json"), dot = temp(std::string(name) + ".dot"),
-                      slices = temp(std::string(name) + ".slices.dot");
-    const CommandResult order = voxplan("order " + example(std::string(name) + ".json") + " --json " + json +
-                              " --dot " + dot + " --slice-dot " + slices);
+  const std::pair<std::string, int> examples[] = {{"block_6x6x6", 216},     {"four_pillars_3x3x6", 216},
+                                                  {"nine_pillars_2x2x6", 216}, {"fig3_hanging_layers", 13},
+                                                  {"bridge_with_curtain", 62}};
+  for (const auto& [name, voxels] : examples) {
+    const std::string json = temp(name + ".order.json"), dot = temp(name + ".dot"), slices = temp(name + ".slices.dot");
+    const CommandResult order =
+        voxplan("order " + example(name + ".json") + " --json " + json + " --dot " + dot + " --slice-dot " + slices);
     ASSERT_EQ(order.exit_code, 0) << order.err;
-    if (std::string(name) != "fig3_hanging_layers") {
-      EXPECT_NE(order.out.find(": 216 voxels"), std::string::npos) << order.out;
-    }
+    EXPECT_NE(order.out.find(": " + std::to_string(voxels) + " voxels"), std::string::npos) << order.out;
     for (const char* line : {"slice graph:", "flips:", "G_C:", "holes:", "overhangs:", "time:"}) {
       EXPECT_NE(order.out.find(line), std::string::npos) << line;
     }
-    const CommandResult verify = voxplan("verify-order " + example(std::string(name) + ".json") + " " + json);
+    const CommandResult verify = voxplan("verify-order " + example(name + ".json") + " " + json);
     EXPECT_EQ(verify.exit_code, 0) << verify.out;
     EXPECT_NE(verify.out.find("verdict: valid"), std::string::npos);
-    EXPECT_NE(slurp(dot).find("digraph"), std::string::npos);
-    EXPECT_NE(slurp(slices).find("digraph"), std::string::npos);
+    for (const std::string& file : {dot, slices}) {
+      EXPECT_NE(slurp(file).find("digraph"), std::string::npos);
+      if (std::system("command -v dot > /dev/null 2>&1") == 0) {
+        EXPECT_EQ(std::system(("dot -Tsvg " + file + " -o " + file + ".svg").c_str()), 0) << file;
+      }
+    }
   }
 }
 
