@@ -91,8 +91,11 @@ Phases measure(const Block& block) {
   });
   std::vector<graphs::VoxelId> order;
   p.total_order = seconds([&] { order = graphs::total_voxel_order(g); });
-  p.full = seconds([&] { (void)graphs::compute_build_order(geometry::Configuration(cells), {.verify = false}); });
-  p.full_verified = seconds([&] { (void)graphs::compute_build_order(geometry::Configuration(cells)); });
+  p.full = seconds([&] {
+    (void)graphs::compute_build_order(geometry::Configuration(cells), {.verify = false});
+  });
+  p.full_verified =
+      seconds([&] { (void)graphs::compute_build_order(geometry::Configuration(cells)); });
   std::vector<geometry::Cell> sequence;
   for (const auto v : order) sequence.push_back(c.cell(v));
   p.verify = seconds([&] {
@@ -110,16 +113,18 @@ int main(int argc, char** argv) {
   std::string csv;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--csv") csv = argv[i + 1];
+    if (a == "--repeat")
+      repeat = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--csv")
+      csv = argv[i + 1];
     else {
       std::cerr << "usage: bench_build_order [--repeat R] [--csv FILE]\n";
       return 2;
     }
   }
   // Keep freed memory in the process, so that repeated runs measure the algorithms and not the
-  // kernel's first touch of fresh pages (about 10 us per 4 KiB page on the VMs we run on). The first
-  // run of each block is reported separately as the cold figure.
+  // kernel's first touch of fresh pages (about 10 us per 4 KiB page on the VMs we run on). The
+  // first run of each block is reported separately as the cold figure.
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
@@ -136,11 +141,13 @@ int main(int argc, char** argv) {
     best.push_back(m);
   }
 
-  std::printf("best of %d runs (warm memory), milliseconds; 'full' = Configuration (index) + compute_build_order\n\n",
-              repeat);
-  std::printf("%-12s %8s | %7s %7s %7s %7s %7s %7s %7s %7s | %8s %8s %8s | %8s %9s\n", "block", "voxels",
-              "index", "ground", "slices", "flips", "contr", "nodeord", "work", "total", "full",
-              "ns/voxel", "+verify", "verify", "read JSON");
+  std::printf(
+      "best of %d runs (warm memory), milliseconds; 'full' = Configuration (index) + "
+      "compute_build_order\n\n",
+      repeat);
+  std::printf("%-12s %8s | %7s %7s %7s %7s %7s %7s %7s %7s | %8s %8s %8s | %8s %9s\n", "block",
+              "voxels", "index", "ground", "slices", "flips", "contr", "nodeord", "work", "total",
+              "full", "ns/voxel", "+verify", "verify", "read JSON");
   std::ofstream out;
   if (!csv.empty()) {
     out.open(csv);
@@ -149,29 +156,42 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const Phases& p = best[i];
     const double n = static_cast<double>(blocks[i].size());
-    std::printf("%-12s %8zu | %7.2f %7.2f %7.2f %7.3f %7.3f %7.2f %7.3f %7.2f | %8.2f %8.1f %8.2f | %8.2f %9.2f\n",
-                blocks[i].name().c_str(), blocks[i].size(), p.index * 1e3, p.grounding * 1e3, p.slices * 1e3,
-                p.flips * 1e3, p.contraction * 1e3, p.node_orders * 1e3, p.workloads * 1e3,
-                p.total_order * 1e3, p.full * 1e3, p.full / n * 1e9, p.full_verified * 1e3, p.verify * 1e3,
-                p.read_json * 1e3);
+    std::printf(
+        "%-12s %8zu | %7.2f %7.2f %7.2f %7.3f %7.3f %7.2f %7.3f %7.2f | %8.2f %8.1f %8.2f | %8.2f "
+        "%9.2f\n",
+        blocks[i].name().c_str(), blocks[i].size(), p.index * 1e3, p.grounding * 1e3,
+        p.slices * 1e3, p.flips * 1e3, p.contraction * 1e3, p.node_orders * 1e3, p.workloads * 1e3,
+        p.total_order * 1e3, p.full * 1e3, p.full / n * 1e9, p.full_verified * 1e3, p.verify * 1e3,
+        p.read_json * 1e3);
     if (out) {
-      const std::pair<const char*, double> rows[] = {
-          {"index", p.index},       {"grounding", p.grounding}, {"slice_graph", p.slices},
-          {"flips", p.flips},       {"contraction", p.contraction}, {"node_orders", p.node_orders},
-          {"workloads", p.workloads}, {"total_order", p.total_order}, {"full", p.full}, {"full_verified", p.full_verified},
-          {"verify", p.verify},     {"read_json", p.read_json}};
+      const std::pair<const char*, double> rows[] = {{"index", p.index},
+                                                     {"grounding", p.grounding},
+                                                     {"slice_graph", p.slices},
+                                                     {"flips", p.flips},
+                                                     {"contraction", p.contraction},
+                                                     {"node_orders", p.node_orders},
+                                                     {"workloads", p.workloads},
+                                                     {"total_order", p.total_order},
+                                                     {"full", p.full},
+                                                     {"full_verified", p.full_verified},
+                                                     {"verify", p.verify},
+                                                     {"read_json", p.read_json}};
       for (const auto& [phase, s] : rows) {
-        out << blocks[i].name() << "," << blocks[i].size() << "," << repeat << "," << phase << "," << s << "\n";
+        out << blocks[i].name() << "," << blocks[i].size() << "," << repeat << "," << phase << ","
+            << s << "\n";
       }
       out << blocks[i].name() << "," << blocks[i].size() << ",1,full_cold," << cold[i].full << "\n";
     }
   }
-  std::printf("\nfull pipeline, 10^6 / 10^5 voxels: %.2fx (linear would be 10x; goal: <= 12x); verified: %.2fx\n",
-              best[2].full / best[1].full, best[2].full_verified / best[1].full_verified);
-  std::printf("full pipeline for 10^6 voxels: %.3f s, verified %.3f s (goal: <= 1 s on one core)\n", best[2].full,
-              best[2].full_verified);
+  std::printf(
+      "\nfull pipeline, 10^6 / 10^5 voxels: %.2fx (linear would be 10x; goal: <= 12x); verified: "
+      "%.2fx\n",
+      best[2].full / best[1].full, best[2].full_verified / best[1].full_verified);
+  std::printf("full pipeline for 10^6 voxels: %.3f s, verified %.3f s (goal: <= 1 s on one core)\n",
+              best[2].full, best[2].full_verified);
   std::printf("first (cold-memory) run of the full pipeline:");
-  for (std::size_t i = 0; i < blocks.size(); ++i) std::printf(" %s %.2f ms;", blocks[i].name().c_str(), cold[i].full * 1e3);
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    std::printf(" %s %.2f ms;", blocks[i].name().c_str(), cold[i].full * 1e3);
   std::printf("\n");
   return 0;
 }

@@ -13,13 +13,14 @@ int main(int argc, char** argv) {
     const voxplan::graphs::BuildOrder build = voxplan::graphs::compute_build_order(scenario.target);
     for (voxplan::graphs::NodeId v = 0; v < boost::num_vertices(build.graph); ++v) {
       const auto& node = build.graph[v];
-      std::cout << "node " << v << " (" << node.voxels.size() << " voxels, workload " << node.workload
-                << ", after";
+      std::cout << "node " << v << " (" << node.voxels.size() << " voxels, workload "
+                << node.workload << ", after";
       for (auto [e, end] = boost::in_edges(v, build.graph); e != end; ++e) {
         std::cout << " " << boost::source(*e, build.graph);
       }
       std::cout << "):";
-      for (const auto voxel : node.voxels) std::cout << " " << voxplan::geometry::to_string(scenario.target.cell(voxel));
+      for (const auto voxel : node.voxels)
+        std::cout << " " << voxplan::geometry::to_string(scenario.target.cell(voxel));
       std::cout << "\n";
     }
     std::cout << build.order.size() << " placements in one valid order\n";

@@ -55,7 +55,8 @@ struct Arguments {
         args.positional.push_back(a);
         continue;
       }
-      if (std::find(known.begin(), known.end(), a) == known.end()) throw UsageError("unknown option " + a);
+      if (std::find(known.begin(), known.end(), a) == known.end())
+        throw UsageError("unknown option " + a);
       if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
       args.options[a] = argv[++i];
     }
@@ -117,18 +118,21 @@ int run_order(const Arguments& args) {
 
   std::cout << "scenario " << scenario.name << ": " << scenario.target.size() << " voxels\n"
             << "slice graph: " << boost::num_vertices(build.slices.graph) << " nodes, "
-            << boost::num_edges(build.slices.graph) << " edges; flips: " << build.flipped.size() << "\n"
-            << "G_C: " << boost::num_vertices(build.graph) << " nodes, " << boost::num_edges(build.graph)
-            << " edges\n"
+            << boost::num_edges(build.slices.graph) << " edges; flips: " << build.flipped.size()
+            << "\n"
+            << "G_C: " << boost::num_vertices(build.graph) << " nodes, "
+            << boost::num_edges(build.graph) << " edges\n"
             << "holes: " << shape.sealed_cavities << " sealed cavities (" << shape.cavity_cells
-            << " cells), " << shape.through_holes << " through-holes; overhangs: "
-            << shape.overhangs.size() << "\n";
-  std::printf("time: %.3f ms to order (verified), %.3f ms to analyse holes, %.3f ms to read the scenario\n",
-              order_seconds * 1e3, shape_seconds * 1e3, read_seconds * 1e3);
+            << " cells), " << shape.through_holes
+            << " through-holes; overhangs: " << shape.overhangs.size() << "\n";
+  std::printf(
+      "time: %.3f ms to order (verified), %.3f ms to analyse holes, %.3f ms to read the scenario\n",
+      order_seconds * 1e3, shape_seconds * 1e3, read_seconds * 1e3);
   std::fflush(stdout);
 
   if (const auto path = args.option("--json")) {
-    write_file(*path, [&](std::ostream& out) { io::write_order_json(out, scenario.target, build); });
+    write_file(*path,
+               [&](std::ostream& out) { io::write_order_json(out, scenario.target, build); });
     std::cout << "wrote " << *path << "\n";
   }
   if (const auto path = args.option("--dot")) {
@@ -153,8 +157,8 @@ int run_verify_order(const Arguments& args) {
     if (verdict) {
       std::cout << what << ": valid\n";
     } else {
-      std::cout << what << ": INVALID, " << graphs::to_string(verdict.fault) << " at " << verdict.message
-                << "\n";
+      std::cout << what << ": INVALID, " << graphs::to_string(verdict.fault) << " at "
+                << verdict.message << "\n";
     }
     return static_cast<bool>(verdict);
   };

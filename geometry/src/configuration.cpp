@@ -7,7 +7,8 @@ namespace voxplan::geometry {
 Configuration::Configuration(std::vector<Cell> voxels) : cells_(std::move(voxels)) {
   for (const Cell& c : cells_) {
     if (!is_within_limits(c)) {
-      throw InvalidConfiguration("voxel " + to_string(c) + " lies outside the coordinate limit +/-" +
+      throw InvalidConfiguration("voxel " + to_string(c) +
+                                 " lies outside the coordinate limit +/-" +
                                  std::to_string(kMaxCoordinate));
     }
     if (c.z < 1) {
@@ -23,7 +24,8 @@ Configuration::Configuration(std::vector<Cell> voxels) : cells_(std::move(voxels
   }
   neighbours_.resize(cells_.size());
   for (std::size_t i = 0; i < cells_.size(); ++i) {
-    for (Direction d : kDirections) neighbours_[i][index(d)] = index_.find(geometry::neighbour(cells_[i], d));
+    for (Direction d : kDirections)
+      neighbours_[i][index(d)] = index_.find(geometry::neighbour(cells_[i], d));
   }
 }
 

@@ -28,7 +28,8 @@ void flood(const Configuration& configuration, std::vector<VoxelId>& frontier,
 
 GroundedConnectivity analyse_grounded_connectivity(const Configuration& configuration) {
   const std::size_t n = configuration.size();
-  std::vector<std::uint32_t> label_of(n, 0);  // 0: unvisited, 1: grounded, k > 1: floating component
+  std::vector<std::uint32_t> label_of(n,
+                                      0);  // 0: unvisited, 1: grounded, k > 1: floating component
   std::vector<VoxelId> frontier;
   for (VoxelId v = 0; v < n; ++v) {
     if (configuration.cell(v).z == 1) {
@@ -50,9 +51,8 @@ GroundedConnectivity analyse_grounded_connectivity(const Configuration& configur
   for (VoxelId v = 0; v < n; ++v) {
     if (label_of[v] != 1) result.floating.push_back(v);
   }
-  std::sort(result.floating.begin(), result.floating.end(), [&](VoxelId a, VoxelId b) {
-    return configuration.cell(a) < configuration.cell(b);
-  });
+  std::sort(result.floating.begin(), result.floating.end(),
+            [&](VoxelId a, VoxelId b) { return configuration.cell(a) < configuration.cell(b); });
   return result;
 }
 

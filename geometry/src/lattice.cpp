@@ -3,7 +3,14 @@
 namespace voxplan::geometry {
 
 std::string to_string(const Cell& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+  std::string text = "(";
+  text += std::to_string(c.x);
+  text += ", ";
+  text += std::to_string(c.y);
+  text += ", ";
+  text += std::to_string(c.z);
+  text += ')';
+  return text;
 }
 
 std::string to_string(Direction d) {

@@ -48,7 +48,8 @@ struct Column {
   std::size_t interval_count;
 };
 
-// Euler characteristic of the voxel-centre cubical complex of `configuration`, and of its z = 1 layer.
+// Euler characteristic of the voxel-centre cubical complex of `configuration`, and of its z = 1
+// layer.
 struct EulerCounts {
   std::int64_t solid = 0;
   std::int64_t bottom_layer = 0;
@@ -57,7 +58,9 @@ struct EulerCounts {
 EulerCounts euler_counts(const Configuration& configuration) {
   EulerCounts result;
   auto has = [&](VoxelId v) { return v != kNoVoxel; };
-  auto step = [&](VoxelId v, Direction d) { return has(v) ? configuration.neighbour(v, d) : kNoVoxel; };
+  auto step = [&](VoxelId v, Direction d) {
+    return has(v) ? configuration.neighbour(v, d) : kNoVoxel;
+  };
   std::int64_t vertices = 0, edges = 0, squares = 0, cubes = 0;
   std::int64_t layer_vertices = 0, layer_edges = 0, layer_squares = 0;
   for (VoxelId v = 0; v < configuration.size(); ++v) {
@@ -94,12 +97,12 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
       result.overhangs.push_back(v);
     }
   }
-  std::sort(result.overhangs.begin(), result.overhangs.end(), [&](VoxelId a, VoxelId b) {
-    return configuration.cell(a) < configuration.cell(b);
-  });
+  std::sort(result.overhangs.begin(), result.overhangs.end(),
+            [&](VoxelId a, VoxelId b) { return configuration.cell(a) < configuration.cell(b); });
 
-  // Columns of the footprint: voxels bucketed by (x, y) with a counting pass, each bucket sorted by z
-  // (already sorted when the input is in (z, y, x) order). Then the empty intervals of each column.
+  // Columns of the footprint: voxels bucketed by (x, y) with a counting pass, each bucket sorted by
+  // z (already sorted when the input is in (z, y, x) order). Then the empty intervals of each
+  // column.
   detail::CellIndex column_index;
   {
     std::vector<Cell> footprint;
@@ -160,7 +163,8 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
         for (std::size_t i = column.first_interval; i <= top; ++i) {
           const EmptyInterval& ia = intervals[i];
           while (j < b_end && intervals[j].high < ia.low - 1) ++j;
-          for (std::size_t k = j; k < b_end && intervals[k].low <= ia.high + 1; ++k) sets.unite(i, k);
+          for (std::size_t k = j; k < b_end && intervals[k].low <= ia.high + 1; ++k)
+            sets.unite(i, k);
         }
       }
     }
@@ -174,7 +178,8 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
   std::vector<std::size_t> cavity_of_root(intervals.size() + 1, SIZE_MAX);
   std::vector<Cell> representatives;
   for (const Column& column : columns) {
-    for (std::size_t i = column.first_interval; i < column.first_interval + column.interval_count; ++i) {
+    for (std::size_t i = column.first_interval; i < column.first_interval + column.interval_count;
+         ++i) {
       const std::size_t root = sets.find(i);
       if (root == outside_root) continue;
       const Cell lowest{column.x, column.y, intervals[i].low};
@@ -196,8 +201,8 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
   // because the cells of the complex joining the base to the layer z = 1 mirror that layer.
   const EulerCounts euler = euler_counts(configuration);
   result.euler_characteristic = euler.solid + 1 - euler.bottom_layer;
-  const auto components =
-      1 + static_cast<std::int64_t>(analyse_grounded_connectivity(configuration).floating_components);
+  const auto components = 1 + static_cast<std::int64_t>(
+                                  analyse_grounded_connectivity(configuration).floating_components);
   result.through_holes =
       components + static_cast<std::int64_t>(result.sealed_cavities) - result.euler_characteristic;
   return result;

@@ -7,11 +7,13 @@
 
 namespace voxplan::graphs {
 
-BuildOrder compute_build_order(const Configuration& configuration, const BuildOrderOptions& options) {
+BuildOrder compute_build_order(const Configuration& configuration,
+                               const BuildOrderOptions& options) {
   BuildOrder result;
   if (configuration.empty()) return result;
 
-  const geometry::GroundedConnectivity grounding = geometry::analyse_grounded_connectivity(configuration);
+  const geometry::GroundedConnectivity grounding =
+      geometry::analyse_grounded_connectivity(configuration);
   if (!grounding.is_grounded()) {
     std::vector<Cell> cells;
     for (const VoxelId v : grounding.floating) cells.push_back(configuration.cell(v));
@@ -23,7 +25,8 @@ BuildOrder compute_build_order(const Configuration& configuration, const BuildOr
 
   result.slices = build_slice_graph(configuration);
   if (!make_reachable_from_ground(result.slices, result.flipped)) {
-    throw std::logic_error("compute_build_order: a slice of a grounded configuration stayed unreachable");
+    throw std::logic_error(
+        "compute_build_order: a slice of a grounded configuration stayed unreachable");
   }
   result.graph = contract_pillars(result.slices, result.node_of_slice);
   order_node_voxels(configuration, result.slices, result.graph);
@@ -36,7 +39,8 @@ BuildOrder compute_build_order(const Configuration& configuration, const BuildOr
     sequence.reserve(result.order.size());
     for (const VoxelId v : result.order) sequence.push_back(configuration.cell(v));
     if (const OrderVerdict verdict = verify_order(configuration, sequence); !verdict) {
-      throw UnbuildableConfiguration("no valid order found (" + verdict.message + ")", {verdict.cell});
+      throw UnbuildableConfiguration("no valid order found (" + verdict.message + ")",
+                                     {verdict.cell});
     }
   }
   return result;
@@ -46,7 +50,8 @@ std::vector<NodeSchedule> node_schedules(const Configuration& configuration,
                                          const DependencyGraph& graph) {
   std::vector<NodeSchedule> nodes(boost::num_vertices(graph));
   for (NodeId v = 0; v < nodes.size(); ++v) {
-    for (const VoxelId voxel : graph[v].voxels) nodes[v].voxels.push_back(configuration.cell(voxel));
+    for (const VoxelId voxel : graph[v].voxels)
+      nodes[v].voxels.push_back(configuration.cell(voxel));
     for (auto [e, end] = boost::in_edges(v, graph); e != end; ++e) {
       nodes[v].predecessors.push_back(boost::source(*e, graph));
     }

@@ -129,7 +129,8 @@ class SliceOrderer {
     }
   }
 
-  void topological_order(VoxelId seed, const std::vector<VoxelId>& voxels, std::vector<VoxelId>& out) {
+  void topological_order(VoxelId seed, const std::vector<VoxelId>& voxels,
+                         std::vector<VoxelId>& out) {
     for (const VoxelId v : voxels) {
       pending_in_[v] = 0;
       for (Axis a : {Axis::x, Axis::y}) {

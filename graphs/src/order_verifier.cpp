@@ -13,8 +13,8 @@ using geometry::to_string;
 namespace {
 
 // Cell -> 32-bit value table of the verifier: a flat array over the target's bounding box (grown by
-// one cell) when that is compact, a std::unordered_map otherwise. Deliberately its own code, not the
-// engine's cell index, so that a fault there cannot hide a fault of the engine.
+// one cell) when that is compact, a std::unordered_map otherwise. Deliberately its own code, not
+// the engine's cell index, so that a fault there cannot hide a fault of the engine.
 class CellTable {
  public:
   static constexpr std::uint32_t kAbsent = 0xFFFFFFFFu;
@@ -28,7 +28,9 @@ class CellTable {
     }
     lo_ = lo_ - Cell{1, 1, 1};
     hi_ = hi_ + Cell{1, 1, 1};
-    const auto side = [](std::int32_t a, std::int32_t b) { return static_cast<std::uint64_t>(b - a) + 1; };
+    const auto side = [](std::int32_t a, std::int32_t b) {
+      return static_cast<std::uint64_t>(b - a) + 1;
+    };
     nx_ = side(lo_.x, hi_.x);
     ny_ = side(lo_.y, hi_.y);
     const std::uint64_t volume = nx_ * ny_ * side(lo_.z, hi_.z);
@@ -54,12 +56,14 @@ class CellTable {
 
  private:
   bool inside(const Cell& c) const {
-    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y && c.z <= hi_.z;
+    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+           c.z <= hi_.z;
   }
   std::size_t offset(const Cell& c) const {
-    return static_cast<std::size_t>((static_cast<std::uint64_t>(c.z - lo_.z) * ny_ +
-                                     static_cast<std::uint64_t>(c.y - lo_.y)) * nx_ +
-                                    static_cast<std::uint64_t>(c.x - lo_.x));
+    return static_cast<std::size_t>(
+        (static_cast<std::uint64_t>(c.z - lo_.z) * ny_ + static_cast<std::uint64_t>(c.y - lo_.y)) *
+            nx_ +
+        static_cast<std::uint64_t>(c.x - lo_.x));
   }
   static std::uint64_t key(const Cell& c) {
     // Coordinates are within +/-2^20 (the Configuration's limit), neighbours within one more.
@@ -74,7 +78,8 @@ class CellTable {
   std::unordered_map<std::uint64_t, std::uint32_t> sparse_;
 };
 
-OrderVerdict fault_at(OrderFault fault, std::size_t step, const Cell& cell, const std::string& what) {
+OrderVerdict fault_at(OrderFault fault, std::size_t step, const Cell& cell,
+                      const std::string& what) {
   return {fault, step, cell, "step " + std::to_string(step) + ": " + to_string(cell) + " " + what};
 }
 
@@ -84,20 +89,29 @@ const char* axis_name(Axis a) { return a == Axis::x ? "x" : a == Axis::y ? "y" :
 
 std::string to_string(OrderFault fault) {
   switch (fault) {
-    case OrderFault::none: return "none";
-    case OrderFault::not_in_target: return "not_in_target";
-    case OrderFault::placed_twice: return "placed_twice";
-    case OrderFault::missing: return "missing";
-    case OrderFault::not_attached: return "not_attached";
-    case OrderFault::tight_gap: return "tight_gap";
-    case OrderFault::bad_predecessor: return "bad_predecessor";
-    case OrderFault::cyclic: return "cyclic";
+    case OrderFault::none:
+      return "none";
+    case OrderFault::not_in_target:
+      return "not_in_target";
+    case OrderFault::placed_twice:
+      return "placed_twice";
+    case OrderFault::missing:
+      return "missing";
+    case OrderFault::not_attached:
+      return "not_attached";
+    case OrderFault::tight_gap:
+      return "tight_gap";
+    case OrderFault::bad_predecessor:
+      return "bad_predecessor";
+    case OrderFault::cyclic:
+      return "cyclic";
   }
   return "unknown";
 }
 
 OrderVerdict verify_order(const geometry::Configuration& target, std::span<const Cell> sequence) {
-  // step_of[c]: kUnplaced for target cells not placed yet, the step for placed ones, absent otherwise.
+  // step_of[c]: kUnplaced for target cells not placed yet, the step for placed ones, absent
+  // otherwise.
   constexpr std::uint32_t kUnplaced = CellTable::kAbsent - 1;
   CellTable step_of(target.cells());
   for (const Cell& c : target.cells()) step_of.set(c, kUnplaced);
@@ -105,7 +119,8 @@ OrderVerdict verify_order(const geometry::Configuration& target, std::span<const
   for (std::size_t step = 0; step < sequence.size(); ++step) {
     const Cell& c = sequence[step];
     const std::uint32_t state = step_of.get(c);
-    if (state == CellTable::kAbsent) return fault_at(OrderFault::not_in_target, step, c, "is not in the target");
+    if (state == CellTable::kAbsent)
+      return fault_at(OrderFault::not_in_target, step, c, "is not in the target");
     if (state != kUnplaced) return fault_at(OrderFault::placed_twice, step, c, "is placed twice");
     auto occupied = [&](const Cell& n) { return n.z == 0 || step_of.get(n) < kUnplaced; };
     bool attached = false;
@@ -124,7 +139,8 @@ OrderVerdict verify_order(const geometry::Configuration& target, std::span<const
   }
   if (placed != target.size()) {
     for (const Cell& c : target.cells()) {
-      if (step_of.get(c) == kUnplaced) return fault_at(OrderFault::missing, sequence.size(), c, "is never placed");
+      if (step_of.get(c) == kUnplaced)
+        return fault_at(OrderFault::missing, sequence.size(), c, "is never placed");
     }
   }
   return {};
@@ -139,7 +155,9 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
   for (std::size_t v = 0; v < count; ++v) {
     for (const std::size_t p : nodes[v].predecessors) {
       if (p >= count || p == v) {
-        return {OrderFault::bad_predecessor, 0, {},
+        return {OrderFault::bad_predecessor,
+                0,
+                {},
                 "node " + std::to_string(v) + " lists predecessor " + std::to_string(p) +
                     ", which is not another node"};
       }
@@ -178,12 +196,14 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
   for (std::size_t k = 0; k < concatenated.size(); ++k) {
     const Cell& c = concatenated[k];
     const std::uint32_t state = slot_of.get(c);
-    if (state == CellTable::kAbsent) return fault_at(OrderFault::not_in_target, k, c, "is not in the target");
+    if (state == CellTable::kAbsent)
+      return fault_at(OrderFault::not_in_target, k, c, "is not in the target");
     if (state != kInNoNode) return fault_at(OrderFault::placed_twice, k, c, "is in two nodes");
     slot_of.set(c, static_cast<std::uint32_t>(k));
   }
   for (const Cell& c : target.cells()) {
-    if (slot_of.get(c) == kInNoNode) return fault_at(OrderFault::missing, concatenated.size(), c, "is in no node");
+    if (slot_of.get(c) == kInNoNode)
+      return fault_at(OrderFault::missing, concatenated.size(), c, "is in no node");
   }
 
   // Relation of every other node to v: ancestor (surely complete), descendant (surely not started),

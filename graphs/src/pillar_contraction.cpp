@@ -1,13 +1,13 @@
-#include "voxplan/graphs/dependency_graph.hpp"
-
 #include <algorithm>
+
+#include "voxplan/graphs/dependency_graph.hpp"
 
 namespace voxplan::graphs {
 
 namespace {
 
-// True if the edge from `u` to its single successor is contractible: u has exactly one successor and
-// that successor has exactly one predecessor.
+// True if the edge from `u` to its single successor is contractible: u has exactly one successor
+// and that successor has exactly one predecessor.
 bool continues_chain(const SliceDigraph& g, SliceId u) {
   if (boost::out_degree(u, g) != 1) return false;
   const auto next = boost::target(*boost::out_edges(u, g).first, g);

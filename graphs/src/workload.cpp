@@ -32,7 +32,8 @@ void compute_workloads(DependencyGraph& graph) {
       const std::uint64_t* row = &reaches[v * kWords];
       for (std::size_t k = 0; k < kWords; ++k) {
         for (std::uint64_t bits = row[k]; bits != 0; bits &= bits - 1) {
-          const std::size_t target = first + k * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+          const std::size_t target =
+              first + k * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
           if (target != v) graph[v].workload += graph[target].voxels.size();
         }
       }

@@ -10,7 +10,8 @@ namespace voxplan::io {
 
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw FormatError(path, "cannot read file: it is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw FormatError(path, "cannot read file: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FormatError(path, std::string("cannot open file: ") + std::strerror(errno));
   std::ostringstream content;

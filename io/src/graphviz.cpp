@@ -28,8 +28,8 @@ struct SliceNodeWriter {
   const graphs::SliceDigraph& graph;
   template <class Vertex>
   void operator()(std::ostream& out, const Vertex& v) const {
-    out << "[label=\"s" << v << "\\nz " << graph[v].z << "\\n" << graph[v].voxels.size()
-        << " voxels\"]";
+    out << "[label=\"s" << v << "\\nz " << graph[v].z << "\\n"
+        << graph[v].voxels.size() << " voxels\"]";
   }
 };
 
@@ -52,9 +52,9 @@ struct GraphAttributes {
 }  // namespace
 
 void write_dependency_dot(std::ostream& out, const graphs::DependencyGraph& graph) {
-  boost::write_graphviz(out, graph, DependencyNodeWriter{graph}, boost::default_writer{},
-                        GraphAttributes{"G_C (dependency graph)",
-                                        "shape=box, style=filled, colorscheme=set312"});
+  boost::write_graphviz(
+      out, graph, DependencyNodeWriter{graph}, boost::default_writer{},
+      GraphAttributes{"G_C (dependency graph)", "shape=box, style=filled, colorscheme=set312"});
 }
 
 void write_slice_dot(std::ostream& out, const graphs::BuildOrder& build) {
@@ -72,8 +72,9 @@ void write_slice_dot(std::ostream& out, const graphs::BuildOrder& build) {
       boost::add_edge(u, v, SliceEdge{false}, original);
     }
   }
-  boost::write_graphviz(out, original, SliceNodeWriter{current}, SliceEdgeWriter{original},
-                        GraphAttributes{"slice graph (before flips and contraction)", "shape=ellipse"});
+  boost::write_graphviz(
+      out, original, SliceNodeWriter{current}, SliceEdgeWriter{original},
+      GraphAttributes{"slice graph (before flips and contraction)", "shape=ellipse"});
 }
 
 }  // namespace voxplan::io

@@ -8,8 +8,8 @@ namespace {
 
 // One step of the path to the value being parsed: an object key, or an array index.
 struct PathStep {
-  std::string key;          // empty for an array element
-  std::size_t index = 0;    // for an array element: its index; for an array: the next index
+  std::string key;        // empty for an array element
+  std::size_t index = 0;  // for an array element: its index; for an array: the next index
   bool is_array = false;
 };
 
@@ -23,8 +23,13 @@ class CellSaxHandler {
   // --- scalars
   bool null() { return scalar(Json(nullptr)); }
   bool boolean(bool v) { return scalar(Json(v)); }
-  bool number_integer(std::int64_t v) { return integer(v, v < -geometry::kMaxCoordinate || v > geometry::kMaxCoordinate, Json(v)); }
-  bool number_unsigned(std::uint64_t v) { return integer(static_cast<std::int64_t>(v), v > std::uint64_t{geometry::kMaxCoordinate}, Json(v)); }
+  bool number_integer(std::int64_t v) {
+    return integer(v, v < -geometry::kMaxCoordinate || v > geometry::kMaxCoordinate, Json(v));
+  }
+  bool number_unsigned(std::uint64_t v) {
+    return integer(static_cast<std::int64_t>(v), v > std::uint64_t{geometry::kMaxCoordinate},
+                   Json(v));
+  }
   bool number_float(double v, const std::string&) { return scalar(Json(v)); }
   bool string(std::string& v) { return scalar(Json(v)); }
   bool binary(Json::binary_t&) { return fail("unexpected binary value"); }  // never in JSON text
@@ -74,7 +79,9 @@ class CellSaxHandler {
   }
   bool end_array() {
     if (in_cells_ == 2) {
-      if (component_ != 3) return fail(cell_path() + " is not an array of 3 integers (" + std::to_string(component_) + " entries)");
+      if (component_ != 3)
+        return fail(cell_path() + " is not an array of 3 integers (" + std::to_string(component_) +
+                    " entries)");
       cells_->push_back(cell_);
       ++cell_index_;
       in_cells_ = 1;
@@ -92,7 +99,8 @@ class CellSaxHandler {
 
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
     std::string what = e.what();
-    if (const auto end = what.find("] "); what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
+    if (const auto end = what.find("] ");
+        what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
       what.erase(0, end + 2);
     }
     return fail("malformed JSON: " + what);
@@ -119,7 +127,8 @@ class CellSaxHandler {
   }
   bool integer(std::int64_t v, bool out_of_range, Json value) {
     if (in_cells_ == 2) {
-      if (component_ >= 3) return fail(cell_path() + " is not an array of 3 integers (more entries)");
+      if (component_ >= 3)
+        return fail(cell_path() + " is not an array of 3 integers (more entries)");
       if (out_of_range) {
         return fail(component_path() + " = " + value.dump() + " is out of range (|coordinate| <= " +
                     std::to_string(geometry::kMaxCoordinate) + ")");
@@ -160,7 +169,8 @@ class CellSaxHandler {
       while (ok && at <= pattern.size()) {
         const std::size_t end = std::min(pattern.find('/', at), pattern.size());
         const std::string_view part = pattern.substr(at, end - at);
-        ok = depth < path_.size() && (path_[depth].is_array ? part == "#" : part == path_[depth].key);
+        ok = depth < path_.size() &&
+             (path_[depth].is_array ? part == "#" : part == path_[depth].key);
         ++depth;
         at = end + 1;
       }
@@ -183,7 +193,9 @@ class CellSaxHandler {
     return text;
   }
   std::string cell_path() const { return path_text() + "[" + std::to_string(cell_index_) + "]"; }
-  std::string component_path() const { return cell_path() + "[" + std::to_string(component_) + "]"; }
+  std::string component_path() const {
+    return cell_path() + "[" + std::to_string(component_) + "]";
+  }
 
   CellDocument& document_;
   const std::vector<std::string_view>& patterns_;
@@ -212,7 +224,8 @@ CellDocument parse_cell_document(const std::string& text, const std::string& sou
 
 const std::vector<geometry::Cell>& cell_list(const CellDocument& document, const Json& j,
                                              const std::string& what, const std::string& source) {
-  if (!j.is_binary() || !j.get_binary().has_subtype() || j.get_binary().subtype() >= document.cell_lists.size()) {
+  if (!j.is_binary() || !j.get_binary().has_subtype() ||
+      j.get_binary().subtype() >= document.cell_lists.size()) {
     throw FormatError(source, what + " is not an array");
   }
   return document.cell_lists[j.get_binary().subtype()];

@@ -26,7 +26,8 @@ struct CellDocument {
 CellDocument parse_cell_document(const std::string& text, const std::string& source,
                                  const std::vector<std::string_view>& cell_paths);
 
-/// The cell list `j` stands for. @throws FormatError "<what> is not an array" if `j` is no cell list.
+/// The cell list `j` stands for. @throws FormatError "<what> is not an array" if `j` is no cell
+/// list.
 const std::vector<geometry::Cell>& cell_list(const CellDocument& document, const Json& j,
                                              const std::string& what, const std::string& source);
 

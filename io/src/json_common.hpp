@@ -3,9 +3,8 @@
 
 #include <cstdint>
 #include <limits>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "voxplan/geometry/lattice.hpp"
 #include "voxplan/io/format_error.hpp"
@@ -20,7 +19,8 @@ inline Json parse_json(const std::string& text, const std::string& source) {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
     std::string what = e.what();
-    if (const auto end = what.find("] "); what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
+    if (const auto end = what.find("] ");
+        what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
       what.erase(0, end + 2);
     }
     throw FormatError(source, "malformed JSON: " + what);
@@ -61,13 +61,16 @@ inline std::int32_t coordinate(const Json& j, const std::string& path, const std
 
 /// An array of exactly `n` integer coordinates. @throws FormatError naming `path`.
 template <std::size_t N>
-std::array<std::int32_t, N> coordinates(const Json& j, const std::string& path, const std::string& source) {
+std::array<std::int32_t, N> coordinates(const Json& j, const std::string& path,
+                                        const std::string& source) {
   if (!j.is_array() || j.size() != N) {
-    throw FormatError(source, path + " is not an array of " + std::to_string(N) + " integers (" +
-                                  (j.is_array() ? std::to_string(j.size()) + " entries" : describe(j)) + ")");
+    throw FormatError(
+        source, path + " is not an array of " + std::to_string(N) + " integers (" +
+                    (j.is_array() ? std::to_string(j.size()) + " entries" : describe(j)) + ")");
   }
   std::array<std::int32_t, N> result{};
-  for (std::size_t i = 0; i < N; ++i) result[i] = coordinate(j[i], path + "[" + std::to_string(i) + "]", source);
+  for (std::size_t i = 0; i < N; ++i)
+    result[i] = coordinate(j[i], path + "[" + std::to_string(i) + "]", source);
   return result;
 }
 

@@ -85,10 +85,12 @@ void write_order_json(std::ostream& out, const geometry::Configuration& configur
 }
 
 OrderFile parse_order(const std::string& text, const std::string& source) {
-  const detail::CellDocument document = detail::parse_cell_document(text, source, {"order", "nodes/#/voxels"});
+  const detail::CellDocument document =
+      detail::parse_cell_document(text, source, {"order", "nodes/#/voxels"});
   const Json& doc = document.dom;
   OrderFile result;
-  result.order = detail::cell_list(document, detail::member(doc, "order", "the order file", source), "\"order\"", source);
+  result.order = detail::cell_list(document, detail::member(doc, "order", "the order file", source),
+                                   "\"order\"", source);
   const auto nodes_it = doc.find("nodes");
   if (nodes_it == doc.end()) return result;
   const Json& nodes = detail::array(*nodes_it, "\"nodes\"", source);
@@ -105,12 +107,13 @@ OrderFile parse_order(const std::string& text, const std::string& source) {
   result.nodes.resize(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string path = "nodes[" + std::to_string(i) + "]";
-    result.nodes[i].voxels = detail::cell_list(document, detail::member(nodes[i], "voxels", path, source),
-                                               path + ".voxels", source);
-    const Json& predecessors =
-        detail::array(detail::member(nodes[i], "predecessors", path, source), path + ".predecessors", source);
+    result.nodes[i].voxels = detail::cell_list(
+        document, detail::member(nodes[i], "voxels", path, source), path + ".voxels", source);
+    const Json& predecessors = detail::array(detail::member(nodes[i], "predecessors", path, source),
+                                             path + ".predecessors", source);
     for (const Json& p : predecessors) {
-      if (!p.is_number_integer()) throw FormatError(source, path + ".predecessors has a non-integer id");
+      if (!p.is_number_integer())
+        throw FormatError(source, path + ".predecessors has a non-integer id");
       const auto it = position_of_id.find(p.get<std::int64_t>());
       if (it == position_of_id.end()) {
         throw FormatError(source, path + ".predecessors names unknown node " + p.dump());

@@ -28,14 +28,16 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
     name = it->get<std::string>();
   }
 
-  std::vector<geometry::Cell> cells =
-      detail::cell_list(document, detail::member(doc, "voxels", "the scenario", source), "\"voxels\"", source);
-  if (cells.empty()) throw FormatError(source, "the configuration is empty (\"voxels\" has no entries)");
+  std::vector<geometry::Cell> cells = detail::cell_list(
+      document, detail::member(doc, "voxels", "the scenario", source), "\"voxels\"", source);
+  if (cells.empty())
+    throw FormatError(source, "the configuration is empty (\"voxels\" has no entries)");
 
   std::optional<planning::BaseRectangle> base;
   if (const auto it = doc.find("base"); it != doc.end()) {
-    base = planning::BaseRectangle{base_cell(detail::member(*it, "min", "\"base\"", source), "base.min", source),
-                                   base_cell(detail::member(*it, "max", "\"base\"", source), "base.max", source)};
+    base = planning::BaseRectangle{
+        base_cell(detail::member(*it, "min", "\"base\"", source), "base.min", source),
+        base_cell(detail::member(*it, "max", "\"base\"", source), "base.max", source)};
   }
   std::optional<planning::BaseCell> depot;
   if (const auto it = doc.find("depot"); it != doc.end()) depot = base_cell(*it, "depot", source);

@@ -35,7 +35,8 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
   }
   for (const geometry::Cell& c : target.cells()) {
     if (c.z == 1 && !scenario.base.contains(c.x, c.y)) {
-      throw InvalidScenario("voxel " + geometry::to_string(c) + " stands at z = 1 outside the base");
+      throw InvalidScenario("voxel " + geometry::to_string(c) +
+                            " stands at z = 1 outside the base");
     }
   }
   scenario.depot = depot ? *depot : default_depot(scenario.base);
@@ -53,8 +54,8 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
     if (endpoints[i] == scenario.depot) {
       throw InvalidScenario("endpoint " + name_of(endpoints[i]) + " is the depot");
     }
-    if (std::find(endpoints.begin(), endpoints.begin() + static_cast<std::ptrdiff_t>(i), endpoints[i]) !=
-        endpoints.begin() + static_cast<std::ptrdiff_t>(i)) {
+    if (std::find(endpoints.begin(), endpoints.begin() + static_cast<std::ptrdiff_t>(i),
+                  endpoints[i]) != endpoints.begin() + static_cast<std::ptrdiff_t>(i)) {
       throw InvalidScenario("endpoint " + name_of(endpoints[i]) + " is listed twice");
     }
   }

@@ -1,10 +1,10 @@
 // The voxplan command line, run as a user would: exit codes, one-line errors, files it writes.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace {
 
@@ -23,13 +23,14 @@ std::string slurp(const std::string& path) {
 
 // Files private to the running test, so tests can run in parallel.
 std::string temp(const std::string& name) {
-  return ::testing::TempDir() + "voxplan_cli_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
-         "_" + name;
+  return ::testing::TempDir() + "voxplan_cli_" +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
 }
 
 CommandResult voxplan(const std::string& arguments) {
   const std::string out = temp("stdout"), err = temp("stderr");
-  const std::string cmd = std::string(VOXPLAN_BINARY) + " " + arguments + " > " + out + " 2> " + err;
+  const std::string cmd =
+      std::string(VOXPLAN_BINARY) + " " + arguments + " > " + out + " 2> " + err;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -40,7 +41,9 @@ std::string write_temp(const std::string& name, const std::string& content) {
   return path;
 }
 
-std::string example(const std::string& name) { return std::string(VOXPLAN_SOURCE_DIR) + "/examples/" + name; }
+std::string example(const std::string& name) {
+  return std::string(VOXPLAN_SOURCE_DIR) + "/examples/" + name;
+}
 
 // Bad input: exit code 2 and exactly one line on stderr that names the problem.
 void expect_bad_input(const std::string& arguments, const std::string& problem) {
@@ -51,15 +54,19 @@ void expect_bad_input(const std::string& arguments, const std::string& problem) 
 }
 
 TEST(Cli, OrderAndVerifyEveryExample) {
-  const std::pair<std::string, int> examples[] = {{"block_6x6x6", 216},     {"four_pillars_3x3x6", 216},
-                                                  {"nine_pillars_2x2x6", 216}, {"fig3_hanging_layers", 13},
+  const std::pair<std::string, int> examples[] = {{"block_6x6x6", 216},
+                                                  {"four_pillars_3x3x6", 216},
+                                                  {"nine_pillars_2x2x6", 216},
+                                                  {"fig3_hanging_layers", 13},
                                                   {"bridge_with_curtain", 62}};
   for (const auto& [name, voxels] : examples) {
-    const std::string json = temp(name + ".order.json"), dot = temp(name + ".dot"), slices = temp(name + ".slices.dot");
-    const CommandResult order =
-        voxplan("order " + example(name + ".json") + " --json " + json + " --dot " + dot + " --slice-dot " + slices);
+    const std::string json = temp(name + ".order.json"), dot = temp(name + ".dot"),
+                      slices = temp(name + ".slices.dot");
+    const CommandResult order = voxplan("order " + example(name + ".json") + " --json " + json +
+                                        " --dot " + dot + " --slice-dot " + slices);
     ASSERT_EQ(order.exit_code, 0) << order.err;
-    EXPECT_NE(order.out.find(": " + std::to_string(voxels) + " voxels"), std::string::npos) << order.out;
+    EXPECT_NE(order.out.find(": " + std::to_string(voxels) + " voxels"), std::string::npos)
+        << order.out;
     for (const char* line : {"slice graph:", "flips:", "G_C:", "holes:", "overhangs:", "time:"}) {
       EXPECT_NE(order.out.find(line), std::string::npos) << line;
     }
@@ -95,16 +102,26 @@ TEST(Cli, VerifyOrderFindsATamperedOrder) {
   EXPECT_NE(r2.out.find("every interleaving): INVALID"), std::string::npos) << r2.out;
 }
 
-TEST(Cli, BadInputUnreadableFile) { expect_bad_input("order /nonexistent.json", "cannot open file"); }
-TEST(Cli, BadInputMalformedJson) { expect_bad_input("order " + write_temp("m.json", "{\"voxels\": [[0,0,1]"), "malformed JSON"); }
+TEST(Cli, BadInputUnreadableFile) {
+  expect_bad_input("order /nonexistent.json", "cannot open file");
+}
+TEST(Cli, BadInputMalformedJson) {
+  expect_bad_input("order " + write_temp("m.json", "{\"voxels\": [[0,0,1]"), "malformed JSON");
+}
 TEST(Cli, BadInputNonInteger) {
-  expect_bad_input("order " + write_temp("f.json", R"({"voxels": [[0,0,1.5]]})"), "is not an integer");
+  expect_bad_input("order " + write_temp("f.json", R"({"voxels": [[0,0,1.5]]})"),
+                   "is not an integer");
 }
 TEST(Cli, BadInputDuplicate) {
-  expect_bad_input("order " + write_temp("d.json", R"({"voxels": [[0,0,1],[0,0,1]]})"), "duplicate voxel");
+  expect_bad_input("order " + write_temp("d.json", R"({"voxels": [[0,0,1],[0,0,1]]})"),
+                   "duplicate voxel");
 }
-TEST(Cli, BadInputBelowTheFirstLayer) { expect_bad_input("order " + write_temp("z.json", R"({"voxels": [[0,0,0]]})"), "z < 1"); }
-TEST(Cli, BadInputEmpty) { expect_bad_input("order " + write_temp("e.json", R"({"voxels": []})"), "empty"); }
+TEST(Cli, BadInputBelowTheFirstLayer) {
+  expect_bad_input("order " + write_temp("z.json", R"({"voxels": [[0,0,0]]})"), "z < 1");
+}
+TEST(Cli, BadInputEmpty) {
+  expect_bad_input("order " + write_temp("e.json", R"({"voxels": []})"), "empty");
+}
 TEST(Cli, BadInputFloatingVoxels) {
   expect_bad_input("order " + write_temp("fl.json", R"({"voxels": [[0,0,1],[4,4,3]]})"),
                    "not connected to the base: (4, 4, 3)");
@@ -119,11 +136,13 @@ TEST(Cli, BadUsage) {
   expect_bad_input("verify-order a b --samples x", "non-negative integer");
 }
 TEST(Cli, BadOrderFile) {
-  expect_bad_input("verify-order " + example("block_6x6x6.json") + " " + write_temp("bo.json", R"({"nodes": []})"),
+  expect_bad_input("verify-order " + example("block_6x6x6.json") + " " +
+                       write_temp("bo.json", R"({"nodes": []})"),
                    "missing \"order\"");
 }
 TEST(Cli, UnwritableOutputKeepsNothingHalfWritten) {
-  expect_bad_input("order " + example("block_6x6x6.json") + " --json /nonexistent/dir/o.json", "cannot open for writing");
+  expect_bad_input("order " + example("block_6x6x6.json") + " --json /nonexistent/dir/o.json",
+                   "cannot open for writing");
 }
 
 }  // namespace

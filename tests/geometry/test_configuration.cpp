@@ -25,7 +25,7 @@ TEST(Configuration, AcceptsNegativeXAndY) {
   EXPECT_EQ(c.size(), 3u);
   EXPECT_EQ(c.neighbour(0, Direction::plus_x), 1u);
   EXPECT_EQ(c.neighbour(1, Direction::plus_z), 2u);
-  EXPECT_TRUE(c.is_solid_beside(0, Direction::minus_z));   // the base
+  EXPECT_TRUE(c.is_solid_beside(0, Direction::minus_z));  // the base
   EXPECT_FALSE(c.is_solid_beside(2, Direction::minus_x));
   const BoundingBox box = c.bounding_box();
   EXPECT_EQ(box.min, (Cell{-3, -7, 1}));
@@ -37,7 +37,8 @@ TEST(Configuration, RejectsDuplicatesNamingTheCell) {
     Configuration c({{0, 0, 1}, {1, 0, 1}, {0, 0, 1}});
     FAIL() << "no exception";
   } catch (const InvalidConfiguration& e) {
-    EXPECT_NE(std::string(e.what()).find("duplicate voxel (0, 0, 1)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("duplicate voxel (0, 0, 1)"), std::string::npos)
+        << e.what();
   }
 }
 

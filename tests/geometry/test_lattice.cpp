@@ -27,7 +27,8 @@ TEST(Lattice, CellsOrderByZThenYThenX) {
 
 TEST(Lattice, PackIsInjectiveAtTheLimits) {
   std::set<std::uint64_t> keys;
-  std::vector<int> values = {-kMaxCoordinate, -kMaxCoordinate + 1, -1, 0, 1, kMaxCoordinate - 1, kMaxCoordinate};
+  std::vector<int> values = {-kMaxCoordinate,    -kMaxCoordinate + 1, -1, 0, 1,
+                             kMaxCoordinate - 1, kMaxCoordinate};
   for (int x : values)
     for (int y : values)
       for (int z : values) {

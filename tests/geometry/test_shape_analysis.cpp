@@ -12,7 +12,9 @@ using testing::box;
 using testing::join;
 using testing::minus;
 
-ShapeAnalysis analyse(const std::vector<Cell>& cells) { return analyse_shape(Configuration(cells)); }
+ShapeAnalysis analyse(const std::vector<Cell>& cells) {
+  return analyse_shape(Configuration(cells));
+}
 
 // Reference: flood the 26-connected empty space of the bounding box grown by one (z from 1 up),
 // from its boundary; count the empty cells and components the flood does not reach.
@@ -105,7 +107,8 @@ TEST(ShapeAnalysis, RingOnAPostHasOneThroughHole) {
 }
 
 TEST(ShapeAnalysis, ArchOnTheBaseHasOneThroughHole) {
-  const std::vector<Cell> arch = {{0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {1, 0, 3}, {2, 0, 3}, {2, 0, 2}, {2, 0, 1}};
+  const std::vector<Cell> arch = {{0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {1, 0, 3},
+                                  {2, 0, 3}, {2, 0, 2}, {2, 0, 1}};
   EXPECT_EQ(analyse(arch).through_holes, 1);
 }
 

@@ -20,11 +20,14 @@ inline std::vector<Cell> fig3_cells() {
 }
 
 /// The slice containing `c`.
-inline SliceId slice_at(const Configuration& configuration, const SliceGraph& slices, const Cell& c) {
+inline SliceId slice_at(const Configuration& configuration, const SliceGraph& slices,
+                        const Cell& c) {
   return slices.slice_of[configuration.find(c)];
 }
 
-inline bool has_edge(const SliceDigraph& g, SliceId u, SliceId v) { return boost::edge(u, v, g).second; }
+inline bool has_edge(const SliceDigraph& g, SliceId u, SliceId v) {
+  return boost::edge(u, v, g).second;
+}
 
 /// Asserts through the independent verifiers: the total order, every interleaving, and samples.
 inline void expect_valid_build(const Configuration& configuration, const BuildOrder& build) {
@@ -42,7 +45,8 @@ inline void expect_valid_build(const Configuration& configuration, const BuildOr
 }
 
 /// Position of each cell in the build order.
-inline std::size_t position_of(const Configuration& configuration, const BuildOrder& build, const Cell& c) {
+inline std::size_t position_of(const Configuration& configuration, const BuildOrder& build,
+                               const Cell& c) {
   const auto it = std::find(build.order.begin(), build.order.end(), configuration.find(c));
   return static_cast<std::size_t>(it - build.order.begin());
 }

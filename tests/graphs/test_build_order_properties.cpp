@@ -31,8 +31,9 @@ Tally check_random_configurations(std::uint64_t seed, int count, std::size_t min
   for (int trial = 0; trial < count; ++trial) {
     const std::size_t size = min_size + rng() % (max_size - min_size + 1);
     // Alternate between configurations grown from the base and ones hanging from beams.
-    const std::vector<Cell> cells = trial % 2 == 0 ? testing::random_grounded_cells(rng, size, extent)
-                                                   : testing::random_hanging_cells(rng, size, extent);
+    const std::vector<Cell> cells = trial % 2 == 0
+                                        ? testing::random_grounded_cells(rng, size, extent)
+                                        : testing::random_hanging_cells(rng, size, extent);
     const Configuration configuration(cells);
     SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
     try {
@@ -44,7 +45,8 @@ Tally check_random_configurations(std::uint64_t seed, int count, std::size_t min
       const OrderVerdict all = verify_all_interleavings(configuration, nodes);
       EXPECT_TRUE(all) << all.message;
       for (std::uint64_t k = 0; k < 20; ++k) {
-        const OrderVerdict one = verify_order(configuration, random_interleaving(nodes, seed * 1000 + k));
+        const OrderVerdict one =
+            verify_order(configuration, random_interleaving(nodes, seed * 1000 + k));
         EXPECT_TRUE(one) << one.message;
       }
       if (exhaustive) {
@@ -71,7 +73,8 @@ TEST(BuildOrderProperties, ThousandRandomConfigurationsGiveOnlyValidOrders) {
 TEST(BuildOrderProperties, SmallRandomConfigurationsAgreeWithExhaustiveSearch) {
   const Tally tally = check_random_configurations(7, 1000, 3, 14, 4, true);
   EXPECT_EQ(tally.built + tally.refused, 1000);
-  std::cout << "built " << tally.built << ", refused " << tally.refused << " (of which buildable by "
+  std::cout << "built " << tally.built << ", refused " << tally.refused
+            << " (of which buildable by "
             << "exhaustive search: " << tally.refused_but_buildable << ")\n";
   EXPECT_EQ(tally.refused_but_buildable, 0);
 }

@@ -19,7 +19,8 @@ bool all_reachable_from_ground(const SliceDigraph& g) {
     const auto u = stack.back();
     stack.pop_back();
     for (auto [e, end] = boost::out_edges(u, g); e != end; ++e)
-      if (!seen[boost::target(*e, g)]) seen[boost::target(*e, g)] = 1, stack.push_back(boost::target(*e, g));
+      if (!seen[boost::target(*e, g)])
+        seen[boost::target(*e, g)] = 1, stack.push_back(boost::target(*e, g));
   }
   return std::all_of(seen.begin(), seen.end(), [](char s) { return s != 0; });
 }
@@ -74,15 +75,15 @@ TEST(GroundReachability, ConfigurationsStandingOnTheBaseNeedNoFlips) {
 // leave v -> u2 and close the cycle u2 -> w -> u -> v -> u2; flipping all of v's edges into the
 // reachable set keeps G_C acyclic.
 TEST(GroundReachability, FlippingOneEdgeOnlyWouldCloseACycle) {
-  const std::vector<Cell> cells = {
-      {0, 0, 1}, {0, 0, 2},                                   // post
-      {0, 0, 3}, {1, 0, 3}, {2, 0, 3},                        // u2 (with the post's top)
-      {2, 0, 2}, {3, 0, 2}, {4, 0, 2},                        // v
-      {4, 0, 3},                                              // u
-      {0, 0, 4}, {1, 0, 4}, {2, 0, 4}, {3, 0, 4}, {4, 0, 4}}; // w
+  const std::vector<Cell> cells = {{0, 0, 1}, {0, 0, 2},             // post
+                                   {0, 0, 3}, {1, 0, 3}, {2, 0, 3},  // u2 (with the post's top)
+                                   {2, 0, 2}, {3, 0, 2}, {4, 0, 2},  // v
+                                   {4, 0, 3},                        // u
+                                   {0, 0, 4}, {1, 0, 4}, {2, 0, 4}, {3, 0, 4}, {4, 0, 4}};  // w
   const Configuration c(cells);
   SliceGraph s = build_slice_graph(c);
-  const SliceId v = slice_at(c, s, {3, 0, 2}), u = slice_at(c, s, {4, 0, 3}), u2 = slice_at(c, s, {1, 0, 3});
+  const SliceId v = slice_at(c, s, {3, 0, 2}), u = slice_at(c, s, {4, 0, 3}),
+                u2 = slice_at(c, s, {1, 0, 3});
 
   SliceGraph literal = s;  // the one-edge variant: flip (u, w), then only (v, u)
   const SliceId w = slice_at(c, s, {2, 0, 4});

@@ -24,14 +24,17 @@ TEST(VerifyOrder, FindsAUnitWideGapAlongX) {
 TEST(VerifyOrder, FindsAGapAgainstTheBase) {
   // (0,0,1) placed after (0,0,2) lies between the base and (0,0,2).
   const Configuration c({{0, 0, 1}, {0, 0, 2}, {1, 0, 1}, {1, 0, 2}});
-  const OrderVerdict v = verify_order(c, std::vector<Cell>{{1, 0, 1}, {1, 0, 2}, {0, 0, 2}, {0, 0, 1}});
+  const OrderVerdict v =
+      verify_order(c, std::vector<Cell>{{1, 0, 1}, {1, 0, 2}, {0, 0, 2}, {0, 0, 1}});
   EXPECT_EQ(v.fault, OrderFault::tight_gap);
   EXPECT_NE(v.message.find("along z"), std::string::npos);
 }
 
 TEST(VerifyOrder, FindsEachOtherFault) {
-  EXPECT_EQ(verify_order(kRow, std::vector<Cell>{{0, 0, 1}, {5, 0, 1}}).fault, OrderFault::not_in_target);
-  EXPECT_EQ(verify_order(kRow, std::vector<Cell>{{0, 0, 1}, {0, 0, 1}}).fault, OrderFault::placed_twice);
+  EXPECT_EQ(verify_order(kRow, std::vector<Cell>{{0, 0, 1}, {5, 0, 1}}).fault,
+            OrderFault::not_in_target);
+  EXPECT_EQ(verify_order(kRow, std::vector<Cell>{{0, 0, 1}, {0, 0, 1}}).fault,
+            OrderFault::placed_twice);
   EXPECT_EQ(verify_order(kRow, std::vector<Cell>{{0, 0, 1}, {1, 0, 1}}).fault, OrderFault::missing);
   const Configuration hanging({{0, 0, 1}, {0, 0, 2}, {1, 0, 2}});
   const OrderVerdict v = verify_order(hanging, std::vector<Cell>{{1, 0, 2}, {0, 0, 1}, {0, 0, 2}});
@@ -61,20 +64,28 @@ TEST(VerifyAllInterleavings, CatchesAttachmentThatDependsOnTheInterleaving) {
 }
 
 TEST(VerifyAllInterleavings, ChecksTheStructure) {
-  EXPECT_EQ(verify_all_interleavings(kRow, std::vector<NodeSchedule>{{{{0, 0, 1}}, {1}}, {{{1, 0, 1}, {2, 0, 1}}, {0}}}).fault,
+  EXPECT_EQ(verify_all_interleavings(
+                kRow, std::vector<NodeSchedule>{{{{0, 0, 1}}, {1}}, {{{1, 0, 1}, {2, 0, 1}}, {0}}})
+                .fault,
             OrderFault::cyclic);
-  EXPECT_EQ(verify_all_interleavings(kRow, std::vector<NodeSchedule>{{{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}}, {7}}}).fault,
+  EXPECT_EQ(verify_all_interleavings(
+                kRow, std::vector<NodeSchedule>{{{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}}, {7}}})
+                .fault,
             OrderFault::bad_predecessor);
-  EXPECT_EQ(verify_all_interleavings(kRow, std::vector<NodeSchedule>{{{{0, 0, 1}, {1, 0, 1}}, {}}}).fault,
-            OrderFault::missing);
-  EXPECT_EQ(verify_all_interleavings(kRow, std::vector<NodeSchedule>{{{{0, 0, 1}, {1, 0, 1}}, {}}, {{{1, 0, 1}, {2, 0, 1}}, {0}}}).fault,
+  EXPECT_EQ(
+      verify_all_interleavings(kRow, std::vector<NodeSchedule>{{{{0, 0, 1}, {1, 0, 1}}, {}}}).fault,
+      OrderFault::missing);
+  EXPECT_EQ(verify_all_interleavings(kRow, std::vector<NodeSchedule>{{{{0, 0, 1}, {1, 0, 1}}, {}},
+                                                                     {{{1, 0, 1}, {2, 0, 1}}, {0}}})
+                .fault,
             OrderFault::placed_twice);
 }
 
 TEST(RandomInterleaving, RespectsNodeOrdersAndDependencies) {
   const Configuration c(testing::box(0, 0, 1, 4, 4, 3));
   std::vector<NodeSchedule> nodes(3);
-  for (const Cell& cell : c.cells()) nodes[cell.x < 2 ? 0 : cell.x == 2 ? 1 : 2].voxels.push_back(cell);
+  for (const Cell& cell : c.cells())
+    nodes[cell.x < 2 ? 0 : cell.x == 2 ? 1 : 2].voxels.push_back(cell);
   nodes[2].predecessors = {1};
   bool interleaved = false;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {

@@ -37,7 +37,8 @@ TEST(PillarContraction, ABlockIsOnePillar) {
 TEST(PillarContraction, SeparatePillarsStaySeparate) {
   std::vector<Cell> cells;
   for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) cells = testing::join(cells, testing::box(9 * i, 9 * j, 1, 3, 3, 6));
+    for (int j = 0; j < 2; ++j)
+      cells = testing::join(cells, testing::box(9 * i, 9 * j, 1, 3, 3, 6));
   const DependencyGraph g = contracted(Configuration(cells));
   EXPECT_EQ(boost::num_vertices(g), 4u);
   EXPECT_EQ(boost::num_edges(g), 0u);
@@ -55,7 +56,8 @@ TEST(PillarContraction, BranchesAreNotContracted) {
 }
 
 TEST(PillarContraction, ABridgeMergesTwoPosts) {
-  std::vector<Cell> cells = testing::join(testing::box(0, 0, 1, 1, 1, 3), testing::box(4, 0, 1, 1, 1, 3));
+  std::vector<Cell> cells =
+      testing::join(testing::box(0, 0, 1, 1, 1, 3), testing::box(4, 0, 1, 1, 1, 3));
   cells = testing::join(cells, testing::box(1, 0, 3, 3, 1, 1));
   const DependencyGraph g = contracted(Configuration(cells));
   ASSERT_EQ(boost::num_vertices(g), 3u);  // two posts (z 1-2) and the beam layer with their tops

@@ -11,7 +11,8 @@ using test::slice_at;
 TEST(SliceGraph, Fig3HasOneNodePerLayerComponent) {
   const Configuration c(fig3_cells());
   const SliceGraph s = build_slice_graph(c);
-  // z = 1: post; z = 2: post, hanging cell; z = 3: post, hanging layer; z = 4: the beam with the post top.
+  // z = 1: post; z = 2: post, hanging cell; z = 3: post, hanging layer; z = 4: the beam with the
+  // post top.
   EXPECT_EQ(boost::num_vertices(s.graph), 6u);
   EXPECT_EQ(boost::num_edges(s.graph), 5u);
   EXPECT_NE(slice_at(c, s, {0, 0, 3}), slice_at(c, s, {3, 0, 3}));

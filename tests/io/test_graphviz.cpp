@@ -35,7 +35,8 @@ TEST(Graphviz, DependencyGraphHasOneLabelledNodePerNode) {
   EXPECT_EQ(count(dot, "voxels\\nz "), boost::num_vertices(build.graph));
   EXPECT_EQ(count(dot, "->"), boost::num_edges(build.graph));
   for (graphs::NodeId v = 0; v < boost::num_vertices(build.graph); ++v) {
-    EXPECT_NE(dot.find("workload " + std::to_string(build.graph[v].workload) + "\""), std::string::npos);
+    EXPECT_NE(dot.find("workload " + std::to_string(build.graph[v].workload) + "\""),
+              std::string::npos);
   }
   EXPECT_NE(dot.find("fillcolor="), std::string::npos);
 }
@@ -54,7 +55,8 @@ TEST(Graphviz, SliceGraphShowsOriginalDirectionsAndMarksFlips) {
 }
 
 TEST(Graphviz, DotRendersTheOutput) {
-  if (std::system("command -v dot > /dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz is not installed";
+  if (std::system("command -v dot > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "graphviz is not installed";
   const graphs::BuildOrder build = graphs::compute_build_order(fig3());
   const std::string base = ::testing::TempDir() + "voxplan_graphviz_test";
   {

@@ -9,14 +9,23 @@ namespace {
 
 TEST(OrderJson, RoundTripsNodesAndOrder) {
   // A bridge: two posts, a beam, and a cell hanging under the beam's middle.
-  const geometry::Configuration c({{0, 0, 1}, {0, 0, 2}, {4, 0, 1}, {4, 0, 2}, {0, 0, 3}, {1, 0, 3},
-                                   {2, 0, 3}, {3, 0, 3}, {4, 0, 3}, {2, 0, 2}});
+  const geometry::Configuration c({{0, 0, 1},
+                                   {0, 0, 2},
+                                   {4, 0, 1},
+                                   {4, 0, 2},
+                                   {0, 0, 3},
+                                   {1, 0, 3},
+                                   {2, 0, 3},
+                                   {3, 0, 3},
+                                   {4, 0, 3},
+                                   {2, 0, 2}});
   const graphs::BuildOrder build = graphs::compute_build_order(c);
   std::ostringstream out;
   write_order_json(out, c, build);
   const OrderFile file = parse_order(out.str(), "o.json");
   ASSERT_EQ(file.order.size(), build.order.size());
-  for (std::size_t i = 0; i < file.order.size(); ++i) EXPECT_EQ(file.order[i], c.cell(build.order[i]));
+  for (std::size_t i = 0; i < file.order.size(); ++i)
+    EXPECT_EQ(file.order[i], c.cell(build.order[i]));
   ASSERT_TRUE(file.has_nodes);
   const auto expected = graphs::node_schedules(c, build.graph);
   ASSERT_EQ(file.nodes.size(), expected.size());
@@ -26,7 +35,8 @@ TEST(OrderJson, RoundTripsNodesAndOrder) {
   }
   EXPECT_TRUE(graphs::verify_all_interleavings(c, file.nodes));
   // The documented fields are present.
-  for (const char* field : {"\"voxels\": 10", "\"slice_graph\"", "\"flips\": 1", "\"workload\"", "\"predecessors\""}) {
+  for (const char* field :
+       {"\"voxels\": 10", "\"slice_graph\"", "\"flips\": 1", "\"workload\"", "\"predecessors\""}) {
     EXPECT_NE(out.str().find(field), std::string::npos) << field;
   }
 }
@@ -35,10 +45,13 @@ TEST(OrderJson, RejectsBadFiles) {
   EXPECT_THROW(parse_order("{", "o.json"), FormatError);
   EXPECT_THROW(parse_order(R"({"nodes": []})", "o.json"), FormatError);
   EXPECT_THROW(parse_order(R"({"order": [[0,0]]})", "o.json"), FormatError);
-  EXPECT_THROW(parse_order(R"({"order": [], "nodes": [{"id": 0, "voxels": [], "predecessors": [4]}]})", "o.json"),
-               FormatError);
+  EXPECT_THROW(
+      parse_order(R"({"order": [], "nodes": [{"id": 0, "voxels": [], "predecessors": [4]}]})",
+                  "o.json"),
+      FormatError);
   EXPECT_THROW(parse_order(R"({"order": [], "nodes": [{"id": 0, "voxels": [], "predecessors": []},
-                                                      {"id": 0, "voxels": [], "predecessors": []}]})", "o.json"),
+                                                      {"id": 0, "voxels": [], "predecessors": []}]})",
+                           "o.json"),
                FormatError);
 }
 
@@ -50,16 +63,21 @@ namespace {
 
 TEST(OrderJson, ErrorsNameTheJsonPath) {
   try {
-    parse_order(R"({"order": [], "nodes": [{"id": 0, "voxels": [[0,0,1],[1,0,"x"]], "predecessors": []}]})", "o.json");
+    parse_order(
+        R"({"order": [], "nodes": [{"id": 0, "voxels": [[0,0,1],[1,0,"x"]], "predecessors": []}]})",
+        "o.json");
     FAIL();
   } catch (const FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("nodes[0].voxels[1][2] is not an integer (\"x\")"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nodes[0].voxels[1][2] is not an integer (\"x\")"),
+              std::string::npos)
+        << e.what();
   }
   try {
     parse_order(R"({"order": 5})", "o.json");
     FAIL();
   } catch (const FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("\"order\" is not an array"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"order\" is not an array"), std::string::npos)
+        << e.what();
   }
 }
 

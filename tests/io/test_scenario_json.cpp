@@ -18,7 +18,9 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool mentions(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 TEST(ScenarioJson, ParsesAllFields) {
   const planning::Scenario s = parse_scenario(
@@ -36,27 +38,44 @@ TEST(ScenarioJson, ParsesAllFields) {
 TEST(ScenarioJson, DefaultsNameFromTheFileAndSiteFromTheFootprint) {
   const planning::Scenario s = parse_scenario(R"({"voxels": [[0,0,1]]})", "dir/tower.json");
   EXPECT_EQ(s.name, "tower");
-  EXPECT_EQ(s.base.max, (planning::BaseCell{planning::kDefaultBaseMargin, planning::kDefaultBaseMargin}));
+  EXPECT_EQ(s.base.max,
+            (planning::BaseCell{planning::kDefaultBaseMargin, planning::kDefaultBaseMargin}));
 }
 
-TEST(ScenarioJson, MalformedJson) { EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]})"), "malformed JSON")); }
+TEST(ScenarioJson, MalformedJson) {
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]})"), "malformed JSON"));
+}
 TEST(ScenarioJson, NotAnObject) { EXPECT_TRUE(mentions(error_of("[1,2]"), "JSON object")); }
-TEST(ScenarioJson, MissingVoxels) { EXPECT_TRUE(mentions(error_of(R"({"name": "x"})"), "missing \"voxels\"")); }
-TEST(ScenarioJson, EmptyConfiguration) { EXPECT_TRUE(mentions(error_of(R"({"voxels": []})"), "empty")); }
+TEST(ScenarioJson, MissingVoxels) {
+  EXPECT_TRUE(mentions(error_of(R"({"name": "x"})"), "missing \"voxels\""));
+}
+TEST(ScenarioJson, EmptyConfiguration) {
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": []})"), "empty"));
+}
 TEST(ScenarioJson, NonIntegerCoordinate) {
-  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1],[0,0.5,1]]})"), "voxels[1][1] is not an integer"));
+  EXPECT_TRUE(
+      mentions(error_of(R"({"voxels": [[0,0,1],[0,0.5,1]]})"), "voxels[1][1] is not an integer"));
   EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,"1",1]]})"), "voxels[0][1] is not an integer"));
   EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,2.0]]})"), "not an integer"));
 }
-TEST(ScenarioJson, WrongArity) { EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0]]})"), "voxels[0] is not an array of 3")); }
-TEST(ScenarioJson, OutOfRange) { EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,99999999999]]})"), "out of range")); }
-TEST(ScenarioJson, DuplicateCoordinates) {
-  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1],[1,0,1],[0,0,1]]})"), "duplicate voxel (0, 0, 1)"));
+TEST(ScenarioJson, WrongArity) {
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0]]})"), "voxels[0] is not an array of 3"));
 }
-TEST(ScenarioJson, BelowTheFirstLayer) { EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,0]]})"), "z < 1")); }
+TEST(ScenarioJson, OutOfRange) {
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,99999999999]]})"), "out of range"));
+}
+TEST(ScenarioJson, DuplicateCoordinates) {
+  EXPECT_TRUE(
+      mentions(error_of(R"({"voxels": [[0,0,1],[1,0,1],[0,0,1]]})"), "duplicate voxel (0, 0, 1)"));
+}
+TEST(ScenarioJson, BelowTheFirstLayer) {
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,0]]})"), "z < 1"));
+}
 TEST(ScenarioJson, InconsistentSite) {
-  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]], "depot": [0,0]})"), "depot [0, 0] is covered"));
-  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]], "base": {"min": [1,1]}})"), "missing \"max\""));
+  EXPECT_TRUE(
+      mentions(error_of(R"({"voxels": [[0,0,1]], "depot": [0,0]})"), "depot [0, 0] is covered"));
+  EXPECT_TRUE(
+      mentions(error_of(R"({"voxels": [[0,0,1]], "base": {"min": [1,1]}})"), "missing \"max\""));
 }
 TEST(ScenarioJson, UnreadableFile) {
   try {
@@ -75,7 +94,8 @@ namespace {
 
 TEST(ScenarioJson, DeeplyNestedValuesGetAnErrorNotACrash) {
   const std::string deep(100000, '[');
-  EXPECT_TRUE(mentions(error_of("{\"voxels\": " + deep + std::string(100000, ']') + "}"), "voxels[0][0] is not an integer (a JSON array)"));
+  EXPECT_TRUE(mentions(error_of("{\"voxels\": " + deep + std::string(100000, ']') + "}"),
+                       "voxels[0][0] is not an integer (a JSON array)"));
   EXPECT_TRUE(mentions(error_of("{\"voxels\": [[0, 0, " + deep + std::string(100000, ']') + "]]}"),
                        "voxels[0][2] is not an integer (a JSON array)"));
 }

@@ -19,10 +19,14 @@ TEST(Scenario, DefaultsGrowTheFootprintAndPutTheDepotOnTheRim) {
 TEST(Scenario, RejectsInconsistentSites) {
   const Configuration c({{0, 0, 1}, {1, 0, 1}});
   EXPECT_THROW(make_scenario("s", c, BaseRectangle{{1, 0}, {0, 0}}), InvalidScenario);
-  EXPECT_THROW(make_scenario("s", c, BaseRectangle{{1, 0}, {3, 3}}), InvalidScenario);  // (0,0,1) off the base
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{0, 0}), InvalidScenario);   // depot covered
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{99, 0}), InvalidScenario);  // depot off the base
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{2, 2}, {2, 2}}), InvalidScenario);
+  EXPECT_THROW(make_scenario("s", c, BaseRectangle{{1, 0}, {3, 3}}),
+               InvalidScenario);  // (0,0,1) off the base
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{0, 0}),
+               InvalidScenario);  // depot covered
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{99, 0}),
+               InvalidScenario);  // depot off the base
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{2, 2}, {2, 2}}),
+               InvalidScenario);
   EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{3, 3}}), InvalidScenario);
   EXPECT_NO_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{2, 2}, {-1, -1}}));
 }

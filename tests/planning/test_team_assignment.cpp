@@ -34,7 +34,7 @@ TEST(TeamAssignment, JoinsTheNodeOfHighestWorkloadPerTeamWhenNoneIsFree) {
   EXPECT_EQ(choose_node_for_team(g, p), NodeId{1});  // 3/1 > 10/4
   p[2].teams = 2;
   EXPECT_EQ(choose_node_for_team(g, p), NodeId{2});  // 10/2 > 3/1
-  p[0] = {2, false, 1};  // the root, not yet complete, blocks both
+  p[0] = {2, false, 1};                              // the root, not yet complete, blocks both
   p[1] = {3, false, 0};
   p[2] = {10, false, 0};
   EXPECT_EQ(choose_node_for_team(g, p), NodeId{0});

@@ -100,8 +100,8 @@ inline std::vector<Cell> random_hanging_cells(std::mt19937_64& rng, std::size_t 
   }
   std::vector<Cell> hanging = beam;
   static constexpr geometry::Direction kDown[] = {
-      geometry::Direction::minus_x, geometry::Direction::plus_x, geometry::Direction::minus_y,
-      geometry::Direction::plus_y, geometry::Direction::minus_z, geometry::Direction::minus_z};
+      geometry::Direction::minus_x, geometry::Direction::plus_x,  geometry::Direction::minus_y,
+      geometry::Direction::plus_y,  geometry::Direction::minus_z, geometry::Direction::minus_z};
   for (int attempts = 0; cells.size() < size && attempts < 100000; ++attempts) {
     const Cell from = hanging[rng() % hanging.size()];
     const Cell c = geometry::neighbour(from, kDown[rng() % 6]);

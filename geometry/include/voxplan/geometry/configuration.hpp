@@ -31,7 +31,8 @@ struct BoundingBox {
 };
 
 /// A set of voxels (cells with z >= 1) on the base plane z = 0, with an O(1) cell index and a
-/// face-neighbour table, so that every later algorithm touches each voxel a constant number of times.
+/// face-neighbour table, so that every later algorithm touches each voxel a constant number of
+/// times.
 ///
 /// Voxels keep the order they were given in: `cell(id)` is the id-th input cell.
 class Configuration {

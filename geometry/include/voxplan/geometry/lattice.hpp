@@ -1,8 +1,9 @@
-// Exact integer lattice types: cells of the cubic voxel grid, axes, the six face directions and faces.
+// Exact integer lattice types: cells of the cubic voxel grid, axes, the six face directions and
+// faces.
 //
-// All arithmetic is on 32-bit integers, so every geometric decision of the build-order engine is exact.
-// Coordinates are bounded by `kMaxCoordinate` so that a cell packs losslessly into 64 bits (see
-// `pack`), which is what the hash index of `Configuration` relies on.
+// All arithmetic is on 32-bit integers, so every geometric decision of the build-order engine is
+// exact. Coordinates are bounded by `kMaxCoordinate` so that a cell packs losslessly into 64 bits
+// (see `pack`), which is what the hash index of `Configuration` relies on.
 #pragma once
 
 #include <array>
@@ -16,15 +17,16 @@ namespace voxplan::geometry {
 /// `Configuration` with a clear error; the bound keeps `pack` injective.
 inline constexpr std::int32_t kMaxCoordinate = (1 << 20) - 1;
 
-/// A cell of the cubic lattice: the unit cube [x, x+1] x [y, y+1] x [z, z+1]. The base plane is z = 0;
-/// structure voxels have z >= 1.
+/// A cell of the cubic lattice: the unit cube [x, x+1] x [y, y+1] x [z, z+1]. The base plane is z =
+/// 0; structure voxels have z >= 1.
 struct Cell {
   std::int32_t x = 0;
   std::int32_t y = 0;
   std::int32_t z = 0;
 
   friend constexpr bool operator==(const Cell&, const Cell&) = default;
-  /// Lexicographic on (z, y, x): the order the paper uses for ties and for its sorted baseline (§IV).
+  /// Lexicographic on (z, y, x): the order the paper uses for ties and for its sorted baseline
+  /// (§IV).
   friend constexpr std::strong_ordering operator<=>(const Cell& a, const Cell& b) {
     if (auto c = a.z <=> b.z; c != 0) return c;
     if (auto c = a.y <=> b.y; c != 0) return c;
@@ -52,9 +54,9 @@ enum class Direction : std::uint8_t {
   minus_z = 4,
   plus_z = 5,
 };
-inline constexpr std::array<Direction, 6> kDirections = {
-    Direction::minus_x, Direction::plus_x, Direction::minus_y,
-    Direction::plus_y,  Direction::minus_z, Direction::plus_z};
+inline constexpr std::array<Direction, 6> kDirections = {Direction::minus_x, Direction::plus_x,
+                                                         Direction::minus_y, Direction::plus_y,
+                                                         Direction::minus_z, Direction::plus_z};
 /// The four directions within a z-layer (4-connectivity of the slice graph, §III.A).
 inline constexpr std::array<Direction, 4> kLayerDirections = {
     Direction::minus_x, Direction::plus_x, Direction::minus_y, Direction::plus_y};
@@ -95,8 +97,8 @@ constexpr std::int32_t coordinate(const Cell& c, Axis axis) {
   return axis == Axis::x ? c.x : axis == Axis::y ? c.y : c.z;
 }
 
-/// A face of a cell: the side of `cell` whose outward normal is `normal`. The face is shared with the
-/// cell `neighbour(cell, normal)`.
+/// A face of a cell: the side of `cell` whose outward normal is `normal`. The face is shared with
+/// the cell `neighbour(cell, normal)`.
 struct Face {
   Cell cell;
   Direction normal = Direction::plus_z;

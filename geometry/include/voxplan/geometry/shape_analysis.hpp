@@ -16,8 +16,8 @@ struct ShapeAnalysis {
   std::uint64_t cavity_cells = 0;
   /// One empty cell per sealed cavity (its lowest in (z, y, x)), in increasing order.
   std::vector<Cell> cavity_representatives;
-  /// Tunnels through the solid formed by the voxels and the base: its first Betti number. An arch on
-  /// the base, a ring on a post and a pipe each count one.
+  /// Tunnels through the solid formed by the voxels and the base: its first Betti number. An arch
+  /// on the base, a ring on a post and a pipe each count one.
   std::int64_t through_holes = 0;
   /// Euler characteristic of the solid (voxels together with the base plane).
   std::int64_t euler_characteristic = 0;
@@ -28,16 +28,16 @@ struct ShapeAnalysis {
 /// Computes the holes and overhangs of `configuration` together with the base plane z = 0.
 ///
 /// Model: voxels are connected through faces (6-connectivity), empty space through faces, edges and
-/// corners (26-connectivity) — the consistent pair of digital topology, and the physical one: air (or
-/// a robot's view) passes a diagonal gap between two voxels that touch only along an edge.
+/// corners (26-connectivity) — the consistent pair of digital topology, and the physical one: air
+/// (or a robot's view) passes a diagonal gap between two voxels that touch only along an edge.
 ///
-/// Method: empty space is represented per occupied (x, y) column (voxels bucketed by a counting pass) as maximal empty z-intervals (at
-/// most one more than the column's voxels); intervals of the eight neighbouring columns are joined by
-/// a merge scan in a union-find, and every column beside an unoccupied column or open to the sky
-/// belongs to the outside. Through-holes follow from the Euler characteristic of the voxel-centre
-/// cubical complex (V - E + F - C) corrected for the base: b1 = b0 + b2 - chi.
-/// Complexity: expected O(n) for n voxels (plus sorting each column by z, skipped when the input is
-/// in (z, y, x) order); independent of the bounding-box volume.
+/// Method: empty space is represented per occupied (x, y) column (voxels bucketed by a counting
+/// pass) as maximal empty z-intervals (at most one more than the column's voxels); intervals of the
+/// eight neighbouring columns are joined by a merge scan in a union-find, and every column beside
+/// an unoccupied column or open to the sky belongs to the outside. Through-holes follow from the
+/// Euler characteristic of the voxel-centre cubical complex (V - E + F - C) corrected for the base:
+/// b1 = b0 + b2 - chi. Complexity: expected O(n) for n voxels (plus sorting each column by z,
+/// skipped when the input is in (z, y, x) order); independent of the bounding-box volume.
 ShapeAnalysis analyse_shape(const Configuration& configuration);
 
 }  // namespace voxplan::geometry

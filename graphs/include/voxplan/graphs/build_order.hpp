@@ -13,9 +13,9 @@ namespace voxplan::graphs {
 
 /// Options of `compute_build_order`.
 struct BuildOrderOptions {
-  /// Run `verify_order` (the independent verifier) on the total order before returning it, and throw
-  /// UnbuildableConfiguration instead of returning an order that fails. Costs about as much as the
-  /// rest of the pipeline; switch off only where the caller verifies itself.
+  /// Run `verify_order` (the independent verifier) on the total order before returning it, and
+  /// throw UnbuildableConfiguration instead of returning an order that fails. Costs about as much
+  /// as the rest of the pipeline; switch off only where the caller verifies itself.
   bool verify = true;
 };
 
@@ -39,9 +39,10 @@ struct BuildOrder {
 /// An empty configuration gives an empty result.
 /// @throws UnbuildableConfiguration naming the voxels if some voxels are not connected to the base,
 ///         or no valid order is found.
-/// Complexity: O(n log n) for n voxels (one sort into (z, y, x) order; everything else linear), plus
-/// the O(V·(V + E)/64) of `compute_workloads` on the V nodes of G_C.
-BuildOrder compute_build_order(const Configuration& configuration, const BuildOrderOptions& options = {});
+/// Complexity: O(n log n) for n voxels (one sort into (z, y, x) order; everything else linear),
+/// plus the O(V·(V + E)/64) of `compute_workloads` on the V nodes of G_C.
+BuildOrder compute_build_order(const Configuration& configuration,
+                               const BuildOrderOptions& options = {});
 
 /// The nodes of G_C as the verifier sees them (cells instead of ids), indexed by NodeId.
 std::vector<NodeSchedule> node_schedules(const Configuration& configuration,

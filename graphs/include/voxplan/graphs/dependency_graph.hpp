@@ -1,10 +1,9 @@
 // The dependency DAG G_C (paper §III) and the contraction of pillars (§III.B).
 #pragma once
 
+#include <boost/graph/adjacency_list.hpp>
 #include <cstdint>
 #include <vector>
-
-#include <boost/graph/adjacency_list.hpp>
 
 #include "voxplan/graphs/slice_graph.hpp"
 
@@ -31,8 +30,9 @@ using NodeId = std::uint32_t;
 
 /// Contracts every edge (u, v) of the (flipped) slice graph where v is u's only successor and u is
 /// v's only predecessor, repeatedly, so each maximal such chain — a pillar without branching —
-/// becomes one node (§III.B, Fig. 4). Predecessors of a node are those of its first slice, successors
-/// those of its last. Fills `slices`, `z_min` and `z_max` of each node and `node_of_slice`.
+/// becomes one node (§III.B, Fig. 4). Predecessors of a node are those of its first slice,
+/// successors those of its last. Fills `slices`, `z_min` and `z_max` of each node and
+/// `node_of_slice`.
 ///
 /// Node ids follow the smallest slice id of each chain's first slice, so they are deterministic.
 /// @pre `slices.graph` is acyclic.

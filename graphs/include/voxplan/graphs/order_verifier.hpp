@@ -18,13 +18,13 @@ using geometry::Cell;
 /// What is wrong with a placement sequence or a node schedule.
 enum class OrderFault : std::uint8_t {
   none,
-  not_in_target,     ///< a placed cell is not a voxel of the configuration
-  placed_twice,      ///< a cell is placed more than once
-  missing,           ///< the sequence ends before every voxel is placed
-  not_attached,      ///< no face neighbour of the placed cell is occupied (base counts below z = 1)
-  tight_gap,         ///< both neighbours along some axis are occupied: a unit-wide gap
-  bad_predecessor,   ///< a node lists a predecessor id that does not exist
-  cyclic,            ///< the node dependencies contain a cycle
+  not_in_target,    ///< a placed cell is not a voxel of the configuration
+  placed_twice,     ///< a cell is placed more than once
+  missing,          ///< the sequence ends before every voxel is placed
+  not_attached,     ///< no face neighbour of the placed cell is occupied (base counts below z = 1)
+  tight_gap,        ///< both neighbours along some axis are occupied: a unit-wide gap
+  bad_predecessor,  ///< a node lists a predecessor id that does not exist
+  cyclic,           ///< the node dependencies contain a cycle
 };
 
 /// "tight_gap", ...
@@ -59,10 +59,10 @@ struct NodeSchedule {
 
 /// Checks every sequence a DAG of nodes allows at once: each node built in its own order, started
 /// only when all its predecessors are complete, any number of nodes in progress, interleaved
-/// arbitrarily. The nodes must partition the target and form a DAG. A placement of node v is safe in
-/// every interleaving iff some neighbour is surely occupied (base, an ancestor's voxel, or an earlier
-/// voxel of v) and along no axis are both neighbours possibly occupied (also voxels of nodes that are
-/// neither ancestors nor descendants of v, which some interleaving places first).
+/// arbitrarily. The nodes must partition the target and form a DAG. A placement of node v is safe
+/// in every interleaving iff some neighbour is surely occupied (base, an ancestor's voxel, or an
+/// earlier voxel of v) and along no axis are both neighbours possibly occupied (also voxels of
+/// nodes that are neither ancestors nor descendants of v, which some interleaving places first).
 /// Complexity: O(n + V·(V + E)) for V nodes and E dependencies (one ancestor/descendant search per
 /// node).
 OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
@@ -70,7 +70,8 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
 
 /// One random sequence the DAG allows: at each step a uniformly random node among those started or
 /// startable (all predecessors complete) and unfinished places its next voxel. Deterministic for a
-/// given seed. @pre `nodes` form a DAG (see verify_all_interleavings). Complexity: O(n·V) worst case.
+/// given seed. @pre `nodes` form a DAG (see verify_all_interleavings). Complexity: O(n·V) worst
+/// case.
 std::vector<Cell> random_interleaving(std::span<const NodeSchedule> nodes, std::uint64_t seed);
 
 }  // namespace voxplan::graphs

@@ -1,10 +1,9 @@
 // The slice graph of a configuration (paper §III.A, after Sung et al. [21]).
 #pragma once
 
+#include <boost/graph/adjacency_list.hpp>
 #include <cstdint>
 #include <vector>
-
-#include <boost/graph/adjacency_list.hpp>
 
 #include "voxplan/geometry/configuration.hpp"
 

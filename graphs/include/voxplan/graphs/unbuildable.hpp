@@ -19,10 +19,12 @@ class UnbuildableConfiguration : public std::runtime_error {
   const std::vector<geometry::Cell>& offending() const { return offending_; }
 
  private:
-  static std::string describe(const std::string& problem, const std::vector<geometry::Cell>& cells) {
+  static std::string describe(const std::string& problem,
+                              const std::vector<geometry::Cell>& cells) {
     std::string text = problem;
     const std::size_t shown = std::min<std::size_t>(cells.size(), 5);
-    for (std::size_t i = 0; i < shown; ++i) text += (i == 0 ? ": " : ", ") + geometry::to_string(cells[i]);
+    for (std::size_t i = 0; i < shown; ++i)
+      text += (i == 0 ? ": " : ", ") + geometry::to_string(cells[i]);
     if (cells.size() > shown) text += " and " + std::to_string(cells.size() - shown) + " more";
     return text;
   }

@@ -11,7 +11,8 @@ namespace voxplan::graphs {
 /// at a time so memory stays O(V·k/8) bytes.
 /// @pre `graph` is acyclic and `voxels` of each node is filled.
 /// Complexity: O(V·(V + E)/64) for V nodes and E edges — the only step that is not linear in the
-/// voxels; V is the number of nodes of G_C, which pillar contraction keeps small (1 for a solid block).
+/// voxels; V is the number of nodes of G_C, which pillar contraction keeps small (1 for a solid
+/// block).
 void compute_workloads(DependencyGraph& graph);
 
 /// Sets `level` of every node to the length of the longest path from a root. O(V + E).

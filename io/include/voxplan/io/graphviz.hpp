@@ -7,9 +7,9 @@
 
 namespace voxplan::io {
 
-/// Writes G_C: one DOT node per node of G_C labelled with its id, voxel count, z-range and workload,
-/// filled with one colour per topological level (a 12-colour scheme, cycling); ground at the bottom.
-/// O(V + E).
+/// Writes G_C: one DOT node per node of G_C labelled with its id, voxel count, z-range and
+/// workload, filled with one colour per topological level (a 12-colour scheme, cycling); ground at
+/// the bottom. O(V + E).
 void write_dependency_dot(std::ostream& out, const graphs::DependencyGraph& graph);
 
 /// Writes the slice graph as it was before flips and contraction: one DOT node per slice (id, z,

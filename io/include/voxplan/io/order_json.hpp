@@ -11,8 +11,8 @@
 namespace voxplan::io {
 
 /// Writes `{"voxels", "slice_graph": {"nodes", "edges"}, "flips", "nodes": [{"id", "voxels",
-/// "predecessors", "workload", "z_range", "level"}], "order"}`. Node voxels are in build order within
-/// the node; `order` is one full valid sequence. Streams; O(n).
+/// "predecessors", "workload", "z_range", "level"}], "order"}`. Node voxels are in build order
+/// within the node; `order` is one full valid sequence. Streams; O(n).
 void write_order_json(std::ostream& out, const geometry::Configuration& configuration,
                       const graphs::BuildOrder& build);
 

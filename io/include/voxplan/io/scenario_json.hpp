@@ -10,11 +10,13 @@ namespace voxplan::io {
 
 /// Parses a scenario:
 /// `{"name": str, "voxels": [[x,y,z], ...], "base": {"min": [x,y], "max": [x,y]}, "depot": [x,y],
-///   "endpoints": [[x,y], ...]}` — only "voxels" is required; defaults as in planning::make_scenario
+///   "endpoints": [[x,y], ...]}` — only "voxels" is required; defaults as in
+///   planning::make_scenario
 /// (name: the source's file name without extension).
 /// @throws FormatError naming `source` and the problem: malformed JSON (with its byte offset), a
-///         missing or mistyped field (with its JSON path), a non-integer or out-of-range coordinate,
-///         a duplicate voxel, z < 1, an empty voxel list, or an inconsistent site. O(n).
+///         missing or mistyped field (with its JSON path), a non-integer or out-of-range
+///         coordinate, a duplicate voxel, z < 1, an empty voxel list, or an inconsistent site.
+///         O(n).
 planning::Scenario parse_scenario(const std::string& text, const std::string& source);
 
 /// Reads and parses a scenario file. @throws FormatError as parse_scenario, or if unreadable.

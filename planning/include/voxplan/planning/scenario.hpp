@@ -52,7 +52,8 @@ struct Scenario {
 
 /// The default base: the footprint (x, y bounding box) of `target` grown by `margin` on each side.
 /// For an empty target, the square [-margin, margin]^2. O(n).
-BaseRectangle default_base(const geometry::Configuration& target, std::int32_t margin = kDefaultBaseMargin);
+BaseRectangle default_base(const geometry::Configuration& target,
+                           std::int32_t margin = kDefaultBaseMargin);
 
 /// The default depot: the middle cell of the base's -x edge, (min.x, floor((min.y + max.y) / 2)).
 BaseCell default_depot(const BaseRectangle& base);

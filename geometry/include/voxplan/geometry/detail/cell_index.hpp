@@ -100,9 +100,10 @@ class CellIndex {
     mask_ = capacity - 1;
   }
   std::size_t offset(const Cell& c) const {
-    return static_cast<std::size_t>((static_cast<std::uint64_t>(c.z - lo_.z) * sy_ +
-                                     static_cast<std::uint64_t>(c.y - lo_.y)) * sx_ +
-                                    static_cast<std::uint64_t>(c.x - lo_.x));
+    return static_cast<std::size_t>(
+        (static_cast<std::uint64_t>(c.z - lo_.z) * sy_ + static_cast<std::uint64_t>(c.y - lo_.y)) *
+            sx_ +
+        static_cast<std::uint64_t>(c.x - lo_.x));
   }
   std::size_t slot(std::uint64_t key) const {
     key ^= key >> 33;
