@@ -100,11 +100,21 @@ void write_file(const std::string& path, const std::function<void(std::ostream&)
   }
   std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
-  if (ec) throw io::FormatError(path, "cannot write: " + ec.message());
+  if (ec) {
+    std::remove(temporary.c_str());
+    throw io::FormatError(path, "cannot write: " + ec.message());
+  }
 }
 
 int run_order(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("order takes one SCENARIO");
+  for (const char* option : {"--json", "--dot", "--slice-dot"}) {
+    std::error_code ec;
+    const auto path = args.option(option);
+    if (path && std::filesystem::equivalent(*path, args.positional[0], ec)) {
+      throw UsageError(std::string(option) + " " + *path + " would overwrite the scenario");
+    }
+  }
   const auto start = Clock::now();
   const planning::Scenario scenario = io::read_scenario(args.positional[0]);
   const double read_seconds = seconds_since(start);

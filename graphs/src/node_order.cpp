@@ -129,8 +129,11 @@ class SliceOrderer {
     }
   }
 
+  // Kahn's algorithm over the repaired orientation, FIFO from the seed. A voxel is marked with
+  // kPlaced in pending_in_ once it is in the order.
   void topological_order(VoxelId seed, const std::vector<VoxelId>& voxels,
                          std::vector<VoxelId>& out) {
+    constexpr std::uint8_t kPlaced = 0xFF;
     for (const VoxelId v : voxels) {
       pending_in_[v] = 0;
       for (Axis a : {Axis::x, Axis::y}) {
@@ -140,23 +143,26 @@ class SliceOrderer {
     }
     const std::size_t first = out.size();
     out.push_back(seed);
+    pending_in_[seed] = kPlaced;
+    auto release = [&](VoxelId w) {
+      if (--pending_in_[w] == 0) {
+        pending_in_[w] = kPlaced;
+        out.push_back(w);
+      }
+    };
     for (std::size_t head = first; head < out.size(); ++head) {
       const VoxelId v = out[head];
       for (Axis a : {Axis::x, Axis::y}) {
         const VoxelId higher = configuration_.neighbour(v, geometry::direction(a, true));
         const VoxelId lower = configuration_.neighbour(v, geometry::direction(a, false));
-        if (higher != kNoVoxel && (outward_[v] & bit(a)) && --pending_in_[higher] == 0) {
-          out.push_back(higher);
-        }
-        if (lower != kNoVoxel && !(outward_[lower] & bit(a)) && --pending_in_[lower] == 0) {
-          out.push_back(lower);
-        }
+        if (higher != kNoVoxel && (outward_[v] & bit(a))) release(higher);
+        if (lower != kNoVoxel && !(outward_[lower] & bit(a))) release(lower);
       }
     }
     if (out.size() - first != voxels.size()) {
       std::vector<Cell> unplaced;
       for (const VoxelId v : voxels) {
-        if (pending_in_[v] != 0) unplaced.push_back(configuration_.cell(v));
+        if (pending_in_[v] != kPlaced) unplaced.push_back(configuration_.cell(v));
       }
       throw UnbuildableConfiguration("no valid order found inside a layer (cyclic dependencies)",
                                      unplaced);

@@ -140,6 +140,11 @@ TEST(Cli, BadOrderFile) {
                        write_temp("bo.json", R"({"nodes": []})"),
                    "missing \"order\"");
 }
+TEST(Cli, RefusesToOverwriteTheScenario) {
+  const std::string scenario = write_temp("keep.json", R"({"voxels": [[0,0,1]]})");
+  expect_bad_input("order " + scenario + " --json " + scenario, "would overwrite the scenario");
+  EXPECT_EQ(slurp(scenario), R"({"voxels": [[0,0,1]]})");
+}
 TEST(Cli, UnwritableOutputKeepsNothingHalfWritten) {
   expect_bad_input("order " + example("block_6x6x6.json") + " --json /nonexistent/dir/o.json",
                    "cannot open for writing");
