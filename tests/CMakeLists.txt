@@ -25,7 +25,7 @@ voxplan_add_test(test_planning
   planning/test_scenario.cpp planning/test_team_assignment.cpp
   LIBS voxplan::planning)
 voxplan_add_test(test_io
-  io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp
+  io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp io/test_voxel_formats.cpp
   LIBS voxplan::io)
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)

@@ -2,6 +2,9 @@
 //
 //   voxplan order SCENARIO [--json FILE] [--dot FILE] [--slice-dot FILE]
 //   voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]
+//   voxplan convert SCENARIO -o OUT
+//
+// SCENARIO is a scenario JSON or a voxel file (.txt Goxel, .binvox, .vox).
 //
 // Exit codes: 0 success; 1 the verifier found a fault; 2 bad input or usage (one line on stderr).
 #include <chrono>
@@ -20,6 +23,8 @@
 #include "voxplan/io/graphviz.hpp"
 #include "voxplan/io/order_json.hpp"
 #include "voxplan/io/scenario_json.hpp"
+#include "voxplan/io/target.hpp"
+#include "voxplan/io/voxel_formats.hpp"
 
 namespace {
 
@@ -35,7 +40,10 @@ constexpr const char* kUsage =
     "      compute G_C and a build order; print a summary; write the order JSON and DOT files\n"
     "  voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]\n"
     "      check an order file: its full order, and when it has nodes, every interleaving they\n"
-    "      allow (exactly) plus N random interleavings (default 100, seed 1)\n";
+    "      allow (exactly) plus N random interleavings (default 100, seed 1)\n"
+    "  voxplan convert SCENARIO -o OUT\n"
+    "      write the target as OUT: .json scenario, .txt Goxel, .binvox or .vox\n"
+    "SCENARIO is a scenario JSON or a voxel file (.txt Goxel, .binvox, .vox), placed on the base\n";
 
 /// A usage error: reported as one line with exit code 2.
 struct UsageError : std::runtime_error {
@@ -51,7 +59,7 @@ struct Arguments {
     Arguments args;
     for (int i = first; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a.rfind("--", 0) != 0) {
+      if (a.size() < 2 || a[0] != '-') {
         args.positional.push_back(a);
         continue;
       }
@@ -88,15 +96,15 @@ double seconds_since(Clock::time_point start) {
 /// truncated file in place of a good one. @throws io::FormatError if it cannot be written.
 void write_file(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string temporary = path + ".tmp";
-  {
+  try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw io::FormatError(path, "cannot open for writing");
     write(out);
     out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw io::FormatError(path, "cannot write");
-    }
+    if (!out) throw io::FormatError(path, "cannot write");
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
   }
   std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
@@ -116,7 +124,7 @@ int run_order(const Arguments& args) {
     }
   }
   const auto start = Clock::now();
-  const planning::Scenario scenario = io::read_scenario(args.positional[0]);
+  const planning::Scenario scenario = io::read_target(args.positional[0]);
   const double read_seconds = seconds_since(start);
 
   const auto plan_start = Clock::now();
@@ -160,7 +168,7 @@ int run_verify_order(const Arguments& args) {
   if (args.positional.size() != 2) throw UsageError("verify-order takes SCENARIO and ORDER_JSON");
   const std::uint64_t samples = args.number("--samples", 100);
   const std::uint64_t seed = args.number("--seed", 1);
-  const planning::Scenario scenario = io::read_scenario(args.positional[0]);
+  const planning::Scenario scenario = io::read_target(args.positional[0]);
   const io::OrderFile file = io::read_order(args.positional[1]);
 
   auto report = [](const std::string& what, const graphs::OrderVerdict& verdict) {
@@ -192,11 +200,37 @@ int run_verify_order(const Arguments& args) {
   return valid ? 0 : kExitFault;
 }
 
+int run_convert(const Arguments& args) {
+  if (args.positional.size() != 1) throw UsageError("convert takes one SCENARIO");
+  const auto out = args.option("-o");
+  if (!out) throw UsageError("convert needs -o OUT");
+  const auto format = io::voxel_format_for(*out);
+  if (!format && std::filesystem::path(*out).extension() != ".json") {
+    throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
+  }
+  std::error_code ec;
+  if (std::filesystem::equivalent(*out, args.positional[0], ec)) {
+    throw UsageError("-o " + *out + " would overwrite the input");
+  }
+  const planning::Scenario scenario = io::read_target(args.positional[0]);
+  const std::vector<geometry::Cell> cells(scenario.target.cells().begin(),
+                                          scenario.target.cells().end());
+  write_file(*out, [&](std::ostream& stream) {
+    if (format) {
+      io::write_voxels(stream, *format, cells, *out);
+    } else {
+      io::write_scenario_json(stream, scenario);
+    }
+  });
+  std::cout << "wrote " << *out << " (" << cells.size() << " voxels)\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2) throw UsageError("missing command (order, verify-order)");
+    if (argc < 2) throw UsageError("missing command (order, verify-order, convert)");
     const std::string command = argv[1];
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
@@ -208,7 +242,8 @@ int main(int argc, char** argv) {
     if (command == "verify-order") {
       return run_verify_order(Arguments::parse(argc, argv, 2, {"--samples", "--seed"}));
     }
-    throw UsageError("unknown command '" + command + "' (order, verify-order)");
+    if (command == "convert") return run_convert(Arguments::parse(argc, argv, 2, {"-o"}));
+    throw UsageError("unknown command '" + command + "' (order, verify-order, convert)");
   } catch (const UsageError& e) {
     std::cerr << "voxplan: " << e.what() << " (see voxplan --help)\n";
   } catch (const io::FormatError& e) {

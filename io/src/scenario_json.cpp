@@ -1,5 +1,6 @@
 #include "voxplan/io/scenario_json.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "json_cells.hpp"
@@ -49,9 +50,31 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
     }
   }
 
+  std::optional<planning::GridMapping> grid;
+  if (const auto it = doc.find("grid"); it != doc.end()) {
+    planning::GridMapping mapping;
+    const auto [dx, dy, dz] = detail::coordinates<3>(
+        detail::member(*it, "offset", "\"grid\"", source), "grid.offset", source);
+    mapping.offset = {dx, dy, dz};
+    const Json& pitch = detail::member(*it, "pitch", "\"grid\"", source);
+    if (!pitch.is_number() || !(pitch.get<double>() > 0))
+      throw FormatError(source, "grid.pitch is not a positive number");
+    mapping.pitch = pitch.get<double>();
+    const Json& origin = detail::member(*it, "origin", "\"grid\"", source);
+    if (!origin.is_array() || origin.size() != 3 ||
+        !std::all_of(origin.begin(), origin.end(), [](const Json& v) { return v.is_number(); })) {
+      throw FormatError(source, "grid.origin is not an array of 3 numbers");
+    }
+    for (std::size_t i = 0; i < 3; ++i) mapping.origin[i] = origin[i].get<double>();
+    grid = mapping;
+  }
+
   try {
-    return planning::make_scenario(std::move(name), geometry::Configuration(std::move(cells)), base,
-                                   depot, std::move(endpoints));
+    planning::Scenario scenario =
+        planning::make_scenario(std::move(name), geometry::Configuration(std::move(cells)), base,
+                                depot, std::move(endpoints));
+    scenario.grid = grid;
+    return scenario;
   } catch (const std::invalid_argument& e) {  // InvalidConfiguration, InvalidScenario
     throw FormatError(source, e.what());
   }
@@ -59,6 +82,27 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
 
 planning::Scenario read_scenario(const std::string& path) {
   return parse_scenario(read_text_file(path), path);
+}
+
+void write_scenario_json(std::ostream& out, const planning::Scenario& scenario) {
+  Json doc;
+  doc["name"] = scenario.name;
+  Json voxels = Json::array();
+  for (const geometry::Cell& c : scenario.target.cells()) voxels.push_back({c.x, c.y, c.z});
+  doc["voxels"] = std::move(voxels);
+  doc["base"] = {{"min", {scenario.base.min.x, scenario.base.min.y}},
+                 {"max", {scenario.base.max.x, scenario.base.max.y}}};
+  doc["depot"] = {scenario.depot.x, scenario.depot.y};
+  Json endpoints = Json::array();
+  for (const planning::BaseCell& e : scenario.endpoints) endpoints.push_back({e.x, e.y});
+  doc["endpoints"] = std::move(endpoints);
+  if (scenario.grid) {
+    const planning::GridMapping& g = *scenario.grid;
+    doc["grid"] = {{"offset", {g.offset.x, g.offset.y, g.offset.z}},
+                   {"pitch", g.pitch},
+                   {"origin", {g.origin[0], g.origin[1], g.origin[2]}}};
+  }
+  out << doc.dump() << "\n";
 }
 
 }  // namespace voxplan::io

@@ -64,4 +64,24 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
   return scenario;
 }
 
+Scenario scenario_from_grid_cells(std::string name, std::vector<geometry::Cell> cells,
+                                  GridMapping mapping) {
+  if (cells.empty()) throw InvalidScenario("the configuration is empty (no voxels)");
+  std::int64_t lowest = cells.front().z;
+  for (const geometry::Cell& c : cells) lowest = std::min<std::int64_t>(lowest, c.z);
+  const std::int64_t shift = 1 - lowest;
+  for (geometry::Cell& c : cells) {
+    const std::int64_t z = c.z + shift;
+    if (z > geometry::kMaxCoordinate) {
+      throw geometry::InvalidConfiguration("voxel " + geometry::to_string(c) +
+                                           " lies too high once the lowest layer is z = 1");
+    }
+    c.z = static_cast<std::int32_t>(z);
+  }
+  mapping.offset.z += static_cast<std::int32_t>(shift);
+  Scenario scenario = make_scenario(std::move(name), geometry::Configuration(std::move(cells)));
+  scenario.grid = mapping;
+  return scenario;
+}
+
 }  // namespace voxplan::planning

@@ -140,6 +140,29 @@ TEST(Cli, BadOrderFile) {
                        write_temp("bo.json", R"({"nodes": []})"),
                    "missing \"order\"");
 }
+TEST(Cli, ConvertsThroughEveryVoxelFormatAndOrdersVoxelFiles) {
+  std::string from = example("bridge_with_curtain.json");
+  for (const char* ext : {".vox", ".binvox", ".txt", ".json"}) {
+    const std::string to = temp(std::string("bridge") + ext);
+    const CommandResult r = voxplan("convert " + from + " -o " + to);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("(62 voxels)"), std::string::npos) << r.out;
+    const CommandResult order = voxplan("order " + to + " --json " + to + ".order.json");
+    ASSERT_EQ(order.exit_code, 0) << order.err;
+    EXPECT_NE(order.out.find("flips: 3"), std::string::npos) << order.out;
+    EXPECT_EQ(voxplan("verify-order " + to + " " + to + ".order.json").exit_code, 0);
+    from = to;
+  }
+}
+TEST(Cli, BadVoxelFiles) {
+  expect_bad_input("order " + write_temp("bad.vox", "VOXX"), "not a MagicaVoxel file");
+  expect_bad_input("order " + write_temp("bad.binvox", "#binvox 1\ndim 2 2 2\ndata\n"),
+                   "truncated");
+  expect_bad_input("order " + write_temp("bad.txt", "1 2\n"), "line 1");
+  expect_bad_input("convert " + example("block_6x6x6.json") + " -o " + temp("x.stl"),
+                   "unknown extension");
+  expect_bad_input("convert " + example("block_6x6x6.json"), "needs -o");
+}
 TEST(Cli, RefusesToOverwriteTheScenario) {
   const std::string scenario = write_temp("keep.json", R"({"voxels": [[0,0,1]]})");
   expect_bad_input("order " + scenario + " --json " + scenario, "would overwrite the scenario");

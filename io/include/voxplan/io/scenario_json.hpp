@@ -1,6 +1,7 @@
 // Scenario JSON (docs/formats.md): the target configuration and its site.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "voxplan/io/format_error.hpp"
@@ -10,7 +11,8 @@ namespace voxplan::io {
 
 /// Parses a scenario:
 /// `{"name": str, "voxels": [[x,y,z], ...], "base": {"min": [x,y], "max": [x,y]}, "depot": [x,y],
-///   "endpoints": [[x,y], ...]}` — only "voxels" is required; defaults as in
+///   "endpoints": [[x,y], ...], "grid": {"offset": [x,y,z], "pitch": p, "origin": [x,y,z]}}` — only
+/// "voxels" is required; defaults as in
 ///   planning::make_scenario
 /// (name: the source's file name without extension).
 /// @throws FormatError naming `source` and the problem: malformed JSON (with its byte offset), a
@@ -21,5 +23,9 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
 
 /// Reads and parses a scenario file. @throws FormatError as parse_scenario, or if unreadable.
 planning::Scenario read_scenario(const std::string& path);
+
+/// Writes a scenario with every field, defaults made explicit, and "grid" (offset, pitch, origin)
+/// when the scenario records where its cells came from. `parse_scenario` reads it back. O(n).
+void write_scenario_json(std::ostream& out, const planning::Scenario& scenario);
 
 }  // namespace voxplan::io

@@ -2,6 +2,7 @@
 // robot endpoints), with the documented defaults that make any voxel set plannable.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -38,6 +39,15 @@ class InvalidScenario : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// Where the target's cells came from, so they map back to the source's coordinates: target cell
+/// c is source grid cell c - offset, whose centre in source (mesh) coordinates is
+/// origin + (c - offset + 1/2) * pitch. For voxel files, pitch 1 and origin 0.
+struct GridMapping {
+  geometry::Cell offset;
+  double pitch = 1.0;
+  std::array<double, 3> origin{0.0, 0.0, 0.0};
+};
+
 /// A scenario: what to build and where.
 struct Scenario {
   std::string name;
@@ -48,7 +58,16 @@ struct Scenario {
   /// Robot endpoints given by the user (base cells); empty means "choose them" (later planning
   /// stages assign them along the rim).
   std::vector<BaseCell> endpoints;
+  /// Set when the target was imported from a voxel file or a mesh.
+  std::optional<GridMapping> grid;
 };
+
+/// Places imported grid cells on the base: translates them along z so the lowest layer is z = 1,
+/// and builds the scenario with the default site. The returned scenario's `grid` records the
+/// translation. @throws geometry::InvalidConfiguration for duplicates or out-of-range cells;
+/// InvalidScenario if `cells` is empty. O(n).
+Scenario scenario_from_grid_cells(std::string name, std::vector<geometry::Cell> cells,
+                                  GridMapping mapping = {});
 
 /// The default base: the footprint (x, y bounding box) of `target` grown by `margin` on each side.
 /// For an empty target, the square [-margin, margin]^2. O(n).
