@@ -6,6 +6,10 @@ packages=(
   g++ cmake ninja-build ccache       # toolchain
   libboost-graph-dev                 # Boost.Graph: slice graph, G_C, GraphViz output
   nlohmann-json3-dev                 # scenario / order JSON
+  libcgal-dev libgmp-dev libmpfr-dev # CGAL: mesh reading, validation, exact voxelisation
+  libeigen3-dev                      # affine transforms of meshes
+  libcgal-demo                       # CGAL's sample meshes (real data for the mesh tests)
+  libopenvdb-dev                     # OpenVDB: the comparison in bench/ (built only when found)
   libgtest-dev                       # GoogleTest (tests/)
   graphviz                           # `dot -Tsvg` renders the DOT files the CLI writes
 )
