@@ -3,11 +3,14 @@
 //   voxplan order SCENARIO [--json FILE] [--dot FILE] [--slice-dot FILE]
 //   voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]
 //   voxplan convert SCENARIO -o OUT
+//   voxplan voxelize MESH (--resolution R | --pitch P) [grid and transform options] -o OUT
 //
-// SCENARIO is a scenario JSON or a voxel file (.txt Goxel, .binvox, .vox).
+// SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh (with the grid
+// options of voxelize).
 //
 // Exit codes: 0 success; 1 the verifier found a fault; 2 bad input or usage (one line on stderr).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +19,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "voxplan/geometry/shape_analysis.hpp"
 #include "voxplan/graphs/build_order.hpp"
@@ -43,7 +48,11 @@ constexpr const char* kUsage =
     "      allow (exactly) plus N random interleavings (default 100, seed 1)\n"
     "  voxplan convert SCENARIO -o OUT\n"
     "      write the target as OUT: .json scenario, .txt Goxel, .binvox or .vox\n"
-    "SCENARIO is a scenario JSON or a voxel file (.txt Goxel, .binvox, .vox), placed on the base\n";
+    "  voxplan voxelize MESH (--resolution R | --pitch P) [--origin X,Y,Z] [--scale S] [--rotate X,Y,Z]\n"
+    "                  [--translate X,Y,Z] [--repair] [--keep grounded] [--quiet] [--timings] -o OUT\n"
+    "      voxelise a closed mesh (.off, .obj, .stl, .ply) exactly; OUT: .json, .txt, .binvox or .vox\n"
+    "SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh with the grid\n"
+    "options of voxelize, placed on the base\n";
 
 /// A usage error: reported as one line with exit code 2.
 struct UsageError : std::runtime_error {
@@ -55,7 +64,9 @@ struct Arguments {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;
 
-  static Arguments parse(int argc, char** argv, int first, const std::vector<std::string>& known) {
+  /// `valued` options take the next argument as their value; `flags` take none.
+  static Arguments parse(int argc, char** argv, int first, const std::vector<std::string>& valued,
+                         const std::vector<std::string>& flags = {}) {
     Arguments args;
     for (int i = first; i < argc; ++i) {
       const std::string a = argv[i];
@@ -63,12 +74,46 @@ struct Arguments {
         args.positional.push_back(a);
         continue;
       }
-      if (std::find(known.begin(), known.end(), a) == known.end())
-        throw UsageError("unknown option " + a);
+      if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
+        args.options[a] = "";
+        continue;
+      }
+      if (std::find(valued.begin(), valued.end(), a) == valued.end()) throw UsageError("unknown option " + a);
       if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
       args.options[a] = argv[++i];
     }
     return args;
+  }
+  bool flag(const std::string& name) const { return options.count(name) != 0; }
+  double real(const std::string& name) const {
+    const std::string value = *option(name);
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(value, &used);
+      if (used != value.size() || !std::isfinite(v)) throw std::invalid_argument("");
+      return v;
+    } catch (const std::exception&) {
+      throw UsageError("option " + name + " needs a number, not '" + value + "'");
+    }
+  }
+  std::array<double, 3> triple(const std::string& name) const {
+    const std::string value = *option(name);
+    std::array<double, 3> v{};
+    std::size_t at = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t end = k < 2 ? value.find(',', at) : value.size();
+      try {
+        if (end == std::string::npos) throw std::invalid_argument("");
+        std::size_t used = 0;
+        const std::string part = value.substr(at, end - at);
+        v[static_cast<std::size_t>(k)] = std::stod(part, &used);
+        if (used != part.size() || !std::isfinite(v[static_cast<std::size_t>(k)])) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        throw UsageError("option " + name + " needs three numbers X,Y,Z, not '" + value + "'");
+      }
+      at = end + 1;
+    }
+    return v;
   }
   std::optional<std::string> option(const std::string& name) const {
     const auto it = options.find(name);
@@ -114,6 +159,103 @@ void write_file(const std::string& path, const std::function<void(std::ostream&)
   }
 }
 
+/// The options that say how a mesh given as SCENARIO becomes a target.
+const std::vector<std::string> kMeshOptions = {"--resolution", "--pitch", "--origin", "--scale", "--rotate", "--translate", "--keep"};
+const std::vector<std::string> kMeshFlags = {"--repair"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+io::MeshTargetOptions mesh_options(const Arguments& args) {
+  io::MeshTargetOptions o;
+  if (args.option("--resolution")) o.resolution = args.real("--resolution");
+  if (args.option("--pitch")) o.pitch = args.real("--pitch");
+  if (args.option("--origin")) o.origin = args.triple("--origin");
+  if (args.option("--scale")) o.transform.scale = args.real("--scale");
+  if (args.option("--rotate")) o.transform.rotate_degrees = args.triple("--rotate");
+  if (args.option("--translate")) o.transform.translate = args.triple("--translate");
+  o.read.repair = args.flag("--repair");
+  if (const auto keep = args.option("--keep")) {
+    if (*keep != "grounded") throw UsageError("--keep takes 'grounded', not '" + *keep + "'");
+    o.keep_grounded_only = true;
+  }
+  return o;
+}
+
+/// A progress bar on stderr, drawn only when stderr is a terminal.
+class ProgressBar {
+ public:
+  ProgressBar(const char* label, bool enabled) : label_(label), enabled_(enabled && isatty(STDERR_FILENO)) {}
+  ~ProgressBar() {
+    if (drawn_) std::fputc('\n', stderr);
+  }
+  void operator()(double fraction) {
+    if (!enabled_) return;
+    const int filled = static_cast<int>(fraction * 40);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled, "########################################",
+                 40 - filled, "", static_cast<int>(fraction * 100));
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+ private:
+  const char* label_;
+  bool enabled_;
+  bool drawn_ = false;
+};
+
+int run_voxelize(const Arguments& args) {
+  if (args.positional.size() != 1) throw UsageError("voxelize takes one MESH");
+  const std::string& mesh_path = args.positional[0];
+  const auto out = args.option("-o");
+  if (!out) throw UsageError("voxelize needs -o OUT");
+  const auto format = io::voxel_format_for(*out);
+  if (!format && std::filesystem::path(*out).extension() != ".json") {
+    throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
+  }
+  std::error_code ec;
+  if (std::filesystem::equivalent(*out, mesh_path, ec)) throw UsageError("-o " + *out + " would overwrite the mesh");
+  if (!io::is_mesh_file(mesh_path)) throw UsageError(mesh_path + ": not a mesh file (.off, .obj, .stl, .ply)");
+
+  io::MeshTargetOptions options = mesh_options(args);
+  ProgressBar bar("voxelise", !args.flag("--quiet"));
+  options.progress = [&bar](double f) { bar(f); };
+  const io::MeshTarget target = io::voxelize_mesh_file(mesh_path, options);
+  const std::vector<geometry::Cell> cells(target.scenario.target.cells().begin(), target.scenario.target.cells().end());
+  const auto write_start = Clock::now();
+  write_file(*out, [&](std::ostream& stream) {
+    if (format) {
+      io::write_voxels(stream, *format, cells, *out);
+    } else {
+      io::write_scenario_json(stream, target.scenario);
+    }
+  });
+  const double write_seconds = seconds_since(write_start);
+
+  const io::MeshReport& r = target.report;
+  std::cout << "mesh " << mesh_path << ": " << r.input_vertices << " vertices, " << r.input_faces << " faces\n";
+  for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
+  for (const std::string& repair : r.repairs) std::cout << "repaired: " << repair << "\n";
+  const auto& g = target.grid;
+  std::printf("grid: pitch %.17g, origin (%.17g, %.17g, %.17g); target shifted by %d along z\n", g.pitch, g.origin[0],
+              g.origin[1], g.origin[2], target.scenario.grid->offset.z);
+  std::cout << "voxels: " << cells.size() << "\n";
+  if (target.floating_voxels > 0) {
+    std::cout << "floating: " << target.floating_voxels << " voxels in " << target.floating_parts
+              << " parts do not reach the base"
+              << (target.dropped_voxels > 0 ? " (dropped: --keep grounded)" : " (voxplan order refuses them; --keep grounded drops them)")
+              << "\n";
+  }
+  std::cout << "wrote " << *out << "\n";
+  if (args.flag("--timings")) {
+    std::fprintf(stderr, "read: %.3f s\nvalidate: %.3f s\nvoxelise: %.3f s\nwrite: %.3f s\n", r.read_seconds, r.validate_seconds,
+                 target.voxelise_seconds, write_seconds);
+  }
+  return 0;
+}
+
 int run_order(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("order takes one SCENARIO");
   for (const char* option : {"--json", "--dot", "--slice-dot"}) {
@@ -124,7 +266,7 @@ int run_order(const Arguments& args) {
     }
   }
   const auto start = Clock::now();
-  const planning::Scenario scenario = io::read_target(args.positional[0]);
+  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
   const double read_seconds = seconds_since(start);
 
   const auto plan_start = Clock::now();
@@ -168,7 +310,7 @@ int run_verify_order(const Arguments& args) {
   if (args.positional.size() != 2) throw UsageError("verify-order takes SCENARIO and ORDER_JSON");
   const std::uint64_t samples = args.number("--samples", 100);
   const std::uint64_t seed = args.number("--seed", 1);
-  const planning::Scenario scenario = io::read_target(args.positional[0]);
+  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
   const io::OrderFile file = io::read_order(args.positional[1]);
 
   auto report = [](const std::string& what, const graphs::OrderVerdict& verdict) {
@@ -212,7 +354,7 @@ int run_convert(const Arguments& args) {
   if (std::filesystem::equivalent(*out, args.positional[0], ec)) {
     throw UsageError("-o " + *out + " would overwrite the input");
   }
-  const planning::Scenario scenario = io::read_target(args.positional[0]);
+  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
   const std::vector<geometry::Cell> cells(scenario.target.cells().begin(),
                                           scenario.target.cells().end());
   write_file(*out, [&](std::ostream& stream) {
@@ -230,20 +372,23 @@ int run_convert(const Arguments& args) {
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2) throw UsageError("missing command (order, verify-order, convert)");
+    if (argc < 2) throw UsageError("missing command (order, verify-order, convert, voxelize)");
     const std::string command = argv[1];
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
       return 0;
     }
     if (command == "order") {
-      return run_order(Arguments::parse(argc, argv, 2, {"--json", "--dot", "--slice-dot"}));
+      return run_order(Arguments::parse(argc, argv, 2, with({"--json", "--dot", "--slice-dot"}, kMeshOptions), kMeshFlags));
     }
     if (command == "verify-order") {
-      return run_verify_order(Arguments::parse(argc, argv, 2, {"--samples", "--seed"}));
+      return run_verify_order(Arguments::parse(argc, argv, 2, with({"--samples", "--seed"}, kMeshOptions), kMeshFlags));
     }
-    if (command == "convert") return run_convert(Arguments::parse(argc, argv, 2, {"-o"}));
-    throw UsageError("unknown command '" + command + "' (order, verify-order, convert)");
+    if (command == "convert") return run_convert(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), kMeshFlags));
+    if (command == "voxelize") {
+      return run_voxelize(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), with({"--quiet", "--timings"}, kMeshFlags)));
+    }
+    throw UsageError("unknown command '" + command + "' (order, verify-order, convert, voxelize)");
   } catch (const UsageError& e) {
     std::cerr << "voxplan: " << e.what() << " (see voxplan --help)\n";
   } catch (const io::FormatError& e) {

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <algorithm>
 #include <functional>
+#include <thread>
 #include <stdexcept>
 #include <vector>
 
@@ -31,8 +33,11 @@ class NotASolid : public std::runtime_error {
 
 /// Options of `voxelize_solid`.
 struct VoxelizeOptions {
-  /// Called now and then with the fraction of columns done (0..1); may be empty.
+  /// Called now and then with the fraction of rows of columns done (0..1), from the calling
+  /// thread; may be empty.
   std::function<void(double)> progress;
+  /// Worker threads (rows of columns are independent); the result does not depend on it.
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
 };
 
 /// The cells (i, j, k) of `grid` whose exact centre lies inside the closed mesh or on its boundary.
@@ -47,8 +52,10 @@ struct VoxelizeOptions {
 /// (including vertical faces it runs along), and those cells are in. Cells between pairs of
 /// crossings, and touched cells, are filled per column.
 /// @pre the mesh is closed (every edge shared by two triangles); otherwise NotASolid may be thrown.
+/// Cells come out row by row (j), then column (i), then k.
 /// Complexity: O(T·c + C·(k log k) + cells) for T triangles covering c columns each, C columns and k
-/// candidates per column — it grows with columns and crossings, not with cells tested.
+/// candidates per column — it grows with columns and crossings, not with cells tested. Rows are
+/// shared among `threads` workers.
 std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid,
                                  const VoxelizeOptions& options = {});
 

@@ -1,16 +1,60 @@
-// Reading a target whatever file it comes in: a scenario, or a voxel file placed on the base.
+// Reading a target whatever file it comes in: a scenario, a voxel file, or a mesh voxelised on the
+// way in.
 #pragma once
 
+#include <array>
+#include <functional>
+#include <optional>
 #include <string>
 
+#include "voxplan/geometry/mesh_transform.hpp"
+#include "voxplan/geometry/solid_voxelizer.hpp"
+#include "voxplan/io/mesh_io.hpp"
 #include "voxplan/planning/scenario.hpp"
 
 namespace voxplan::io {
 
-/// Reads the target of a planning command: a scenario (".json") as it is, or a voxel file (".txt"
-/// Goxel, ".binvox", ".vox") whose cells are translated along z so the lowest layer is z = 1, with
-/// the default site and `grid` recording the translation.
-/// @throws FormatError naming the file and the problem.
-planning::Scenario read_target(const std::string& path);
+/// How a mesh becomes a target (the grid contract of docs/formats.md).
+struct MeshTargetOptions {
+  /// p = (longest side of the mesh's bounding box) / resolution, computed in double...
+  std::optional<double> resolution;
+  /// ...or the pitch given directly. Exactly one of the two is required for a mesh.
+  std::optional<double> pitch;
+  /// Grid origin; default the bounding-box minimum of the (transformed) mesh.
+  std::optional<std::array<double, 3>> origin;
+  /// Applied to the mesh (Eigen) before voxelising.
+  geometry::MeshTransform transform;
+  MeshReadOptions read;
+  /// Keep only the voxels connected to the base, and report what was dropped.
+  bool keep_grounded_only = false;
+  /// Progress of the voxelisation, 0..1; may be empty.
+  std::function<void(double)> progress;
+};
+
+/// A mesh voxelised into a scenario, with what happened on the way.
+struct MeshTarget {
+  planning::Scenario scenario;
+  MeshReport report;
+  geometry::VoxelGrid grid;
+  /// Voxels and face-connected parts of the voxelised target that do not reach the base (before
+  /// keep_grounded_only dropped them).
+  std::size_t floating_voxels = 0;
+  std::size_t floating_parts = 0;
+  /// Voxels dropped by keep_grounded_only.
+  std::size_t dropped_voxels = 0;
+  double voxelise_seconds = 0;
+};
+
+/// Reads, validates, transforms and voxelises a mesh file into a scenario whose lowest layer is
+/// z = 1; `scenario.grid` records pitch, origin and translation, so cells map back to mesh
+/// coordinates. @throws FormatError for every problem (naming the file), including a missing grid
+/// option and a mesh that covers no cell centre.
+MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& options);
+
+/// Reads the target of a planning command: a scenario (".json") as it is; a voxel file (".txt"
+/// Goxel, ".binvox", ".vox") translated along z so its lowest layer is z = 1; or a mesh (".off",
+/// ".obj", ".stl", ".ply") voxelised with `mesh_options`. Voxel files and meshes get the default
+/// site. @throws FormatError naming the file and the problem.
+planning::Scenario read_target(const std::string& path, const MeshTargetOptions& mesh_options = {});
 
 }  // namespace voxplan::io

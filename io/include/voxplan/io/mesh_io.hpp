@@ -1,0 +1,52 @@
+// Reading triangle and polygon meshes (OFF, OBJ, STL ASCII/binary, PLY) through CGAL, with the
+// validation a solid voxelisation needs and an opt-in repair that reports what it changed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "voxplan/geometry/triangle_mesh.hpp"
+#include "voxplan/io/format_error.hpp"
+
+namespace voxplan::io {
+
+/// True for the mesh extensions: .off, .obj, .stl, .ply (case-insensitive).
+bool is_mesh_file(const std::string& path);
+
+/// Options of `read_mesh`.
+struct MeshReadOptions {
+  /// Stitch borders, remove degenerate faces, orient the faces consistently and the whole mesh to
+  /// bound a volume, where CGAL can. Every change is listed in the report; without this option
+  /// nothing changes the shape, and a mesh that needs any of it is refused.
+  bool repair = false;
+};
+
+/// What `read_mesh` found and did.
+struct MeshReport {
+  std::size_t input_vertices = 0;
+  std::size_t input_faces = 0;
+  /// Changes that keep the shape: coincident vertices merged (STL stores each triangle's corners),
+  /// polygons triangulated.
+  std::vector<std::string> notes;
+  /// Changes made by --repair.
+  std::vector<std::string> repairs;
+  /// Wall time of reading the file and of validating (and repairing) the mesh, in seconds.
+  double read_seconds = 0;
+  double validate_seconds = 0;
+};
+
+/// A mesh ready to voxelise: triangles only, closed, manifold, consistently oriented, not
+/// self-intersecting.
+struct LoadedMesh {
+  geometry::TriangleMesh mesh;
+  MeshReport report;
+};
+
+/// Reads and validates a mesh file.
+/// @throws FormatError with one line naming the file and the problem: missing or unreadable file,
+///         garbled content, an empty mesh, degenerate polygons, a non-manifold or inconsistently
+///         oriented mesh, a mesh that is not closed (with its number of border edges), or a
+///         self-intersecting one — with repair, only what repair could not fix.
+LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options = {});
+
+}  // namespace voxplan::io
