@@ -24,9 +24,21 @@ voxplan_add_test(test_graphs
 voxplan_add_test(test_planning
   planning/test_scenario.cpp planning/test_team_assignment.cpp
   LIBS voxplan::planning)
+# Real meshes: a few of CGAL's sample meshes from Debian's libcgal-demo, extracted at configure time.
+set(VOXPLAN_CGAL_DATA ${CMAKE_CURRENT_BINARY_DIR}/data/cgal)
+set(cgal_data_archive /usr/share/doc/libcgal-dev/data.tar.gz)
+set(cgal_meshes cube.off knot1.off bunny00.off cheese.off cube-ouvert.off blobby_3cc.off elephant-with-holes.off)
+if(EXISTS ${cgal_data_archive} AND NOT EXISTS ${VOXPLAN_CGAL_DATA}/bunny00.off)
+  file(MAKE_DIRECTORY ${VOXPLAN_CGAL_DATA})
+  list(TRANSFORM cgal_meshes PREPEND data/meshes/ OUTPUT_VARIABLE cgal_members)
+  execute_process(COMMAND tar xzf ${cgal_data_archive} -C ${VOXPLAN_CGAL_DATA} --strip-components=2 ${cgal_members})
+endif()
+
 voxplan_add_test(test_io
   io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp io/test_voxel_formats.cpp
+  io/test_mesh_io.cpp
   LIBS voxplan::io)
+target_compile_definitions(test_io PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)
 

@@ -9,6 +9,8 @@
 // options of voxelize).
 //
 // Exit codes: 0 success; 1 the verifier found a fault; 2 bad input or usage (one line on stderr).
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,8 +21,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "voxplan/geometry/shape_analysis.hpp"
 #include "voxplan/graphs/build_order.hpp"
@@ -48,10 +48,14 @@ constexpr const char* kUsage =
     "      allow (exactly) plus N random interleavings (default 100, seed 1)\n"
     "  voxplan convert SCENARIO -o OUT\n"
     "      write the target as OUT: .json scenario, .txt Goxel, .binvox or .vox\n"
-    "  voxplan voxelize MESH (--resolution R | --pitch P) [--origin X,Y,Z] [--scale S] [--rotate X,Y,Z]\n"
-    "                  [--translate X,Y,Z] [--repair] [--keep grounded] [--quiet] [--timings] -o OUT\n"
-    "      voxelise a closed mesh (.off, .obj, .stl, .ply) exactly; OUT: .json, .txt, .binvox or .vox\n"
-    "SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh with the grid\n"
+    "  voxplan voxelize MESH (--resolution R | --pitch P) [--origin X,Y,Z] [--scale S] [--rotate "
+    "X,Y,Z]\n"
+    "                  [--translate X,Y,Z] [--repair] [--keep grounded] [--quiet] [--timings] -o "
+    "OUT\n"
+    "      voxelise a closed mesh (.off, .obj, .stl, .ply) exactly; OUT: .json, .txt, .binvox or "
+    ".vox\n"
+    "SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh with the "
+    "grid\n"
     "options of voxelize, placed on the base\n";
 
 /// A usage error: reported as one line with exit code 2.
@@ -78,7 +82,8 @@ struct Arguments {
         args.options[a] = "";
         continue;
       }
-      if (std::find(valued.begin(), valued.end(), a) == valued.end()) throw UsageError("unknown option " + a);
+      if (std::find(valued.begin(), valued.end(), a) == valued.end())
+        throw UsageError("unknown option " + a);
       if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
       args.options[a] = argv[++i];
     }
@@ -107,7 +112,8 @@ struct Arguments {
         std::size_t used = 0;
         const std::string part = value.substr(at, end - at);
         v[static_cast<std::size_t>(k)] = std::stod(part, &used);
-        if (used != part.size() || !std::isfinite(v[static_cast<std::size_t>(k)])) throw std::invalid_argument("");
+        if (used != part.size() || !std::isfinite(v[static_cast<std::size_t>(k)]))
+          throw std::invalid_argument("");
       } catch (const std::exception&) {
         throw UsageError("option " + name + " needs three numbers X,Y,Z, not '" + value + "'");
       }
@@ -160,7 +166,8 @@ void write_file(const std::string& path, const std::function<void(std::ostream&)
 }
 
 /// The options that say how a mesh given as SCENARIO becomes a target.
-const std::vector<std::string> kMeshOptions = {"--resolution", "--pitch", "--origin", "--scale", "--rotate", "--translate", "--keep"};
+const std::vector<std::string> kMeshOptions = {"--resolution", "--pitch",     "--origin", "--scale",
+                                               "--rotate",     "--translate", "--keep"};
 const std::vector<std::string> kMeshFlags = {"--repair"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -187,15 +194,17 @@ io::MeshTargetOptions mesh_options(const Arguments& args) {
 /// A progress bar on stderr, drawn only when stderr is a terminal.
 class ProgressBar {
  public:
-  ProgressBar(const char* label, bool enabled) : label_(label), enabled_(enabled && isatty(STDERR_FILENO)) {}
+  ProgressBar(const char* label, bool enabled)
+      : label_(label), enabled_(enabled && isatty(STDERR_FILENO)) {}
   ~ProgressBar() {
     if (drawn_) std::fputc('\n', stderr);
   }
   void operator()(double fraction) {
     if (!enabled_) return;
     const int filled = static_cast<int>(fraction * 40);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled, "########################################",
-                 40 - filled, "", static_cast<int>(fraction * 100));
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled,
+                 "########################################", 40 - filled, "",
+                 static_cast<int>(fraction * 100));
     std::fflush(stderr);
     drawn_ = true;
   }
@@ -216,14 +225,17 @@ int run_voxelize(const Arguments& args) {
     throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
   }
   std::error_code ec;
-  if (std::filesystem::equivalent(*out, mesh_path, ec)) throw UsageError("-o " + *out + " would overwrite the mesh");
-  if (!io::is_mesh_file(mesh_path)) throw UsageError(mesh_path + ": not a mesh file (.off, .obj, .stl, .ply)");
+  if (std::filesystem::equivalent(*out, mesh_path, ec))
+    throw UsageError("-o " + *out + " would overwrite the mesh");
+  if (!io::is_mesh_file(mesh_path))
+    throw UsageError(mesh_path + ": not a mesh file (.off, .obj, .stl, .ply)");
 
   io::MeshTargetOptions options = mesh_options(args);
   ProgressBar bar("voxelise", !args.flag("--quiet"));
   options.progress = [&bar](double f) { bar(f); };
   const io::MeshTarget target = io::voxelize_mesh_file(mesh_path, options);
-  const std::vector<geometry::Cell> cells(target.scenario.target.cells().begin(), target.scenario.target.cells().end());
+  const std::vector<geometry::Cell> cells(target.scenario.target.cells().begin(),
+                                          target.scenario.target.cells().end());
   const auto write_start = Clock::now();
   write_file(*out, [&](std::ostream& stream) {
     if (format) {
@@ -235,23 +247,26 @@ int run_voxelize(const Arguments& args) {
   const double write_seconds = seconds_since(write_start);
 
   const io::MeshReport& r = target.report;
-  std::cout << "mesh " << mesh_path << ": " << r.input_vertices << " vertices, " << r.input_faces << " faces\n";
+  std::cout << "mesh " << mesh_path << ": " << r.input_vertices << " vertices, " << r.input_faces
+            << " faces\n";
   for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
   for (const std::string& repair : r.repairs) std::cout << "repaired: " << repair << "\n";
   const auto& g = target.grid;
-  std::printf("grid: pitch %.17g, origin (%.17g, %.17g, %.17g); target shifted by %d along z\n", g.pitch, g.origin[0],
-              g.origin[1], g.origin[2], target.scenario.grid->offset.z);
+  std::printf("grid: pitch %.17g, origin (%.17g, %.17g, %.17g); target shifted by %d along z\n",
+              g.pitch, g.origin[0], g.origin[1], g.origin[2], target.scenario.grid->offset.z);
   std::cout << "voxels: " << cells.size() << "\n";
   if (target.floating_voxels > 0) {
     std::cout << "floating: " << target.floating_voxels << " voxels in " << target.floating_parts
               << " parts do not reach the base"
-              << (target.dropped_voxels > 0 ? " (dropped: --keep grounded)" : " (voxplan order refuses them; --keep grounded drops them)")
+              << (target.dropped_voxels > 0
+                      ? " (dropped: --keep grounded)"
+                      : " (voxplan order refuses them; --keep grounded drops them)")
               << "\n";
   }
   std::cout << "wrote " << *out << "\n";
   if (args.flag("--timings")) {
-    std::fprintf(stderr, "read: %.3f s\nvalidate: %.3f s\nvoxelise: %.3f s\nwrite: %.3f s\n", r.read_seconds, r.validate_seconds,
-                 target.voxelise_seconds, write_seconds);
+    std::fprintf(stderr, "read: %.3f s\nvalidate: %.3f s\nvoxelise: %.3f s\nwrite: %.3f s\n",
+                 r.read_seconds, r.validate_seconds, target.voxelise_seconds, write_seconds);
   }
   return 0;
 }
@@ -379,14 +394,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "order") {
-      return run_order(Arguments::parse(argc, argv, 2, with({"--json", "--dot", "--slice-dot"}, kMeshOptions), kMeshFlags));
+      return run_order(Arguments::parse(
+          argc, argv, 2, with({"--json", "--dot", "--slice-dot"}, kMeshOptions), kMeshFlags));
     }
     if (command == "verify-order") {
-      return run_verify_order(Arguments::parse(argc, argv, 2, with({"--samples", "--seed"}, kMeshOptions), kMeshFlags));
+      return run_verify_order(
+          Arguments::parse(argc, argv, 2, with({"--samples", "--seed"}, kMeshOptions), kMeshFlags));
     }
-    if (command == "convert") return run_convert(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), kMeshFlags));
+    if (command == "convert")
+      return run_convert(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), kMeshFlags));
     if (command == "voxelize") {
-      return run_voxelize(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), with({"--quiet", "--timings"}, kMeshFlags)));
+      return run_voxelize(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions),
+                                           with({"--quiet", "--timings"}, kMeshFlags)));
     }
     throw UsageError("unknown command '" + command + "' (order, verify-order, convert, voxelize)");
   } catch (const UsageError& e) {

@@ -31,8 +31,10 @@ std::vector<Cell> per_centre(const TriangleMesh& mesh, const VoxelGrid& grid, Ce
   const MeshBounds b = bounds_of(mesh);
   std::array<std::int64_t, 3> lo{}, hi{};
   for (int a = 0; a < 3; ++a) {
-    lo[a] = static_cast<std::int64_t>(std::floor((b.min[a] - grid.origin[a]) / grid.pitch - 0.5)) - 1;
-    hi[a] = static_cast<std::int64_t>(std::ceil((b.max[a] - grid.origin[a]) / grid.pitch - 0.5)) + 1;
+    lo[a] =
+        static_cast<std::int64_t>(std::floor((b.min[a] - grid.origin[a]) / grid.pitch - 0.5)) - 1;
+    hi[a] =
+        static_cast<std::int64_t>(std::ceil((b.max[a] - grid.origin[a]) / grid.pitch - 0.5)) + 1;
   }
   std::vector<Cell> cells;
   for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
@@ -40,7 +42,8 @@ std::vector<Cell> per_centre(const TriangleMesh& mesh, const VoxelGrid& grid, Ce
       for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
         const typename K::Point_3 p(centre(0, i), centre(1, j), centre(2, k));
         if (side(p) != CGAL::ON_UNBOUNDED_SIDE) {
-          cells.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::int32_t>(k)});
+          cells.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
+                           static_cast<std::int32_t>(k)});
         }
       }
   return cells;
@@ -55,7 +58,8 @@ std::vector<Cell> voxelize_solid_reference(const TriangleMesh& mesh, const Voxel
   });
 }
 
-std::vector<Cell> voxelize_solid_per_centre_inexact(const TriangleMesh& mesh, const VoxelGrid& grid) {
+std::vector<Cell> voxelize_solid_per_centre_inexact(const TriangleMesh& mesh,
+                                                    const VoxelGrid& grid) {
   return per_centre<cgal::Kernel>(mesh, grid, [&](int axis, std::int64_t n) {
     return grid.origin[axis] + (static_cast<double>(n) + 0.5) * grid.pitch;
   });

@@ -40,23 +40,27 @@ bool is_degenerate(const Polygon& p) {
   return distinct.size() != p.size();
 }
 
-std::string count_of(std::size_t n, const std::string& what) {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+std::string count_of(std::size_t n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
+std::string count_of(std::size_t n, const std::string& one) { return count_of(n, one, one + "s"); }
 
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply";
 }
 
 LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
-  if (!is_mesh_file(path)) throw FormatError(path, "unknown mesh extension (.off, .obj, .stl, .ply)");
+  if (!is_mesh_file(path))
+    throw FormatError(path, "unknown mesh extension (.off, .obj, .stl, .ply)");
   {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw FormatError(path, "cannot read file: it is a directory");
+    if (std::filesystem::is_directory(path, ec))
+      throw FormatError(path, "cannot read file: it is a directory");
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw FormatError(path, "cannot open file");
   }
@@ -77,16 +81,23 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
   if (polygons.empty()) throw FormatError(path, "empty mesh (no faces)");
   for (const Polygon& p : polygons) {
     for (const std::size_t v : p) {
-      if (v >= points.size()) throw FormatError(path, "a face refers to vertex " + std::to_string(v) + ", which does not exist");
+      if (v >= points.size())
+        throw FormatError(
+            path, "a face refers to vertex " + std::to_string(v) + ", which does not exist");
     }
   }
 
-  if (const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(points, polygons); merged > 0) {
-    report.notes.push_back("merged " + count_of(merged, "coincident vertex") + (merged == 1 ? "" : "es"));
+  if (const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+      merged > 0) {
+    report.notes.push_back("merged " +
+                           count_of(merged, "coincident vertex", "coincident vertices"));
   }
-  const std::size_t degenerate = static_cast<std::size_t>(std::count_if(polygons.begin(), polygons.end(), is_degenerate));
+  const std::size_t degenerate =
+      static_cast<std::size_t>(std::count_if(polygons.begin(), polygons.end(), is_degenerate));
   if (degenerate > 0) {
-    if (!options.repair) throw FormatError(path, count_of(degenerate, "degenerate face") + " (a repeated vertex; --repair removes them)");
+    if (!options.repair)
+      throw FormatError(path, count_of(degenerate, "degenerate face") +
+                                  " (a repeated vertex; --repair removes them)");
     polygons.erase(std::remove_if(polygons.begin(), polygons.end(), is_degenerate), polygons.end());
     report.repairs.push_back("removed " + count_of(degenerate, "degenerate face"));
   }
@@ -96,15 +107,19 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     std::vector<Polygon> oriented = polygons;
     const bool manifold = PMP::orient_polygon_soup(oriented_points, oriented);
     if (!options.repair) {
-      throw FormatError(path, manifold ? "inconsistently oriented (neighbouring faces disagree; --repair orients them)"
-                                       : "non-manifold (an edge or vertex joins more than one sheet; --repair splits it)");
+      throw FormatError(
+          path,
+          manifold
+              ? "inconsistently oriented (neighbouring faces disagree; --repair orients them)"
+              : "non-manifold (an edge or vertex joins more than one sheet; --repair splits it)");
     }
     std::size_t flipped = 0;
     for (std::size_t f = 0; f < polygons.size(); ++f) flipped += polygons[f] != oriented[f];
-    report.repairs.push_back("oriented the faces consistently (" + count_of(flipped, "face") + " changed)");
+    report.repairs.push_back("oriented the faces consistently (" + count_of(flipped, "face") +
+                             " changed)");
     if (!manifold) {
-      report.repairs.push_back("split " + count_of(oriented_points.size() - points.size(), "non-manifold vertex") +
-                               (oriented_points.size() - points.size() == 1 ? "" : "es"));
+      report.repairs.push_back("split " + count_of(oriented_points.size() - points.size(),
+                                                   "non-manifold vertex", "non-manifold vertices"));
     }
     points = std::move(oriented_points);
     polygons = std::move(oriented);
@@ -115,15 +130,19 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
   std::size_t polygonal = 0;
   for (const auto f : mesh.faces()) polygonal += mesh.degree(f) != 3;
   if (polygonal > 0) {
-    if (!PMP::triangulate_faces(mesh)) throw FormatError(path, "a polygonal face cannot be triangulated");
+    if (!PMP::triangulate_faces(mesh))
+      throw FormatError(path, "a polygonal face cannot be triangulated");
     report.notes.push_back("triangulated " + count_of(polygonal, "polygonal face"));
   }
 
   if (const std::size_t border = count_border_edges(mesh); border > 0) {
-    if (!options.repair) throw FormatError(path, "not closed: " + count_of(border, "border edge") + " (--repair stitches borders where it can)");
+    if (!options.repair)
+      throw FormatError(path, "not closed: " + count_of(border, "border edge") +
+                                  " (--repair stitches borders where it can)");
     const std::size_t stitched = PMP::stitch_borders(mesh);
     if (const std::size_t left = count_border_edges(mesh); left > 0) {
-      throw FormatError(path, "not closed: " + count_of(left, "border edge") + " left after stitching " + std::to_string(stitched));
+      throw FormatError(path, "not closed: " + count_of(left, "border edge") +
+                                  " left after stitching " + std::to_string(stitched));
     }
     report.repairs.push_back("stitched " + count_of(stitched, "pair") + " of border edges");
   }
@@ -135,10 +154,12 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
       report.repairs.push_back("removed " + count_of(removed, "zero-area face"));
     }
     if (const std::size_t border = count_border_edges(mesh); border > 0) {
-      throw FormatError(path, "not closed after removing degenerate faces: " + count_of(border, "border edge"));
+      throw FormatError(
+          path, "not closed after removing degenerate faces: " + count_of(border, "border edge"));
     }
   }
-  if (PMP::does_self_intersect(mesh)) throw FormatError(path, "self-intersecting (--repair cannot fix this)");
+  if (PMP::does_self_intersect(mesh))
+    throw FormatError(path, "self-intersecting (--repair cannot fix this)");
   if (options.repair && !PMP::is_outward_oriented(mesh)) {
     PMP::orient_to_bound_a_volume(mesh);
     report.repairs.push_back("oriented the mesh to bound a volume");
@@ -154,7 +175,8 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
   for (const auto f : mesh.faces()) {
     std::array<std::uint32_t, 3> t{};
     int k = 0;
-    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[static_cast<std::size_t>(k++)] = static_cast<std::uint32_t>(v.idx());
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      t[static_cast<std::size_t>(k++)] = static_cast<std::uint32_t>(v.idx());
     result.mesh.triangles.push_back(t);
   }
   return result;

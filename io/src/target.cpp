@@ -19,7 +19,8 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
   if (options.resolution.has_value() == options.pitch.has_value()) {
     throw FormatError(path, "a mesh needs exactly one of --resolution R or --pitch P");
   }
-  if (options.resolution && !(*options.resolution > 0)) throw FormatError(path, "--resolution must be positive");
+  if (options.resolution && !(*options.resolution > 0))
+    throw FormatError(path, "--resolution must be positive");
   if (options.pitch && !(*options.pitch > 0)) throw FormatError(path, "--pitch must be positive");
 
   MeshTarget result;
@@ -31,8 +32,9 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
   } catch (const std::invalid_argument& e) {
     throw FormatError(path, e.what());
   }
-  result.grid = options.resolution ? geometry::grid_for_resolution(loaded.mesh, *options.resolution)
-                                   : geometry::VoxelGrid{*options.pitch, geometry::bounds_of(loaded.mesh).min};
+  result.grid = options.resolution
+                    ? geometry::grid_for_resolution(loaded.mesh, *options.resolution)
+                    : geometry::VoxelGrid{*options.pitch, geometry::bounds_of(loaded.mesh).min};
   if (options.origin) result.grid.origin = *options.origin;
   std::vector<geometry::Cell> cells;
   try {
@@ -40,15 +42,18 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
   } catch (const std::exception& e) {  // NotASolid, a grid too fine
     throw FormatError(path, e.what());
   }
-  result.voxelise_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.voxelise_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (cells.empty()) {
-    throw FormatError(path, "the mesh covers no cell centre of the grid (pitch " + std::to_string(result.grid.pitch) + ")");
+    throw FormatError(path, "the mesh covers no cell centre of the grid (pitch " +
+                                std::to_string(result.grid.pitch) + ")");
   }
 
   planning::GridMapping mapping{{0, 0, 0}, result.grid.pitch, result.grid.origin};
   try {
     result.scenario = planning::scenario_from_grid_cells(stem(path), cells, mapping);
-    const geometry::GroundedConnectivity grounding = geometry::analyse_grounded_connectivity(result.scenario.target);
+    const geometry::GroundedConnectivity grounding =
+        geometry::analyse_grounded_connectivity(result.scenario.target);
     result.floating_voxels = grounding.floating.size();
     result.floating_parts = grounding.floating_components;
     if (options.keep_grounded_only && !grounding.is_grounded()) {
@@ -60,7 +65,8 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
       }
       result.dropped_voxels = grounding.floating.size();
       const planning::GridMapping shifted = *result.scenario.grid;
-      result.scenario = planning::make_scenario(stem(path), geometry::Configuration(std::move(kept)));
+      result.scenario =
+          planning::make_scenario(stem(path), geometry::Configuration(std::move(kept)));
       result.scenario.grid = shifted;  // the lowest layer (grounded) did not move
     }
   } catch (const std::invalid_argument& e) {

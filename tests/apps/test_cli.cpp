@@ -163,6 +163,94 @@ TEST(Cli, BadVoxelFiles) {
                    "unknown extension");
   expect_bad_input("convert " + example("block_6x6x6.json"), "needs -o");
 }
+// Two unit-aligned boxes as an OFF mesh: one standing on z = 0, one floating above it (optional).
+std::string box_mesh(const std::string& name, bool with_floating_box) {
+  std::ostringstream off;
+  const int boxes = with_floating_box ? 2 : 1;
+  off << "OFF\n" << 8 * boxes << " " << 12 * boxes << " 0\n";
+  const double lo[2][3] = {{0, 0, 0}, {0, 0, 5}}, hi[2][3] = {{4, 3, 2}, {2, 2, 7}};
+  for (int b = 0; b < boxes; ++b)
+    for (int k = 0; k < 8; ++k)
+      off << (k & 1 ? hi[b][0] : lo[b][0]) << " " << (k & 2 ? hi[b][1] : lo[b][1]) << " "
+          << (k & 4 ? hi[b][2] : lo[b][2]) << "\n";
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int b = 0; b < boxes; ++b)
+    for (const auto& q : quads) {
+      off << "3 " << 8 * b + q[0] << " " << 8 * b + q[1] << " " << 8 * b + q[2] << "\n";
+      off << "3 " << 8 * b + q[0] << " " << 8 * b + q[2] << " " << 8 * b + q[3] << "\n";
+    }
+  return write_temp(name, off.str());
+}
+
+TEST(Cli, VoxelizeWritesEveryFormatAndTimesItsPhases) {
+  const std::string mesh = box_mesh("box.off", false);
+  for (const char* ext : {".json", ".txt", ".binvox", ".vox"}) {
+    const std::string out = temp(std::string("box") + ext);
+    const CommandResult r = voxplan("voxelize " + mesh + " --pitch 1 --timings -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("voxels: 24"), std::string::npos) << r.out;
+    std::istringstream lines(r.err);
+    std::string line;
+    for (const char* phase : {"read", "validate", "voxelise", "write"}) {
+      ASSERT_TRUE(std::getline(lines, line));
+      EXPECT_TRUE(line.rfind(std::string(phase) + ": ", 0) == 0 && line.size() > 4 &&
+                  line.substr(line.size() - 2) == " s")
+          << line;
+    }
+    EXPECT_FALSE(std::getline(lines, line)) << "extra stderr: " << line;
+    const CommandResult order = voxplan("order " + out);
+    EXPECT_EQ(order.exit_code, 0) << order.err;
+    EXPECT_NE(order.out.find(": 24 voxels"), std::string::npos) << order.out;
+  }
+}
+
+TEST(Cli, OrderTakesAMeshWithGridOptions) {
+  const std::string mesh = box_mesh("box.off", false);
+  const CommandResult r =
+      voxplan("order " + mesh + " --resolution 8 --rotate 0,0,90 --json " + temp("o.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(": 192 voxels"), std::string::npos)
+      << r.out;  // pitch 4/8: 6 x 8 x 4 cells once rotated
+  expect_bad_input("order " + mesh, "needs exactly one of --resolution R or --pitch P");
+  expect_bad_input("order " + mesh + " --pitch 1 --resolution 3", "needs exactly one of");
+  expect_bad_input("order " + mesh + " --pitch -1", "--pitch must be positive");
+  expect_bad_input("order " + mesh + " --pitch 1 --rotate 1,2", "three numbers");
+}
+
+TEST(Cli, VoxelizeReportsAndDropsFloatingParts) {
+  const std::string mesh = box_mesh("two.off", true);
+  const CommandResult kept = voxplan("voxelize " + mesh + " --pitch 1 -o " + temp("all.json"));
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  EXPECT_NE(kept.out.find("floating: 8 voxels in 1 parts do not reach the base"), std::string::npos)
+      << kept.out;
+  expect_bad_input("order " + temp("all.json"), "not connected to the base");
+  const CommandResult grounded =
+      voxplan("voxelize " + mesh + " --pitch 1 --keep grounded -o " + temp("ground.json"));
+  ASSERT_EQ(grounded.exit_code, 0) << grounded.err;
+  EXPECT_NE(grounded.out.find("(dropped: --keep grounded)"), std::string::npos) << grounded.out;
+  EXPECT_NE(grounded.out.find("voxels: 24"), std::string::npos) << grounded.out;
+  EXPECT_EQ(voxplan("order " + temp("ground.json")).exit_code, 0);
+}
+
+TEST(Cli, VoxelizeRefusesBadMeshes) {
+  expect_bad_input("voxelize /nonexistent.off --pitch 1 -o " + temp("x.json"), "cannot open file");
+  expect_bad_input(
+      "voxelize " + write_temp("g.off", "OFF\n3 1 0\n0 0 0\n") + " --pitch 1 -o " + temp("x.json"),
+      "cannot read the mesh");
+  expect_bad_input("voxelize " +
+                       write_temp("open.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n") +
+                       " --pitch 1 -o " + temp("x.json"),
+                   "not closed: 3 border edges");
+  expect_bad_input("voxelize " + box_mesh("b.off", false) + " --pitch 1 -o " + temp("x.stl"),
+                   "unknown extension");
+  expect_bad_input(
+      "voxelize " + box_mesh("b.off", false) + " --pitch 1 --keep all -o " + temp("x.json"),
+      "--keep takes 'grounded'");
+  expect_bad_input("voxelize " + box_mesh("b.off", false) + " --pitch 100 -o " + temp("x.json"),
+                   "covers no cell centre");
+}
+
 TEST(Cli, RefusesToOverwriteTheScenario) {
   const std::string scenario = write_temp("keep.json", R"({"voxels": [[0,0,1]]})");
   expect_bad_input("order " + scenario + " --json " + scenario, "would overwrite the scenario");

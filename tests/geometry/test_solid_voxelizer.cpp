@@ -57,7 +57,8 @@ TEST(SolidVoxelizer, SealedCavityStaysEmptyButItsBoundaryIsSolid) {
   testing::TriangleMesh m = testing::box({0, 0, 0}, {6, 6, 6});
   add_box(m, {1.5, 1.5, 1.5}, {4.5, 4.5, 4.5}, /*inward=*/true);
   const auto expected = cells_where(-2, 8, [](double x, double y, double z) {
-    return in_box(x, y, z, {0, 0, 0}, {6, 6, 6}) && !in_open_box(x, y, z, {1.5, 1.5, 1.5}, {4.5, 4.5, 4.5});
+    return in_box(x, y, z, {0, 0, 0}, {6, 6, 6}) &&
+           !in_open_box(x, y, z, {1.5, 1.5, 1.5}, {4.5, 4.5, 4.5});
   });
   EXPECT_EQ(sorted(voxelize_solid(m, kUnit)), sorted(expected));
 }
@@ -76,7 +77,8 @@ TEST(SolidVoxelizer, NestedShellsFollowTheParityRule) {
 TEST(SolidVoxelizer, OrientationDoesNotMatter) {
   testing::TriangleMesh inward;
   add_box(inward, {0, 0, 0}, {3, 3, 3}, true);
-  EXPECT_EQ(sorted(voxelize_solid(inward, kUnit)), sorted(voxelize_solid(testing::box({0, 0, 0}, {3, 3, 3}), kUnit)));
+  EXPECT_EQ(sorted(voxelize_solid(inward, kUnit)),
+            sorted(voxelize_solid(testing::box({0, 0, 0}, {3, 3, 3}), kUnit)));
 }
 
 TEST(SolidVoxelizer, OctahedronWithVerticesAndEdgesOnRays) {
@@ -96,10 +98,12 @@ TEST(SolidVoxelizer, AgreesWithTheExactReferenceOnCurvedAndRotatedShapes) {
   for (auto& [name, mesh] : shapes) {
     for (int trial = 0; trial < 3; ++trial) {
       VoxelGrid grid = grid_for_resolution(mesh, 10 + 5 * trial);
-      if (trial == 2) grid.origin = {-0.5, -0.5, -0.5};  // centres through vertices of the octahedron
+      if (trial == 2)
+        grid.origin = {-0.5, -0.5, -0.5};  // centres through vertices of the octahedron
       const auto ours = sorted(voxelize_solid(mesh, grid));
       const auto reference = sorted(voxelize_solid_reference(mesh, grid));
-      EXPECT_EQ(ours, reference) << name << " trial " << trial << ": " << ours.size() << " vs " << reference.size();
+      EXPECT_EQ(ours, reference) << name << " trial " << trial << ": " << ours.size() << " vs "
+                                 << reference.size();
       EXPECT_FALSE(ours.empty());
     }
   }
@@ -107,7 +111,8 @@ TEST(SolidVoxelizer, AgreesWithTheExactReferenceOnCurvedAndRotatedShapes) {
 
 TEST(SolidVoxelizer, RefusesAnOpenMesh) {
   testing::TriangleMesh m = testing::box({0, 0, 0}, {3, 3, 3});
-  m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4);  // the top face: the box is open
+  m.triangles.erase(m.triangles.begin() + 2,
+                    m.triangles.begin() + 4);  // the top face: the box is open
   // Some column sees one crossing only.
   bool refused = false;
   try {

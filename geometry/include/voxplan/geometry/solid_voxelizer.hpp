@@ -1,11 +1,11 @@
 // Exact solid voxelisation of a closed triangle mesh.
 #pragma once
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <functional>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "voxplan/geometry/lattice.hpp"
@@ -41,20 +41,20 @@ struct VoxelizeOptions {
 };
 
 /// The cells (i, j, k) of `grid` whose exact centre lies inside the closed mesh or on its boundary.
-/// Several shells follow the parity rule (a sealed cavity stays empty, a shell inside it is filled);
-/// orientation does not matter.
+/// Several shells follow the parity rule (a sealed cavity stays empty, a shell inside it is
+/// filled); orientation does not matter.
 ///
-/// Method: one vertical ray per grid column. Triangles are bucketed by the columns their xy-bounding
-/// boxes cover; for each candidate the ray is decided exactly — interval arithmetic first, exact
-/// rationals (GMP) when an interval cannot decide. Rays through edges and vertices are resolved by
-/// symbolic perturbation of the ray, (x + e, y + e^2), so every crossing of the surface is counted
-/// exactly once; the unperturbed ray still records every point where it touches the surface
-/// (including vertical faces it runs along), and those cells are in. Cells between pairs of
+/// Method: one vertical ray per grid column. Triangles are bucketed by the columns their
+/// xy-bounding boxes cover; for each candidate the ray is decided exactly — interval arithmetic
+/// first, exact rationals (GMP) when an interval cannot decide. Rays through edges and vertices are
+/// resolved by symbolic perturbation of the ray, (x + e, y + e^2), so every crossing of the surface
+/// is counted exactly once; the unperturbed ray still records every point where it touches the
+/// surface (including vertical faces it runs along), and those cells are in. Cells between pairs of
 /// crossings, and touched cells, are filled per column.
 /// @pre the mesh is closed (every edge shared by two triangles); otherwise NotASolid may be thrown.
 /// Cells come out row by row (j), then column (i), then k.
-/// Complexity: O(T·c + C·(k log k) + cells) for T triangles covering c columns each, C columns and k
-/// candidates per column — it grows with columns and crossings, not with cells tested. Rows are
+/// Complexity: O(T·c + C·(k log k) + cells) for T triangles covering c columns each, C columns and
+/// k candidates per column — it grows with columns and crossings, not with cells tested. Rows are
 /// shared among `threads` workers.
 std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid,
                                  const VoxelizeOptions& options = {});
@@ -65,7 +65,9 @@ std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid
 std::vector<Cell> voxelize_solid_reference(const TriangleMesh& mesh, const VoxelGrid& grid);
 
 /// Baseline for speed comparisons: the same per-centre classification with
-/// Exact_predicates_inexact_constructions_kernel, centres rounded to double (not the exact contract).
-std::vector<Cell> voxelize_solid_per_centre_inexact(const TriangleMesh& mesh, const VoxelGrid& grid);
+/// Exact_predicates_inexact_constructions_kernel, centres rounded to double (not the exact
+/// contract).
+std::vector<Cell> voxelize_solid_per_centre_inexact(const TriangleMesh& mesh,
+                                                    const VoxelGrid& grid);
 
 }  // namespace voxplan::geometry
