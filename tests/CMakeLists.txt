@@ -27,8 +27,8 @@ voxplan_add_test(test_planning
 # Real meshes: a few of CGAL's sample meshes from Debian's libcgal-demo, extracted at configure time.
 set(VOXPLAN_CGAL_DATA ${CMAKE_CURRENT_BINARY_DIR}/data/cgal)
 set(cgal_data_archive /usr/share/doc/libcgal-dev/data.tar.gz)
-set(cgal_meshes cube.off knot1.off bunny00.off cheese.off cube-ouvert.off blobby_3cc.off elephant-with-holes.off)
-if(EXISTS ${cgal_data_archive} AND NOT EXISTS ${VOXPLAN_CGAL_DATA}/bunny00.off)
+set(cgal_meshes cube.off knot1.off bunny00.off armadillo.off cheese.off cube-ouvert.off blobby_3cc.off elephant-with-holes.off)
+if(EXISTS ${cgal_data_archive} AND NOT EXISTS ${VOXPLAN_CGAL_DATA}/armadillo.off)
   file(MAKE_DIRECTORY ${VOXPLAN_CGAL_DATA})
   list(TRANSFORM cgal_meshes PREPEND data/meshes/ OUTPUT_VARIABLE cgal_members)
   execute_process(COMMAND tar xzf ${cgal_data_archive} -C ${VOXPLAN_CGAL_DATA} --strip-components=2 ${cgal_members})
