@@ -14,7 +14,7 @@ endfunction()
 
 voxplan_add_test(test_geometry
   geometry/test_lattice.cpp geometry/test_configuration.cpp geometry/test_connectivity.cpp
-  geometry/test_shape_analysis.cpp geometry/test_solid_voxelizer.cpp
+  geometry/test_shape_analysis.cpp geometry/test_solid_voxelizer.cpp geometry/test_mesh_transform.cpp
   LIBS voxplan::geometry)
 voxplan_add_test(test_graphs
   graphs/test_slice_graph.cpp graphs/test_ground_reachability.cpp graphs/test_pillar_contraction.cpp
