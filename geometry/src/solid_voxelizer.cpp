@@ -75,8 +75,9 @@ int orientation(const Vec& a, const Vec& b, const GridCoordinate& qx, const Grid
   const double l = dx1 * dy2, r = dy1 * dx2, f = l - r;
   // Errors: the four differences and two products each round once (relative 2^-52 each under any
   // rounding mode), the final difference once more, plus the coordinates' own errors.
+  // (0x1p-1000 covers underflow in the products, where relative bounds do not hold.)
   const double bound = 0x1p-49 * (std::abs(l) + std::abs(r)) + std::abs(dx1) * fy.error * 1.01 +
-                       std::abs(dy1) * fx.error * 1.01;
+                       std::abs(dy1) * fx.error * 1.01 + 0x1p-1000;
   if (f > bound) return 1;
   if (f < -bound) return -1;
   const Interval g = (Interval(b[0]) - Interval(a[0])) * (qy.interval() - Interval(a[1])) -
