@@ -1,0 +1,56 @@
+// Pose graphs of the two robot kinds over the current structure (paper §II). Both are implicit:
+// neighbours are computed from the structure's occupancy, so a placement updates them in O(1) by
+// updating the structure (see Structure::place), with no graph to rebuild.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "voxplan/planning/robot_model.hpp"
+#include "voxplan/planning/structure.hpp"
+
+namespace voxplan::planning {
+
+/// A SOLL-E stance: two distinct, edge-adjacent footholds, stored in a canonical order.
+struct Stance {
+  Face a;
+  Face b;
+  friend bool operator==(const Stance&, const Stance&) = default;
+  /// The stance of two feet in canonical order (the smaller face first).
+  static Stance of(const Face& f, const Face& g);
+};
+
+/// Hash of a stance.
+struct StanceHash {
+  std::size_t operator()(const Stance& s) const noexcept {
+    return FaceHash{}(s.a) * 31 + FaceHash{}(s.b);
+  }
+};
+
+/// How two footholds are edge-adjacent: in one plane (flat), around a convex edge of one cell, or
+/// across a concave corner.
+enum class Adjacency : std::uint8_t { flat, convex, concave };
+
+/// The footholds edge-adjacent to foothold `f`, with how, for the stance kinds `model` allows:
+/// for each d perpendicular to the normal n of f = (c, n): flat (c + d, n), convex (c, d), concave
+/// (c + n + d, -d), whichever are footholds. @pre f is a foothold. O(1) (at most 12 candidates).
+std::vector<std::pair<Face, Adjacency>> adjacent_footholds(const Structure& s, const Face& f,
+                                                           const SolleModel& model);
+
+/// True if the two faces form a stance on `s`: both footholds, distinct, edge-adjacent. O(1).
+bool is_stance(const Structure& s, const Face& f, const Face& g, const SolleModel& model);
+
+/// The cells a stance occupies: the outside cells of its two feet (one or two cells).
+std::vector<Cell> stance_cells(const Stance& stance);
+
+/// The stances one SOLL-E move away: one foot stays, the other swings to another foothold
+/// edge-adjacent to the fixed one. O(1).
+std::vector<Stance> stance_moves(const Structure& s, const Stance& stance, const SolleModel& model);
+
+/// Every stance on `s`. O(footholds).
+std::vector<Stance> all_stances(const Structure& s, const SolleModel& model);
+
+/// The cells one MMIC-I move away from `cell`: face-adjacent occupied cells. O(1).
+std::vector<Cell> crawler_moves(const Structure& s, const Cell& cell);
+
+}  // namespace voxplan::planning
