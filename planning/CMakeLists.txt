@@ -1,3 +1,3 @@
 voxplan_add_library(planning
-  SOURCES src/scenario.cpp src/team_assignment.cpp src/structure.cpp src/pose_graph.cpp
+  SOURCES src/scenario.cpp src/team_assignment.cpp src/structure.cpp src/pose_graph.cpp src/reservation_table.cpp
   DEPENDS voxplan::graphs)

@@ -1,0 +1,204 @@
+// Multi-Label A* in space and time (Grenouilleau, van Hoeve, Hooker, ICAPS 2019; paper §II): one
+// robot's path through an ordered list of goals and on to its dedicated endpoint (Ma, Li, Kumar,
+// Koenig 2017), around the reservations of the robots planned before it.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "voxplan/planning/reservation_table.hpp"
+
+namespace voxplan::planning {
+
+/// The outcome of a planning request, OMPL-style: an enum with operator bool and to_string.
+struct PlannerStatus {
+  enum Code : std::uint8_t { solved, no_path, expansion_limit };
+  Code code = no_path;
+  explicit operator bool() const { return code == solved; }
+  std::string to_string() const {
+    return code == solved ? "solved" : code == no_path ? "no path" : "expansion limit reached";
+  }
+};
+
+/// One robot's request. `Pose` comes from the space (a SOLL-E stance, an MMIC-I cell).
+template <class Pose>
+struct MultiLabelRequest {
+  struct Goal {
+    std::vector<Pose> poses;  ///< reach any of them...
+    int dwell = 0;            ///< ...then stay there this many steps (loading, handing off)
+  };
+  Pose start;
+  std::int64_t start_time = 0;
+  std::vector<Goal> goals;  ///< in this order
+  Pose endpoint;            ///< where the path ends; the robot may wait there for ever
+};
+
+/// A path: the pose at start_time, start_time + 1, ..., arrival at the endpoint.
+template <class Pose>
+struct MultiLabelPath {
+  PlannerStatus status;
+  std::vector<Pose> poses;
+  /// For each goal, the step at which its dwell starts (the robot is at the goal pose from then on
+  /// for `dwell` steps).
+  std::vector<std::int64_t> goal_times;
+  std::size_t expansions = 0;
+};
+
+/// Limits of one search.
+struct SearchLimits {
+  std::size_t max_expansions = 2'000'000;
+};
+
+/// Cells of a pose at an instant, and of a move or wait between two instants, must be free of other
+/// robots' reservations; the endpoint must be free for ever from the arrival on.
+///
+/// The space provides `Pose`, `PoseHash`, `neighbours(pose, out)`, `cells(pose, out)` and
+/// `heuristic(a, b)`: a lower bound on the moves from a to b, consistent (it changes by at most one
+/// per move). The label of a state counts the goals done; h(pose, label) adds the heuristic to the
+/// current goal, the dwells, and the heuristic distances between the remaining goals and the
+/// endpoint, so it stays admissible and consistent and A* returns a path of minimum arrival time.
+/// Each move and each wait take one step. Complexity: O(E log E) in the expanded states E.
+template <class Space>
+MultiLabelPath<typename Space::Pose> multi_label_astar(
+    const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
+    const ReservationTable& table, RobotId robot, const SearchLimits& limits = {}) {
+  using Pose = typename Space::Pose;
+  MultiLabelPath<Pose> result;
+  const std::size_t goal_count = request.goals.size();
+
+  // Heuristic to the end from each label's goal set onwards.
+  auto to_set = [&](const Pose& p, const std::vector<Pose>& set) {
+    int best = std::numeric_limits<int>::max();
+    for (const Pose& q : set) best = std::min(best, space.heuristic(p, q));
+    return best;
+  };
+  std::vector<std::int64_t> rest(goal_count + 1, 0);  // from reaching goal l's pose to the end
+  for (std::size_t l = goal_count; l-- > 0;) {
+    const std::vector<Pose>& here = request.goals[l].poses;
+    std::int64_t next = std::numeric_limits<int>::max();
+    if (l + 1 < goal_count) {
+      for (const Pose& p : here)
+        next = std::min<std::int64_t>(next, to_set(p, request.goals[l + 1].poses));
+    } else {
+      for (const Pose& p : here)
+        next = std::min<std::int64_t>(next, space.heuristic(p, request.endpoint));
+    }
+    rest[l] = request.goals[l].dwell + next + (l + 1 < goal_count ? rest[l + 1] : 0);
+  }
+  auto h = [&](const Pose& p, std::size_t label) -> std::int64_t {
+    if (label == goal_count) return space.heuristic(p, request.endpoint);
+    return to_set(p, request.goals[label].poses) + rest[label];
+  };
+  auto is_goal_pose = [&](const Pose& p, std::size_t label) {
+    const auto& poses = request.goals[label].poses;
+    return std::find(poses.begin(), poses.end(), p) != poses.end();
+  };
+
+  std::vector<Cell> cells_a, cells_b;
+  auto free_at = [&](const Pose& p, Tick tick) {
+    cells_a.clear();
+    space.cells(p, cells_a);
+    return std::all_of(cells_a.begin(), cells_a.end(),
+                       [&](const Cell& c) { return table.is_free(c, tick, robot); });
+  };
+  auto can_step = [&](const Pose& from, const Pose& to, std::int64_t t) {
+    cells_b.clear();
+    space.cells(from, cells_b);
+    space.cells(to, cells_b);
+    for (const Cell& c : cells_b) {
+      if (!table.is_free(c, move_after(t), robot)) return false;
+    }
+    return free_at(to, instant(t + 1));
+  };
+  auto can_park = [&](const Pose& p, std::int64_t t) {
+    cells_a.clear();
+    space.cells(p, cells_a);
+    return std::all_of(cells_a.begin(), cells_a.end(),
+                       [&](const Cell& c) { return table.is_free_from(c, instant(t), robot); });
+  };
+
+  struct Node {
+    Pose pose;
+    std::int64_t t;
+    std::uint32_t label;
+    std::int64_t parent;  // index into nodes, -1 for the start
+  };
+  struct Key {
+    Pose pose;
+    std::int64_t t;
+    std::uint32_t label;
+    bool operator==(const Key& o) const { return t == o.t && label == o.label && pose == o.pose; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept {
+      return typename Space::PoseHash{}(k.pose) ^
+             (static_cast<std::size_t>(k.t) * 0x9E3779B97F4A7C15ULL) ^ (k.label * 0x85EBCA6BULL);
+    }
+  };
+  std::vector<Node> nodes;
+  std::unordered_map<Key, std::int64_t, KeyHash> seen;
+  using Entry = std::tuple<std::int64_t, std::int64_t, std::int64_t>;  // f, -g, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  auto push = [&](const Pose& p, std::int64_t t, std::uint32_t label, std::int64_t parent) {
+    if (!seen.emplace(Key{p, t, label}, static_cast<std::int64_t>(nodes.size())).second) return;
+    nodes.push_back({p, t, label, parent});
+    open.emplace(t - request.start_time + h(p, label), -(t - request.start_time),
+                 static_cast<std::int64_t>(nodes.size()) - 1);
+  };
+
+  if (!free_at(request.start, instant(request.start_time)))
+    return result;  // no_path: the start is taken
+  push(request.start, request.start_time, 0, -1);
+  std::vector<Pose> next;
+  while (!open.empty()) {
+    if (result.expansions >= limits.max_expansions) {
+      result.status.code = PlannerStatus::expansion_limit;
+      return result;
+    }
+    const auto [f, minus_g, index] = open.top();
+    open.pop();
+    ++result.expansions;
+    const Node node = nodes[static_cast<std::size_t>(index)];
+    if (node.label == goal_count && node.pose == request.endpoint && can_park(node.pose, node.t)) {
+      // Rebuild the path; a dwell appears as repeated poses.
+      std::vector<const Node*> chain;
+      for (std::int64_t k = index; k >= 0; k = nodes[static_cast<std::size_t>(k)].parent)
+        chain.push_back(&nodes[static_cast<std::size_t>(k)]);
+      std::reverse(chain.begin(), chain.end());
+      result.goal_times.assign(goal_count, 0);
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        if (k > 0) {
+          for (std::int64_t t = chain[k - 1]->t + 1; t < chain[k]->t; ++t)
+            result.poses.push_back(chain[k - 1]->pose);
+          if (chain[k]->label != chain[k - 1]->label)
+            result.goal_times[chain[k - 1]->label] = chain[k - 1]->t;
+        }
+        result.poses.push_back(chain[k]->pose);
+      }
+      result.status.code = PlannerStatus::solved;
+      return result;
+    }
+    // Dwell at the current goal: stay `dwell` steps, then the label advances.
+    if (node.label < goal_count && is_goal_pose(node.pose, node.label)) {
+      const int dwell = request.goals[node.label].dwell;
+      bool clear = true;
+      for (std::int64_t t = node.t; t < node.t + dwell && clear; ++t)
+        clear = can_step(node.pose, node.pose, t);
+      if (clear) push(node.pose, node.t + dwell, node.label + 1, index);
+    }
+    // Wait, or move.
+    if (can_step(node.pose, node.pose, node.t)) push(node.pose, node.t + 1, node.label, index);
+    next.clear();
+    space.neighbours(node.pose, next);
+    for (const Pose& p : next) {
+      if (can_step(node.pose, p, node.t)) push(p, node.t + 1, node.label, index);
+    }
+  }
+  return result;  // no_path
+}
+
+}  // namespace voxplan::planning

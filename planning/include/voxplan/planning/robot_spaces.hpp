@@ -1,0 +1,67 @@
+// The two robot kinds as search spaces for multi_label_astar.
+#pragma once
+
+#include <cstdlib>
+
+#include "voxplan/planning/pose_graph.hpp"
+
+namespace voxplan::planning {
+
+/// SOLL-E: stances on the structure's footholds; each move swings one foot.
+struct SolleSpace {
+  using Pose = Stance;
+  using PoseHash = StanceHash;
+  const Structure& structure;
+  SolleModel model;
+
+  void neighbours(const Stance& s, std::vector<Stance>& out) const {
+    const auto moves = stance_moves(structure, s, model);
+    out.insert(out.end(), moves.begin(), moves.end());
+  }
+  void cells(const Stance& s, std::vector<Cell>& out) const {
+    const auto c = stance_cells(s);
+    out.insert(out.end(), c.begin(), c.end());
+  }
+  /// The paper's Manhattan distance from the feet to the target's, as a lower bound on the moves.
+  /// A move keeps one foot and swings the other to a foothold edge-adjacent to the kept one, so the
+  /// swung face centre travels at most 2 cells (4 half cells): the sum of both feet's centres, and
+  /// each foot's distance to its match, change by at most 4 half cells per move. The larger of the
+  /// two bounds, divided by 4 and rounded up, never overestimates and changes by at most one.
+  static int heuristic(const Stance& s, const Stance& g) {
+    const int straight = face_distance(s.a, g.a) + face_distance(s.b, g.b);
+    const int crossed = face_distance(s.a, g.b) + face_distance(s.b, g.a);
+    const Cell mid = centre(s.a) + centre(s.b), goal = centre(g.a) + centre(g.b);
+    const int midpoint =
+        std::abs(mid.x - goal.x) + std::abs(mid.y - goal.y) + std::abs(mid.z - goal.z);
+    return (std::max(std::min(straight, crossed), midpoint) + 3) / 4;
+  }
+  /// A face centre in half cells (up to a common offset).
+  static Cell centre(const Face& f) { return f.cell + f.cell + geometry::offset(f.normal); }
+  /// Manhattan distance between face centres, in half cells.
+  static int face_distance(const Face& f, const Face& g) {
+    const Cell a = centre(f), b = centre(g);
+    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+  }
+};
+
+/// MMIC-I: occupied cells; each move crawls to a face-adjacent occupied cell.
+struct CrawlerSpace {
+  using Pose = Cell;
+  struct PoseHash {
+    std::size_t operator()(const Cell& c) const noexcept {
+      return static_cast<std::size_t>(geometry::pack(c) * 0x9E3779B97F4A7C15ULL);
+    }
+  };
+  const Structure& structure;
+
+  void neighbours(const Cell& c, std::vector<Cell>& out) const {
+    const auto moves = crawler_moves(structure, c);
+    out.insert(out.end(), moves.begin(), moves.end());
+  }
+  static void cells(const Cell& c, std::vector<Cell>& out) { out.push_back(c); }
+  static int heuristic(const Cell& a, const Cell& b) {
+    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+  }
+};
+
+}  // namespace voxplan::planning
