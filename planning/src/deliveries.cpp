@@ -1,0 +1,191 @@
+#include "voxplan/planning/deliveries.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <queue>
+#include <random>
+#include <unordered_set>
+
+#include "voxplan/planning/robot_spaces.hpp"
+
+namespace voxplan::planning {
+
+namespace {
+
+constexpr Direction kUp = Direction::plus_z;
+
+// The base cells of the outermost ring, in order around the rectangle.
+std::vector<Cell> ring(const BaseRectangle& b) {
+  std::vector<Cell> cells;
+  for (std::int32_t x = b.min.x; x <= b.max.x; ++x) cells.push_back({x, b.min.y, 0});
+  for (std::int32_t y = b.min.y + 1; y <= b.max.y; ++y) cells.push_back({b.max.x, y, 0});
+  for (std::int32_t x = b.max.x - 1; x >= b.min.x && b.max.y > b.min.y; --x)
+    cells.push_back({x, b.max.y, 0});
+  for (std::int32_t y = b.max.y - 1; y > b.min.y && b.max.x > b.min.x; --y)
+    cells.push_back({b.min.x, y, 0});
+  return cells;
+}
+
+void reserve_path(ReservationTable& table, const std::vector<Stance>& poses, std::int64_t start,
+                  RobotId robot) {
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const std::int64_t t = start + static_cast<std::int64_t>(k);
+    for (const Cell& c : stance_cells(poses[k])) table.reserve(c, instant(t), robot);
+    if (k + 1 < poses.size()) {
+      for (const Cell& c : stance_cells(poses[k])) table.reserve(c, move_after(t), robot);
+      for (const Cell& c : stance_cells(poses[k + 1])) table.reserve(c, move_after(t), robot);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& structure,
+                                  std::size_t count) {
+  const std::vector<Cell> cells = ring(scenario.base);
+  std::vector<Stance> endpoints;
+  auto usable = [&](const Cell& c) {
+    const int to_depot = std::abs(c.x - scenario.depot.x) + std::abs(c.y - scenario.depot.y);
+    return to_depot > 2 && structure.is_foothold({c, kUp});
+  };
+  // Two ring cells per endpoint, then one left free.
+  for (std::size_t i = 0; i + 1 < cells.size() && endpoints.size() < count;) {
+    if (usable(cells[i]) && usable(cells[i + 1])) {
+      endpoints.push_back(Stance::of({cells[i], kUp}, {cells[i + 1], kUp}));
+      i += 3;
+    } else {
+      ++i;
+    }
+  }
+  if (endpoints.size() < count) {
+    throw IllFormedScenario("the base's rim holds " + std::to_string(endpoints.size()) +
+                            " robot endpoints, " + std::to_string(count) +
+                            " robots need a larger base");
+  }
+  return endpoints;
+}
+
+std::vector<Stance> depot_stances(const Structure& structure, const BaseCell& depot,
+                                  const SolleModel& model) {
+  const Face top{{depot.x, depot.y, 0}, kUp};
+  std::vector<Stance> result;
+  if (!structure.is_foothold(top)) return result;
+  for (const auto& [g, kind] : adjacent_footholds(structure, top, model))
+    result.push_back(Stance::of(top, g));
+  return result;
+}
+
+std::vector<Stance> handoff_stances(const Structure& structure, const Cell& cell,
+                                    const SolleModel& model) {
+  std::vector<Stance> result;
+  for (const Direction side : geometry::kDirections) {
+    const Cell beside = geometry::neighbour(cell, side);
+    for (const Direction d : geometry::kDirections) {
+      const Face f{geometry::neighbour(beside, geometry::opposite(d)),
+                   d};  // a foot whose outside is `beside`
+      if (!structure.is_foothold(f)) continue;
+      for (const auto& [g, kind] : adjacent_footholds(structure, f, model)) {
+        const Stance s = Stance::of(f, g);
+        const auto occupied = stance_cells(s);
+        if (std::find(occupied.begin(), occupied.end(), cell) != occupied.end()) continue;
+        if (std::find(result.begin(), result.end(), s) == result.end()) result.push_back(s);
+      }
+    }
+  }
+  return result;
+}
+
+Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
+                     DeliveryStats* stats) {
+  const auto started = std::chrono::steady_clock::now();
+  Structure structure(scenario);
+  for (const Cell& c : scenario.target.cells()) structure.place(c);
+  const SolleModel& model = options.model.soll_e;
+  const Timings& timings = options.model.timings;
+  const SolleSpace space{structure, model};
+
+  const std::vector<Stance> endpoints = rim_endpoints(scenario, structure, options.robots);
+  const std::vector<Stance> loading = depot_stances(structure, scenario.depot, model);
+  if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
+  // Task cells: free cells face-adjacent to the structure with somewhere to hand off.
+  std::vector<Cell> task_cells;
+  for (const Cell& v : scenario.target.cells()) {
+    for (const Direction d : geometry::kDirections) {
+      const Cell c = geometry::neighbour(v, d);
+      if (c.z >= 1 && !structure.is_occupied(c) &&
+          std::find(task_cells.begin(), task_cells.end(), c) == task_cells.end() &&
+          !handoff_stances(structure, c, model).empty()) {
+        task_cells.push_back(c);
+      }
+    }
+  }
+  std::sort(task_cells.begin(), task_cells.end());
+  if (task_cells.empty())
+    throw IllFormedScenario("no free cell beside the structure can be reached for a hand-off");
+
+  Plan plan;
+  plan.scenario = scenario.name;
+  plan.base = scenario.base;
+  plan.depot = scenario.depot;
+  plan.timings = timings;
+  plan.prebuilt = true;
+  ReservationTable table;
+  for (RobotId r = 0; r < options.robots; ++r) {
+    RobotTrajectory robot;
+    robot.id = r;
+    robot.kind = RobotKind::soll_e;
+    robot.role = Role::cargo;
+    robot.stances.push_back(endpoints[r]);
+    plan.robots.push_back(std::move(robot));
+    for (const Cell& c : stance_cells(endpoints[r])) table.reserve_from(c, instant(0), r);
+  }
+
+  std::mt19937_64 rng(options.seed);
+  std::vector<std::size_t> done(options.robots, 0);
+  using Free = std::pair<std::int64_t, RobotId>;
+  std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
+  for (RobotId r = 0; r < options.robots; ++r) free_at.emplace(0, r);
+  std::size_t expansions = 0;
+  while (!free_at.empty()) {
+    const auto [t, r] = free_at.top();
+    free_at.pop();
+    if (done[r] == options.tasks_per_robot) continue;
+    const Cell target = task_cells[rng() % task_cells.size()];
+    MultiLabelRequest<Stance> request{
+        endpoints[r],
+        t,
+        {{loading, timings.load}, {handoff_stances(structure, target, model), timings.handoff}},
+        endpoints[r]};
+    const auto path = multi_label_astar(space, request, table, r, options.limits);
+    expansions += path.expansions;
+    if (!path.status) {
+      throw std::runtime_error("robot " + std::to_string(r) + ", task " +
+                               std::to_string(done[r] + 1) + ": " + path.status.to_string());
+    }
+    reserve_path(table, path.poses, t, r);
+    auto& timeline = plan.robots[r].stances;
+    while (static_cast<std::int64_t>(timeline.size()) < t + 1) timeline.push_back(endpoints[r]);
+    timeline.insert(timeline.end(), path.poses.begin() + 1, path.poses.end());
+    plan.events.push_back({path.goal_times[0], PlanEvent::load, r, std::nullopt, std::nullopt});
+    plan.events.push_back({path.goal_times[1], PlanEvent::handoff, r, std::nullopt, target});
+    ++done[r];
+    free_at.emplace(t + static_cast<std::int64_t>(path.poses.size()) - 1, r);
+  }
+  for (const RobotTrajectory& robot : plan.robots) {
+    plan.makespan =
+        std::max<std::int64_t>(plan.makespan, static_cast<std::int64_t>(robot.stances.size()) - 1);
+  }
+  for (RobotTrajectory& robot : plan.robots)
+    robot.stances.resize(static_cast<std::size_t>(plan.makespan) + 1, endpoints[robot.id]);
+  std::sort(plan.events.begin(), plan.events.end(), [](const PlanEvent& a, const PlanEvent& b) {
+    return std::tie(a.t, a.robot, a.type) < std::tie(b.t, b.robot, b.type);
+  });
+  if (stats) {
+    stats->expansions = expansions;
+    stats->planning_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+  return plan;
+}
+
+}  // namespace voxplan::planning
