@@ -25,3 +25,8 @@ else()
   message(STATUS "bench_voxelize: OpenVDB not found, its comparison is left out")
 endif()
 voxplan_warnings(bench_voxelize)
+
+add_executable(bench_deliveries bench_deliveries.cpp)
+target_link_libraries(bench_deliveries PRIVATE voxplan::io voxplan::planning)
+target_compile_definitions(bench_deliveries PRIVATE VOXPLAN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+voxplan_warnings(bench_deliveries)

@@ -4,6 +4,8 @@
 //   voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]
 //   voxplan convert SCENARIO -o OUT
 //   voxplan voxelize MESH (--resolution R | --pitch P) [grid and transform options] -o OUT
+//   voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE]
+//   voxplan verify-plan SCENARIO PLAN_JSON
 //
 // SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh (with the grid
 // options of voxelize).
@@ -27,9 +29,12 @@
 #include "voxplan/io/format_error.hpp"
 #include "voxplan/io/graphviz.hpp"
 #include "voxplan/io/order_json.hpp"
+#include "voxplan/io/plan_json.hpp"
 #include "voxplan/io/scenario_json.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
+#include "voxplan/planning/deliveries.hpp"
+#include "voxplan/planning/plan_verifier.hpp"
 
 namespace {
 
@@ -48,6 +53,11 @@ constexpr const char* kUsage =
     "      allow (exactly) plus N random interleavings (default 100, seed 1)\n"
     "  voxplan convert SCENARIO -o OUT\n"
     "      write the target as OUT: .json scenario, .txt Goxel, .binvox or .vox\n"
+    "  voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE] [--depot-lead L]\n"
+    "      K SOLL-Es carry M voxels each from the depot to hand-off stances around the prebuilt\n"
+    "      structure (Multi-Label A*, dedicated endpoints); prints makespan and planning figures\n"
+    "  voxplan verify-plan SCENARIO PLAN_JSON\n"
+    "      check a plan with the independent verifier; exit 1 on the first fault\n"
     "  voxplan voxelize MESH (--resolution R | --pitch P) [--origin X,Y,Z] [--scale S] [--rotate "
     "X,Y,Z]\n"
     "                  [--translate X,Y,Z] [--repair] [--keep grounded] [--quiet] [--timings] -o "
@@ -357,6 +367,51 @@ int run_verify_order(const Arguments& args) {
   return valid ? 0 : kExitFault;
 }
 
+int run_deliveries(const Arguments& args) {
+  if (args.positional.size() != 1) throw UsageError("deliveries takes one SCENARIO");
+  if (!args.option("--robots") || !args.option("--tasks"))
+    throw UsageError("deliveries needs --robots K and --tasks M");
+  planning::DeliveryOptions options;
+  options.robots = args.number("--robots", 0);
+  options.tasks_per_robot = args.number("--tasks", 0);
+  options.seed = args.number("--seed", 1);
+  options.depot_lead = static_cast<std::int64_t>(args.number("--depot-lead", 8));
+  if (options.robots == 0) throw UsageError("--robots must be at least 1");
+  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
+  planning::DeliveryStats stats;
+  planning::Plan plan;
+  try {
+    plan = planning::plan_deliveries(scenario, options, &stats);
+  } catch (const planning::IllFormedScenario& e) {
+    throw io::FormatError(
+        args.positional[0],
+        std::string("ill-formed for ") + std::to_string(options.robots) + " robots: " + e.what());
+  }
+  std::printf(
+      "deliveries: %zu robots x %zu tasks on %s (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
+      options.robots, options.tasks_per_robot, scenario.name.c_str(), plan.base.min.x,
+      plan.base.min.y, plan.base.max.x, plan.base.max.y, plan.depot.x, plan.depot.y);
+  std::printf("makespan: %lld steps\nplanning: %.3f s, %zu A* expansions (%.0f expansions/s)\n",
+              static_cast<long long>(plan.makespan), stats.planning_seconds, stats.expansions,
+              static_cast<double>(stats.expansions) / std::max(stats.planning_seconds, 1e-9));
+  if (const auto path = args.option("--plan")) {
+    write_file(*path, [&](std::ostream& out) { io::write_plan_json(out, plan); });
+    std::cout << "wrote " << *path << "\n";
+  }
+  return 0;
+}
+
+int run_verify_plan(const Arguments& args) {
+  if (args.positional.size() != 2) throw UsageError("verify-plan takes SCENARIO and PLAN_JSON");
+  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
+  const planning::Plan plan = io::read_plan(args.positional[1]);
+  const planning::PlanVerdict verdict = planning::verify_plan(scenario, plan);
+  std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
+            << plan.events.size() << " events\n";
+  std::cout << (verdict ? "verdict: valid\n" : "verdict: INVALID, " + verdict.message + "\n");
+  return verdict ? 0 : kExitFault;
+}
+
 int run_convert(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("convert takes one SCENARIO");
   const auto out = args.option("-o");
@@ -387,7 +442,9 @@ int run_convert(const Arguments& args) {
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2) throw UsageError("missing command (order, verify-order, convert, voxelize)");
+    if (argc < 2)
+      throw UsageError(
+          "missing command (order, verify-order, convert, voxelize, deliveries, verify-plan)");
     const std::string command = argv[1];
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
@@ -403,11 +460,20 @@ int main(int argc, char** argv) {
     }
     if (command == "convert")
       return run_convert(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), kMeshFlags));
+    if (command == "deliveries") {
+      return run_deliveries(Arguments::parse(
+          argc, argv, 2,
+          with({"--robots", "--tasks", "--seed", "--plan", "--depot-lead"}, kMeshOptions),
+          kMeshFlags));
+    }
+    if (command == "verify-plan")
+      return run_verify_plan(Arguments::parse(argc, argv, 2, kMeshOptions, kMeshFlags));
     if (command == "voxelize") {
       return run_voxelize(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions),
                                            with({"--quiet", "--timings"}, kMeshFlags)));
     }
-    throw UsageError("unknown command '" + command + "' (order, verify-order, convert, voxelize)");
+    throw UsageError("unknown command '" + command +
+                     "' (order, verify-order, convert, voxelize, deliveries, verify-plan)");
   } catch (const UsageError& e) {
     std::cerr << "voxplan: " << e.what() << " (see voxplan --help)\n";
   } catch (const io::FormatError& e) {

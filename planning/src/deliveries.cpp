@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <queue>
 #include <random>
 #include <unordered_set>
@@ -65,6 +66,24 @@ std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& str
   return endpoints;
 }
 
+Scenario site_for_robots(const Scenario& scenario, std::size_t robots) {
+  for (std::int32_t margin = kDefaultBaseMargin;; ++margin) {
+    Scenario site = scenario;
+    if (!scenario.base_given) {
+      site.base = default_base(scenario.target, margin);
+      if (!scenario.depot_given) site.depot = default_depot(site.base);
+    }
+    Structure structure(site);
+    for (const Cell& c : site.target.cells()) structure.place(c);
+    try {
+      rim_endpoints(site, structure, robots);
+      return site;
+    } catch (const IllFormedScenario&) {
+      if (scenario.base_given || margin > 4096) throw;
+    }
+  }
+}
+
 std::vector<Stance> depot_stances(const Structure& structure, const BaseCell& depot,
                                   const SolleModel& model) {
   const Face top{{depot.x, depot.y, 0}, kUp};
@@ -95,9 +114,9 @@ std::vector<Stance> handoff_stances(const Structure& structure, const Cell& cell
   return result;
 }
 
-Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
-                     DeliveryStats* stats) {
+Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, DeliveryStats* stats) {
   const auto started = std::chrono::steady_clock::now();
+  const Scenario scenario = site_for_robots(given, options.robots);
   Structure structure(scenario);
   for (const Cell& c : scenario.target.cells()) structure.place(c);
   const SolleModel& model = options.model.soll_e;
@@ -129,7 +148,7 @@ Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
   plan.depot = scenario.depot;
   plan.timings = timings;
   plan.prebuilt = true;
-  ReservationTable table;
+  ReservationTable table(structure.bounds().first, structure.bounds().second);
   for (RobotId r = 0; r < options.robots; ++r) {
     RobotTrajectory robot;
     robot.id = r;
@@ -146,10 +165,26 @@ Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
   std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
   for (RobotId r = 0; r < options.robots; ++r) free_at.emplace(0, r);
   std::size_t expansions = 0;
+  std::int64_t depot_free_from = 0;  // after the last planned load, its robot has left the depot
+  std::vector<std::int64_t> depot_distance(options.robots,
+                                           std::numeric_limits<std::int64_t>::max());
+  for (RobotId r = 0; r < options.robots; ++r) {
+    for (const Stance& s : loading)
+      depot_distance[r] =
+          std::min<std::int64_t>(depot_distance[r], SolleSpace::heuristic(endpoints[r], s));
+  }
   while (!free_at.empty()) {
-    const auto [t, r] = free_at.top();
+    const auto [free_time, r] = free_at.top();
     free_at.pop();
     if (done[r] == options.tasks_per_robot) continue;
+    // The depot serves one robot at a time: start no earlier than the depot could be reached just
+    // as it frees up (the robot waits at its endpoint instead, so the search needs no long waits).
+    const std::int64_t earliest = depot_free_from - depot_distance[r] - options.depot_lead;
+    if (earliest > free_time) {
+      free_at.emplace(earliest, r);
+      continue;
+    }
+    const std::int64_t t = free_time;
     const Cell target = task_cells[rng() % task_cells.size()];
     MultiLabelRequest<Stance> request{
         endpoints[r],
@@ -167,6 +202,7 @@ Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
     while (static_cast<std::int64_t>(timeline.size()) < t + 1) timeline.push_back(endpoints[r]);
     timeline.insert(timeline.end(), path.poses.begin() + 1, path.poses.end());
     plan.events.push_back({path.goal_times[0], PlanEvent::load, r, std::nullopt, std::nullopt});
+    depot_free_from = std::max(depot_free_from, path.goal_times[0] + timings.load + 2);
     plan.events.push_back({path.goal_times[1], PlanEvent::handoff, r, std::nullopt, target});
     ++done[r];
     free_at.emplace(t + static_cast<std::int64_t>(path.poses.size()) - 1, r);

@@ -20,16 +20,8 @@ Stance Stance::of(const Face& f, const Face& g) {
 std::vector<std::pair<Face, Adjacency>> adjacent_footholds(const Structure& s, const Face& f,
                                                            const SolleModel& model) {
   std::vector<std::pair<Face, Adjacency>> result;
-  const geometry::Axis normal_axis = geometry::axis_of(f.normal);
-  for (const Direction d : geometry::kDirections) {
-    if (geometry::axis_of(d) == normal_axis) continue;
-    const Face flat{geometry::neighbour(f.cell, d), f.normal};
-    const Face convex{f.cell, d};
-    const Face concave{geometry::neighbour(f.outside(), d), geometry::opposite(d)};
-    if (model.flat && s.is_foothold(flat)) result.emplace_back(flat, Adjacency::flat);
-    if (model.convex && s.is_foothold(convex)) result.emplace_back(convex, Adjacency::convex);
-    if (model.concave && s.is_foothold(concave)) result.emplace_back(concave, Adjacency::concave);
-  }
+  for_each_adjacent_foothold(s, f, model,
+                             [&](const Face& g, Adjacency kind) { result.emplace_back(g, kind); });
   return result;
 }
 

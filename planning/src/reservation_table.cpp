@@ -4,76 +4,102 @@
 
 namespace voxplan::planning {
 
-bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const {
-  const std::uint64_t key = geometry::pack(cell);
-  if (const auto s = cells_.find(key); s != cells_.end()) {
-    if (tick >= s->second.permanent_from && s->second.permanent_owner != owner) return false;
+ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi_(hi) {
+  nx_ = hi.x - lo.x + 1;
+  ny_ = hi.y - lo.y + 1;
+  dense_.resize(static_cast<std::size_t>(nx_ * ny_ * (hi.z - lo.z + 1)));
+}
+
+const ReservationTable::Timeline* ReservationTable::find(const Cell& c) const {
+  if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+      c.z <= hi_.z) {
+    return &dense_[static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ +
+                                            (c.x - lo_.x))];
   }
-  const auto it = at_.find({key, tick});
-  return it == at_.end() || it->second == owner;
+  const auto it = sparse_.find(geometry::pack(c));
+  return it == sparse_.end() ? nullptr : &it->second;
+}
+
+ReservationTable::Timeline& ReservationTable::get(const Cell& c) {
+  if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+      c.z <= hi_.z) {
+    return dense_[static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ +
+                                           (c.x - lo_.x))];
+  }
+  return sparse_[geometry::pack(c)];
+}
+
+bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const {
+  const Timeline* line = find(cell);
+  if (!line) return true;
+  if (tick >= line->permanent_from && line->permanent_owner != owner) return false;
+  const auto it =
+      std::lower_bound(line->ticks.begin(), line->ticks.end(), std::make_pair(tick, RobotId{0}));
+  return it == line->ticks.end() || it->first != tick || it->second == owner;
 }
 
 bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) const {
-  const auto s = cells_.find(geometry::pack(cell));
-  if (s == cells_.end()) return true;
-  const CellSummary& c = s->second;
-  if (c.permanent_from != kForever && c.permanent_owner != owner) return false;
-  if (c.last_tick < from) return true;
-  if (!c.several_owners && c.last_owner == owner) return true;
-  // Rare: reservations by others may lie beyond `from`; look them up one by one.
-  for (Tick t = from; t <= c.last_tick; ++t) {
-    if (!is_free(cell, t, owner)) return false;
+  const Timeline* line = find(cell);
+  if (!line) return true;
+  if (line->permanent_from != kForever && line->permanent_owner != owner) return false;
+  for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
+                                  std::make_pair(from, RobotId{0}));
+       it != line->ticks.end(); ++it) {
+    if (it->second != owner) return false;
   }
   return true;
 }
 
 bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
   if (!is_free(cell, tick, owner)) return false;
-  const std::uint64_t key = geometry::pack(cell);
-  if (at_.emplace(Key{key, tick}, owner).second) by_owner_[owner].push_back({key, tick});
-  CellSummary& c = cells_[key];
-  if (c.last_tick >= 0 && c.last_owner != owner) c.several_owners = true;
-  if (tick >= c.last_tick) c.last_owner = owner;
-  c.last_tick = std::max(c.last_tick, tick);
+  Timeline& line = get(cell);
+  if (line.ticks.empty() || line.ticks.back().first < tick) {
+    line.ticks.emplace_back(tick, owner);
+  } else {
+    const auto it =
+        std::lower_bound(line.ticks.begin(), line.ticks.end(), std::make_pair(tick, RobotId{0}));
+    if (it != line.ticks.end() && it->first == tick) return true;  // already ours
+    line.ticks.insert(it, {tick, owner});
+  }
+  cells_of_[owner].push_back(cell);
   return true;
 }
 
 bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) {
   if (!is_free_from(cell, from, owner)) return false;
-  const std::uint64_t key = geometry::pack(cell);
-  CellSummary& c = cells_[key];
-  c.cell = cell;
-  if (c.permanent_from == kForever) {
-    c.permanent_from = from;
-    c.permanent_owner = owner;
-    permanent_by_owner_[owner].push_back(key);
-  } else {
-    c.permanent_from = std::min(c.permanent_from, from);  // the same owner (is_free_from checked)
-  }
+  Timeline& line = get(cell);
+  if (line.permanent_from != kForever && line.permanent_owner != owner) return false;
+  line.permanent_from = std::min(line.permanent_from, from);
+  line.permanent_owner = owner;
+  cells_of_[owner].push_back(cell);
   return true;
 }
 
 void ReservationTable::release_from(RobotId owner, Tick from) {
-  if (const auto it = by_owner_.find(owner); it != by_owner_.end()) {
-    auto& keys = it->second;
-    for (const Key& k : keys) {
-      if (k.tick >= from) at_.erase(k);
+  const auto it = cells_of_.find(owner);
+  if (it == cells_of_.end()) return;
+  std::vector<Cell> cells = std::move(it->second);
+  cells_of_.erase(it);
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  for (const Cell& c : cells) {
+    Timeline& line = get(c);
+    if (line.permanent_owner == owner && line.permanent_from != kForever) {
+      const Tick start = line.permanent_from;
+      line.permanent_from = kForever;
+      line.permanent_owner = kStructureOwner;
+      for (Tick t = start; t < from; ++t)
+        line.ticks.emplace_back(t, owner);  // what lay before `from` stays
+      std::sort(line.ticks.begin(), line.ticks.end());
     }
-    keys.erase(
-        std::remove_if(keys.begin(), keys.end(), [&](const Key& k) { return k.tick >= from; }),
-        keys.end());
-  }
-  if (const auto it = permanent_by_owner_.find(owner); it != permanent_by_owner_.end()) {
-    std::vector<std::uint64_t> cells = std::move(it->second);
-    permanent_by_owner_.erase(it);
-    for (const std::uint64_t key : cells) {
-      CellSummary& c = cells_[key];
-      const Tick start = c.permanent_from;
-      c.permanent_from = kForever;
-      c.permanent_owner = kStructureOwner;
-      // What lay before `from` stays reserved, as ordinary ticks.
-      for (Tick t = start; t < from; ++t) reserve(c.cell, t, owner);
-    }
+    line.ticks.erase(std::remove_if(line.ticks.begin(), line.ticks.end(),
+                                    [&](const std::pair<Tick, RobotId>& e) {
+                                      return e.second == owner && e.first >= from;
+                                    }),
+                     line.ticks.end());
+    bool still = line.permanent_owner == owner;
+    for (const auto& e : line.ticks) still = still || e.second == owner;
+    if (still) cells_of_[owner].push_back(c);
   }
 }
 

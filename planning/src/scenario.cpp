@@ -40,6 +40,8 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
     }
   }
   scenario.depot = depot ? *depot : default_depot(scenario.base);
+  scenario.base_given = base.has_value();
+  scenario.depot_given = depot.has_value();
   auto check_site = [&](const BaseCell& cell, const std::string& what) {
     if (!scenario.base.contains(cell.x, cell.y)) {
       throw InvalidScenario(what + " " + name_of(cell) + " is not on the base");

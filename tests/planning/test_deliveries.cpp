@@ -34,8 +34,18 @@ TEST(Deliveries, SameSeedSamePlan) {
     EXPECT_EQ(a.robots[r].stances, b.robots[r].stances);
 }
 
-TEST(Deliveries, TooManyRobotsForTheRimIsIllFormed) {
-  EXPECT_THROW(small_plan(1, 200, 1), IllFormedScenario);
+TEST(Deliveries, ADefaultBaseGrowsForManyRobotsAGivenOneDoesNot) {
+  const Scenario grown = site_for_robots(block(), 48);
+  EXPECT_GT(grown.base.max.x - grown.base.min.x, 6 + 2 * kDefaultBaseMargin);
+  const Plan many =
+      plan_deliveries(block(), {20, 1, 5, {}, {}});  // more robots than the default rim holds
+  EXPECT_EQ(many.robots.size(), 20u);
+  EXPECT_GT(many.base.max.x, 9);
+  EXPECT_TRUE(verify_plan(block(), many));
+  const Scenario given =
+      make_scenario("given", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)),
+                    BaseRectangle{{-4, -4}, {9, 9}});
+  EXPECT_THROW(plan_deliveries(given, {200, 1, 1, {}, {}}), IllFormedScenario);
 }
 
 // Each broken plan must be refused with the right fault.

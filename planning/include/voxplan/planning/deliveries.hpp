@@ -24,6 +24,9 @@ struct DeliveryOptions {
   std::uint64_t seed = 1;
   RobotModel model;
   SearchLimits limits;
+  /// How many steps before the depot frees up (less the robot's lower-bound travel time) a robot
+  /// may set out: a small queue at the depot keeps it busy, a long one makes every search wait.
+  std::int64_t depot_lead = 8;
 };
 
 /// Figures of a run.
@@ -39,6 +42,10 @@ struct DeliveryStats {
 std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& structure,
                                   std::size_t count);
 
+/// The scenario with room for `robots` endpoints: a defaulted base (and depot) is grown, margin by
+/// margin, until its rim holds them; a given base is kept as it is.
+Scenario site_for_robots(const Scenario& scenario, std::size_t robots);
+
 /// The loading stances: those with a foot on the depot's top face.
 std::vector<Stance> depot_stances(const Structure& structure, const BaseCell& depot,
                                   const SolleModel& model);
@@ -48,12 +55,13 @@ std::vector<Stance> depot_stances(const Structure& structure, const BaseCell& de
 std::vector<Stance> handoff_stances(const Structure& structure, const Cell& cell,
                                     const SolleModel& model);
 
-/// Plans the deliveries: the scenario's voxels stand from the start; each robot, from its endpoint,
-/// goes to the depot (load), to a hand-off stance next to a random free cell adjacent to the
-/// structure (handoff), and back to its endpoint, `tasks_per_robot` times. Robots are served in the
-/// order they become free (ties by id); each path is planned by Multi-Label A* around the
-/// reservations of all paths planned before and avoids every other robot's endpoint, so a robot at
-/// its endpoint can always wait and every request on a well-formed scenario succeeds.
+/// Plans the deliveries on `site_for_robots(scenario, robots)`: the scenario's voxels stand from
+/// the start; each robot, from its endpoint, goes to the depot (load), to a hand-off stance next to
+/// a random free cell adjacent to the structure (handoff), and back to its endpoint,
+/// `tasks_per_robot` times. Robots are served in the order they become free (ties by id); each path
+/// is planned by Multi-Label A* around the reservations of all paths planned before and avoids
+/// every other robot's endpoint, so a robot at its endpoint can always wait and every request on a
+/// well-formed scenario succeeds.
 /// @throws IllFormedScenario; std::runtime_error if a search hits its limits.
 Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
                      DeliveryStats* stats = nullptr);

@@ -89,9 +89,26 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     }
     rest[l] = request.goals[l].dwell + next + (l + 1 < goal_count ? rest[l + 1] : 0);
   }
+  // h depends on (pose, label) only; a robot waiting revisits the same pose at many steps.
+  struct PoseLabel {
+    Pose pose;
+    std::uint32_t label;
+    bool operator==(const PoseLabel& o) const { return label == o.label && pose == o.pose; }
+  };
+  struct PoseLabelHash {
+    std::size_t operator()(const PoseLabel& k) const noexcept {
+      return typename Space::PoseHash{}(k.pose) ^ (k.label * 0x85EBCA6BULL);
+    }
+  };
+  std::unordered_map<PoseLabel, std::int64_t, PoseLabelHash> h_cache;
   auto h = [&](const Pose& p, std::size_t label) -> std::int64_t {
-    if (label == goal_count) return space.heuristic(p, request.endpoint);
-    return to_set(p, request.goals[label].poses) + rest[label];
+    const auto [it, fresh] =
+        h_cache.try_emplace(PoseLabel{p, static_cast<std::uint32_t>(label)}, 0);
+    if (fresh) {
+      it->second = label == goal_count ? space.heuristic(p, request.endpoint)
+                                       : to_set(p, request.goals[label].poses) + rest[label];
+    }
+    return it->second;
   };
   auto is_goal_pose = [&](const Pose& p, std::size_t label) {
     const auto& poses = request.goals[label].poses;
@@ -105,14 +122,28 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     return std::all_of(cells_a.begin(), cells_a.end(),
                        [&](const Cell& c) { return table.is_free(c, tick, robot); });
   };
-  auto can_step = [&](const Pose& from, const Pose& to, std::int64_t t) {
+  // A step from `from` (whose cells are free during the move, checked once per expansion) to `to`.
+  std::vector<Cell> from_cells;
+  auto can_step_from_free = [&](const Pose& to, std::int64_t t) {
     cells_b.clear();
-    space.cells(from, cells_b);
     space.cells(to, cells_b);
     for (const Cell& c : cells_b) {
+      if (std::find(from_cells.begin(), from_cells.end(), c) != from_cells.end()) {
+        if (!table.is_free(c, instant(t + 1), robot)) return false;
+        continue;
+      }
+      if (!table.is_free(c, move_after(t), robot) || !table.is_free(c, instant(t + 1), robot))
+        return false;
+    }
+    return true;
+  };
+  auto can_step = [&](const Pose& from, const Pose& to, std::int64_t t) {
+    from_cells.clear();
+    space.cells(from, from_cells);
+    for (const Cell& c : from_cells) {
       if (!table.is_free(c, move_after(t), robot)) return false;
     }
-    return free_at(to, instant(t + 1));
+    return can_step_from_free(to, t);
   };
   auto can_park = [&](const Pose& p, std::int64_t t) {
     cells_a.clear();
@@ -190,12 +221,18 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
         clear = can_step(node.pose, node.pose, t);
       if (clear) push(node.pose, node.t + dwell, node.label + 1, index);
     }
-    // Wait, or move.
-    if (can_step(node.pose, node.pose, node.t)) push(node.pose, node.t + 1, node.label, index);
+    // Wait, or move: every step needs the current cells free during the move.
+    from_cells.clear();
+    space.cells(node.pose, from_cells);
+    const bool can_leave = std::all_of(from_cells.begin(), from_cells.end(), [&](const Cell& c) {
+      return table.is_free(c, move_after(node.t), robot);
+    });
+    if (!can_leave) continue;
+    if (can_step_from_free(node.pose, node.t)) push(node.pose, node.t + 1, node.label, index);
     next.clear();
     space.neighbours(node.pose, next);
     for (const Pose& p : next) {
-      if (can_step(node.pose, p, node.t)) push(p, node.t + 1, node.label, index);
+      if (can_step_from_free(p, node.t)) push(p, node.t + 1, node.label, index);
     }
   }
   return result;  // no_path

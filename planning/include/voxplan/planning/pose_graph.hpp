@@ -31,6 +31,29 @@ struct StanceHash {
 /// across a concave corner.
 enum class Adjacency : std::uint8_t { flat, convex, concave };
 
+/// Calls visit(face, adjacency) for every foothold edge-adjacent to foothold `f` (see
+/// adjacent_footholds), without allocating. O(1).
+template <class Visit>
+void for_each_adjacent_foothold(const Structure& s, const Face& f, const SolleModel& model,
+                                Visit&& visit) {
+  const geometry::Axis normal_axis = geometry::axis_of(f.normal);
+  for (const Direction d : geometry::kDirections) {
+    if (geometry::axis_of(d) == normal_axis) continue;
+    if (model.flat) {
+      const Face flat{geometry::neighbour(f.cell, d), f.normal};
+      if (s.is_foothold(flat)) visit(flat, Adjacency::flat);
+    }
+    if (model.convex) {
+      const Face convex{f.cell, d};
+      if (s.is_foothold(convex)) visit(convex, Adjacency::convex);
+    }
+    if (model.concave) {
+      const Face concave{geometry::neighbour(f.outside(), d), geometry::opposite(d)};
+      if (s.is_foothold(concave)) visit(concave, Adjacency::concave);
+    }
+  }
+}
+
 /// The footholds edge-adjacent to foothold `f`, with how, for the stance kinds `model` allows:
 /// for each d perpendicular to the normal n of f = (c, n): flat (c + d, n), convex (c, d), concave
 /// (c + n + d, -d), whichever are footholds. @pre f is a foothold. O(1) (at most 12 candidates).

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -26,46 +27,42 @@ constexpr Tick instant(std::int64_t t) { return 2 * t; }
 constexpr Tick move_after(std::int64_t t) { return 2 * t + 1; }
 
 /// Reservations of cells at ticks, each by one owner; plus permanent reservations from a tick on.
+/// Each cell keeps a timeline sorted by tick; cells inside an optional box are found by index,
+/// others by hashing.
 class ReservationTable {
  public:
+  ReservationTable() = default;
+  /// A table whose look-ups inside the box [lo, hi] need no hashing.
+  ReservationTable(const Cell& lo, const Cell& hi);
+
   /// Reserves `cell` at `tick` for `owner`. @returns false (and changes nothing) if another owner
-  /// holds it. Expected O(1).
+  /// holds it. O(log k) for k reservations of the cell (O(1) when ticks come in increasing order).
   bool reserve(const Cell& cell, Tick tick, RobotId owner);
   /// Reserves `cell` for `owner` at every tick from `from` on (a parked robot, a placed voxel).
-  /// @returns false if another owner holds it at some tick >= from. Expected O(1).
+  /// @returns false if another owner holds it at some tick >= from. O(k).
   bool reserve_from(const Cell& cell, Tick from, RobotId owner);
-  /// True if no owner other than `owner` holds `cell` at `tick`. Expected O(1).
+  /// True if no owner other than `owner` holds `cell` at `tick`. O(log k).
   bool is_free(const Cell& cell, Tick tick, RobotId owner) const;
-  /// True if no owner other than `owner` holds `cell` at any tick >= from. Expected O(1).
+  /// True if no owner other than `owner` holds `cell` at any tick >= from. O(k).
   bool is_free_from(const Cell& cell, Tick from, RobotId owner) const;
-  /// Drops every reservation of `owner` at ticks >= from (a path being replanned). O(its
-  /// reservations).
+  /// Drops every reservation of `owner` at ticks >= from (a path being replanned). O(its cells ·
+  /// k).
   void release_from(RobotId owner, Tick from);
 
  private:
-  struct Key {
-    std::uint64_t cell;
-    Tick tick;
-    friend bool operator==(const Key&, const Key&) = default;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const noexcept {
-      std::uint64_t h = k.cell * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(k.tick);
-      return static_cast<std::size_t>(h ^ (h >> 31));
-    }
-  };
-  struct CellSummary {
-    Tick last_tick = -1;                   // latest tick reserved at this cell (any owner)
-    RobotId last_owner = kStructureOwner;  // valid when every reservation is by one owner
-    bool several_owners = false;
+  struct Timeline {
+    std::vector<std::pair<Tick, RobotId>> ticks;  // sorted by tick, one owner per tick
     Tick permanent_from = kForever;
     RobotId permanent_owner = kStructureOwner;
-    Cell cell;
   };
-  std::unordered_map<Key, RobotId, KeyHash> at_;
-  std::unordered_map<std::uint64_t, CellSummary> cells_;
-  std::unordered_map<RobotId, std::vector<Key>> by_owner_;
-  std::unordered_map<RobotId, std::vector<std::uint64_t>> permanent_by_owner_;
+  const Timeline* find(const Cell& c) const;
+  Timeline& get(const Cell& c);
+
+  Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
+  std::int64_t nx_ = 0, ny_ = 0;
+  std::vector<Timeline> dense_;
+  std::unordered_map<std::uint64_t, Timeline> sparse_;
+  std::unordered_map<RobotId, std::vector<Cell>> cells_of_;
 };
 
 }  // namespace voxplan::planning

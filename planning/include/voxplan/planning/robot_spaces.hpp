@@ -14,13 +14,19 @@ struct SolleSpace {
   const Structure& structure;
   SolleModel model;
 
+  /// The same stances as stance_moves, without allocating.
   void neighbours(const Stance& s, std::vector<Stance>& out) const {
-    const auto moves = stance_moves(structure, s, model);
-    out.insert(out.end(), moves.begin(), moves.end());
+    for_each_adjacent_foothold(structure, s.a, model, [&](const Face& to, Adjacency) {
+      if (to != s.b) out.push_back(Stance::of(s.a, to));
+    });
+    for_each_adjacent_foothold(structure, s.b, model, [&](const Face& to, Adjacency) {
+      if (to != s.a) out.push_back(Stance::of(s.b, to));
+    });
   }
-  void cells(const Stance& s, std::vector<Cell>& out) const {
-    const auto c = stance_cells(s);
-    out.insert(out.end(), c.begin(), c.end());
+  static void cells(const Stance& s, std::vector<Cell>& out) {
+    const Cell a = s.a.outside(), b = s.b.outside();
+    out.push_back(a);
+    if (b != a) out.push_back(b);
   }
   /// The paper's Manhattan distance from the feet to the target's, as a lower bound on the moves.
   /// A move keeps one foot and swings the other to a foothold edge-adjacent to the kept one, so the

@@ -60,6 +60,10 @@ struct Scenario {
   std::vector<BaseCell> endpoints;
   /// Set when the target was imported from a voxel file or a mesh.
   std::optional<GridMapping> grid;
+  /// True when the base and the depot were given rather than defaulted (planners may then grow a
+  /// default site to make room for more robots, never a given one).
+  bool base_given = false;
+  bool depot_given = false;
 };
 
 /// Places imported grid cells on the base: translates them along z so the lowest layer is z = 1,

@@ -49,6 +49,9 @@ class Structure {
   /// @pre `c` is empty, z >= 1, inside the box. O(1): only the 12 faces it touches change.
   void place(const Cell& c);
 
+  /// The box of cells the structure covers (base, target and a margin of one), inclusive.
+  std::pair<Cell, Cell> bounds() const { return {lo_, hi_}; }
+
   /// Recomputes every foothold from the occupancy (what `place` keeps current); for tests. O(box).
   std::unordered_set<Face, FaceHash> footholds_from_scratch() const;
 
