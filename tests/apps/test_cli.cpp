@@ -251,6 +251,30 @@ TEST(Cli, VoxelizeRefusesBadMeshes) {
                    "covers no cell centre");
 }
 
+TEST(Cli, DeliveriesWriteAPlanThatVerifyPlanAccepts) {
+  const std::string plan = temp("plan.json");
+  const CommandResult r = voxplan("deliveries " + example("block_6x6x6.json") + " --robots 3 --tasks 2 --seed 4 --plan " + plan);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line : {"makespan:", "expansions/s", "wrote"}) EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
+  const CommandResult ok = voxplan("verify-plan " + example("block_6x6x6.json") + " " + plan);
+  EXPECT_EQ(ok.exit_code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("verdict: valid"), std::string::npos);
+  // Tamper: drop the first load event, so a hand-off has no voxel.
+  std::string text = slurp(plan);
+  const auto load = text.find("\"type\":\"load\"");
+  ASSERT_NE(load, std::string::npos);
+  const auto start = text.rfind('{', load), end = text.find('}', load);
+  text.erase(start, end - start + 2);  // the event and its comma
+  const std::string broken = write_temp("broken.json", text);
+  const CommandResult bad = voxplan("verify-plan " + example("block_6x6x6.json") + " " + broken);
+  EXPECT_EQ(bad.exit_code, 1) << bad.out << bad.err;
+  EXPECT_NE(bad.out.find("INVALID"), std::string::npos) << bad.out;
+}
+TEST(Cli, DeliveriesBadInput) {
+  expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 2", "needs --robots K and --tasks M");
+  expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 0 --tasks 1", "at least 1");
+  expect_bad_input("verify-plan " + example("block_6x6x6.json") + " " + write_temp("p.json", "{\"makespan\": 1}"), "missing \"base\"");
+}
 TEST(Cli, RefusesToOverwriteTheScenario) {
   const std::string scenario = write_temp("keep.json", R"({"voxels": [[0,0,1]]})");
   expect_bad_input("order " + scenario + " --json " + scenario, "would overwrite the scenario");
