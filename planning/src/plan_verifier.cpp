@@ -191,6 +191,32 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
     if (e.type == PlanEvent::place) {
       if (!e.cell) return fault(e.t, {}, "a place event without a cell");
       placements.push_back(*e.cell);
+      if (e.team) {
+        // The team's crane holds the voxel from outside (a body cell face-adjacent to it) and its
+        // bolter sits in an occupied cell face-adjacent to it, at the step the voxel is placed.
+        const auto beside = [&](const Cell& c) {
+          const Cell d = c - *e.cell;
+          return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
+        };
+        bool crane = false, bolter = false;
+        for (const RobotTrajectory& r : plan.robots) {
+          if (r.team != e.team) continue;
+          const auto k = static_cast<std::size_t>(e.t);
+          if (r.role == Role::crane && r.kind == RobotKind::soll_e) {
+            for (const Cell& c : body(r.stances[k])) crane = crane || beside(c);
+          }
+          if (r.role == Role::bolter && r.kind == RobotKind::mmic_i)
+            bolter = bolter || beside(r.cells[k]);
+        }
+        if (!crane)
+          return fault(e.t, {},
+                       "team " + std::to_string(*e.team) + " places " +
+                           geometry::to_string(*e.cell) + " without its crane beside it");
+        if (!bolter)
+          return fault(e.t, {},
+                       "team " + std::to_string(*e.team) + " places " +
+                           geometry::to_string(*e.cell) + " without its bolter beside it");
+      }
       continue;
     }
     const RobotTrajectory* r = robot_of(e.robot);

@@ -117,12 +117,38 @@ TEST_F(BrokenPlans, VoxelPushedIntoAGap) {
   broken.base = row.base;
   broken.depot = row.depot;
   broken.makespan = 3;
-  broken.events = {{0, PlanEvent::place, 0, 0, Cell{0, 0, 1}},
-                   {1, PlanEvent::place, 0, 0, Cell{2, 0, 1}},
-                   {2, PlanEvent::place, 0, 0, Cell{1, 0, 1}}};
+  broken.events = {{0, PlanEvent::place, 0, std::nullopt, Cell{0, 0, 1}},
+                   {1, PlanEvent::place, 0, std::nullopt, Cell{2, 0, 1}},
+                   {2, PlanEvent::place, 0, std::nullopt, Cell{1, 0, 1}}};
   const PlanVerdict v = verify_plan(row, broken);
   EXPECT_FALSE(v);
   EXPECT_NE(v.message.find("unit-wide gap"), std::string::npos) << v.message;
+}
+
+TEST(PlanVerifier, APlacementNeedsItsTeamsCraneAndBolterBesideIt) {
+  // One voxel placed at (3, 3, 1) by team 0: a crane standing beside it, a bolter in the base
+  // below.
+  const Scenario one = make_scenario("one", geometry::Configuration({{3, 3, 1}}));
+  Plan plan;
+  plan.base = one.base;
+  plan.depot = one.depot;
+  plan.makespan = 1;
+  RobotTrajectory crane{0, RobotKind::soll_e, Role::crane, 0, {}, {}};
+  const Stance beside = Stance::of({{4, 3, 0}, Direction::plus_z}, {{5, 3, 0}, Direction::plus_z});
+  crane.stances = {beside, beside};
+  RobotTrajectory bolter{1, RobotKind::mmic_i, Role::bolter, 0, {}, {{3, 3, 0}, {3, 3, 0}}};
+  plan.robots = {crane, bolter};
+  plan.events = {{1, PlanEvent::place, 0, 0, Cell{3, 3, 1}}};
+  EXPECT_TRUE(verify_plan(one, plan)) << verify_plan(one, plan).message;
+  Plan far = plan;
+  const Stance away = Stance::of({{0, 0, 0}, Direction::plus_z}, {{1, 0, 0}, Direction::plus_z});
+  far.robots[0].stances = {away, away};
+  const PlanVerdict v = verify_plan(one, far);
+  EXPECT_FALSE(v);
+  EXPECT_NE(v.message.find("without its crane"), std::string::npos) << v.message;
+  Plan no_bolter = plan;
+  no_bolter.robots[1].cells = {{0, 0, 0}, {0, 0, 0}};
+  EXPECT_NE(verify_plan(one, no_bolter).message.find("without its bolter"), std::string::npos);
 }
 
 }  // namespace
