@@ -89,26 +89,10 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     }
     rest[l] = request.goals[l].dwell + next + (l + 1 < goal_count ? rest[l + 1] : 0);
   }
-  // h depends on (pose, label) only; a robot waiting revisits the same pose at many steps.
-  struct PoseLabel {
-    Pose pose;
-    std::uint32_t label;
-    bool operator==(const PoseLabel& o) const { return label == o.label && pose == o.pose; }
-  };
-  struct PoseLabelHash {
-    std::size_t operator()(const PoseLabel& k) const noexcept {
-      return typename Space::PoseHash{}(k.pose) ^ (k.label * 0x85EBCA6BULL);
-    }
-  };
-  std::unordered_map<PoseLabel, std::int64_t, PoseLabelHash> h_cache;
+  // h depends on (pose, label) only: a wait inherits its parent's value (see push).
   auto h = [&](const Pose& p, std::size_t label) -> std::int64_t {
-    const auto [it, fresh] =
-        h_cache.try_emplace(PoseLabel{p, static_cast<std::uint32_t>(label)}, 0);
-    if (fresh) {
-      it->second = label == goal_count ? space.heuristic(p, request.endpoint)
-                                       : to_set(p, request.goals[label].poses) + rest[label];
-    }
-    return it->second;
+    return label == goal_count ? space.heuristic(p, request.endpoint)
+                               : to_set(p, request.goals[label].poses) + rest[label];
   };
   auto is_goal_pose = [&](const Pose& p, std::size_t label) {
     const auto& poses = request.goals[label].poses;
@@ -157,28 +141,54 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     std::int64_t t;
     std::uint32_t label;
     std::int64_t parent;  // index into nodes, -1 for the start
+    std::int64_t h;
   };
-  struct Key {
-    Pose pose;
-    std::int64_t t;
-    std::uint32_t label;
-    bool operator==(const Key& o) const { return t == o.t && label == o.label && pose == o.pose; }
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const noexcept {
-      return typename Space::PoseHash{}(k.pose) ^
-             (static_cast<std::size_t>(k.t) * 0x9E3779B97F4A7C15ULL) ^ (k.label * 0x85EBCA6BULL);
+  struct StateHash {
+    std::size_t operator()(const Pose& pose, std::int64_t t, std::uint32_t label) const noexcept {
+      std::uint64_t h = static_cast<std::uint64_t>(typename Space::PoseHash{}(pose));
+      h ^= static_cast<std::uint64_t>(t) * 0x9E3779B97F4A7C15ULL + label * 0x85EBCA6BULL;
+      h ^= h >> 32;
+      h *= 0xD6E8FEB86659FD93ULL;
+      h ^= h >> 32;
+      return static_cast<std::size_t>(h);
     }
   };
   std::vector<Node> nodes;
-  std::unordered_map<Key, std::int64_t, KeyHash> seen;
+  // Visited states: open addressing over node indices (the keys live in `nodes`), load <= 1/2.
+  std::vector<std::int64_t> slots(std::size_t{1} << 12, -1);
+  std::size_t mask = slots.size() - 1;
+  auto slot_of = [&](const Pose& p, std::int64_t t, std::uint32_t label) -> std::int64_t& {
+    for (std::size_t i = StateHash{}(p, t, label) & mask;; i = (i + 1) & mask) {
+      std::int64_t& s = slots[i];
+      if (s < 0) return s;
+      const Node& n = nodes[static_cast<std::size_t>(s)];
+      if (n.t == t && n.label == label && n.pose == p) return s;
+    }
+  };
+  auto grow = [&] {
+    std::vector<std::int64_t> old(slots.size() * 2, -1);
+    old.swap(slots);
+    mask = slots.size() - 1;
+    for (const std::int64_t s : old) {
+      if (s >= 0) {
+        const Node& n = nodes[static_cast<std::size_t>(s)];
+        slot_of(n.pose, n.t, n.label) = s;
+      }
+    }
+  };
   using Entry = std::tuple<std::int64_t, std::int64_t, std::int64_t>;  // f, -g, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   auto push = [&](const Pose& p, std::int64_t t, std::uint32_t label, std::int64_t parent) {
-    if (!seen.emplace(Key{p, t, label}, static_cast<std::int64_t>(nodes.size())).second) return;
-    nodes.push_back({p, t, label, parent});
-    open.emplace(t - request.start_time + h(p, label), -(t - request.start_time),
+    std::int64_t& slot = slot_of(p, t, label);
+    if (slot >= 0) return;
+    slot = static_cast<std::int64_t>(nodes.size());
+    const Node* from = parent >= 0 ? &nodes[static_cast<std::size_t>(parent)] : nullptr;
+    const std::int64_t value =
+        from && from->label == label && from->pose == p ? from->h : h(p, label);
+    nodes.push_back({p, t, label, parent, value});
+    open.emplace(t - request.start_time + value, -(t - request.start_time),
                  static_cast<std::int64_t>(nodes.size()) - 1);
+    if (2 * nodes.size() > slots.size()) grow();
   };
 
   if (!free_at(request.start, instant(request.start_time)))
