@@ -153,9 +153,13 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
       return static_cast<std::size_t>(h);
     }
   };
-  std::vector<Node> nodes;
+  // Search memory is kept per thread between calls: on fresh pages, first touches would cost more
+  // than the search itself (about 10 us per page on our VMs).
+  thread_local std::vector<Node> nodes;
+  nodes.clear();
   // Visited states: open addressing over node indices (the keys live in `nodes`), load <= 1/2.
-  std::vector<std::int64_t> slots(std::size_t{1} << 12, -1);
+  thread_local std::vector<std::int64_t> slots;
+  slots.assign(std::size_t{1} << 12, -1);
   std::size_t mask = slots.size() - 1;
   auto slot_of = [&](const Pose& p, std::int64_t t, std::uint32_t label) -> std::int64_t& {
     for (std::size_t i = StateHash{}(p, t, label) & mask;; i = (i + 1) & mask) {
@@ -177,7 +181,8 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     }
   };
   using Entry = std::tuple<std::int64_t, std::int64_t, std::int64_t>;  // f, -g, node
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  thread_local std::vector<Entry> open;                                // a min-heap on (f, -g)
+  open.clear();
   auto push = [&](const Pose& p, std::int64_t t, std::uint32_t label, std::int64_t parent) {
     std::int64_t& slot = slot_of(p, t, label);
     if (slot >= 0) return;
@@ -186,8 +191,9 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     const std::int64_t value =
         from && from->label == label && from->pose == p ? from->h : h(p, label);
     nodes.push_back({p, t, label, parent, value});
-    open.emplace(t - request.start_time + value, -(t - request.start_time),
-                 static_cast<std::int64_t>(nodes.size()) - 1);
+    open.emplace_back(t - request.start_time + value, -(t - request.start_time),
+                      static_cast<std::int64_t>(nodes.size()) - 1);
+    std::push_heap(open.begin(), open.end(), std::greater<>{});
     if (2 * nodes.size() > slots.size()) grow();
   };
 
@@ -200,8 +206,9 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
       result.status.code = PlannerStatus::expansion_limit;
       return result;
     }
-    const auto [f, minus_g, index] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const auto [f, minus_g, index] = open.back();
+    open.pop_back();
     ++result.expansions;
     const Node node = nodes[static_cast<std::size_t>(index)];
     if (node.label == goal_count && node.pose == request.endpoint && can_park(node.pose, node.t)) {
