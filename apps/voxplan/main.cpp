@@ -225,18 +225,48 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
+/// Refuses an output path that names the input file, so a typo never overwrites the user's input.
+void refuse_overwrite(const std::string& option, const std::optional<std::string>& out,
+                      const std::string& input, const char* what) {
+  std::error_code ec;
+  if (out && std::filesystem::equivalent(*out, input, ec)) {
+    throw UsageError(option + " " + *out + " would overwrite the " + what);
+  }
+}
+
+/// The -o OUT of commands that write a target: a scenario (.json) or a voxel file.
+struct TargetOutput {
+  std::string path;
+  std::optional<io::VoxelFormat> format;  ///< nullopt: scenario JSON
+
+  static TargetOutput of(const Arguments& args, const std::string& command,
+                         const std::string& input, const char* what) {
+    const auto out = args.option("-o");
+    if (!out) throw UsageError(command + " needs -o OUT");
+    TargetOutput result{*out, io::voxel_format_for(*out)};
+    if (!result.format && std::filesystem::path(*out).extension() != ".json") {
+      throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
+    }
+    refuse_overwrite("-o", out, input, what);
+    return result;
+  }
+  void write(const planning::Scenario& scenario) const {
+    write_file(path, [&](std::ostream& stream) {
+      if (format) {
+        const std::vector<geometry::Cell> cells(scenario.target.cells().begin(),
+                                                scenario.target.cells().end());
+        io::write_voxels(stream, *format, cells, path);
+      } else {
+        io::write_scenario_json(stream, scenario);
+      }
+    });
+  }
+};
+
 int run_voxelize(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("voxelize takes one MESH");
   const std::string& mesh_path = args.positional[0];
-  const auto out = args.option("-o");
-  if (!out) throw UsageError("voxelize needs -o OUT");
-  const auto format = io::voxel_format_for(*out);
-  if (!format && std::filesystem::path(*out).extension() != ".json") {
-    throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
-  }
-  std::error_code ec;
-  if (std::filesystem::equivalent(*out, mesh_path, ec))
-    throw UsageError("-o " + *out + " would overwrite the mesh");
+  const TargetOutput out = TargetOutput::of(args, "voxelize", mesh_path, "mesh");
   if (!io::is_mesh_file(mesh_path))
     throw UsageError(mesh_path + ": not a mesh file (.off, .obj, .stl, .ply)");
 
@@ -244,16 +274,8 @@ int run_voxelize(const Arguments& args) {
   ProgressBar bar("voxelise", !args.flag("--quiet"));
   options.progress = [&bar](double f) { bar(f); };
   const io::MeshTarget target = io::voxelize_mesh_file(mesh_path, options);
-  const std::vector<geometry::Cell> cells(target.scenario.target.cells().begin(),
-                                          target.scenario.target.cells().end());
   const auto write_start = Clock::now();
-  write_file(*out, [&](std::ostream& stream) {
-    if (format) {
-      io::write_voxels(stream, *format, cells, *out);
-    } else {
-      io::write_scenario_json(stream, target.scenario);
-    }
-  });
+  out.write(target.scenario);
   const double write_seconds = seconds_since(write_start);
 
   const io::MeshReport& r = target.report;
@@ -264,7 +286,7 @@ int run_voxelize(const Arguments& args) {
   const auto& g = target.grid;
   std::printf("grid: pitch %.17g, origin (%.17g, %.17g, %.17g); target shifted by %d along z\n",
               g.pitch, g.origin[0], g.origin[1], g.origin[2], target.scenario.grid->offset.z);
-  std::cout << "voxels: " << cells.size() << "\n";
+  std::cout << "voxels: " << target.scenario.target.size() << "\n";
   if (target.floating_voxels > 0) {
     std::cout << "floating: " << target.floating_voxels << " voxels in " << target.floating_parts
               << " parts do not reach the base"
@@ -273,7 +295,7 @@ int run_voxelize(const Arguments& args) {
                       : " (voxplan order refuses them; --keep grounded drops them)")
               << "\n";
   }
-  std::cout << "wrote " << *out << "\n";
+  std::cout << "wrote " << out.path << "\n";
   if (args.flag("--timings")) {
     std::fprintf(stderr, "read: %.3f s\nvalidate: %.3f s\nvoxelise: %.3f s\nwrite: %.3f s\n",
                  r.read_seconds, r.validate_seconds, target.voxelise_seconds, write_seconds);
@@ -284,11 +306,7 @@ int run_voxelize(const Arguments& args) {
 int run_order(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("order takes one SCENARIO");
   for (const char* option : {"--json", "--dot", "--slice-dot"}) {
-    std::error_code ec;
-    const auto path = args.option(option);
-    if (path && std::filesystem::equivalent(*path, args.positional[0], ec)) {
-      throw UsageError(std::string(option) + " " + *path + " would overwrite the scenario");
-    }
+    refuse_overwrite(option, args.option(option), args.positional[0], "scenario");
   }
   const auto start = Clock::now();
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
@@ -414,27 +432,10 @@ int run_verify_plan(const Arguments& args) {
 
 int run_convert(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("convert takes one SCENARIO");
-  const auto out = args.option("-o");
-  if (!out) throw UsageError("convert needs -o OUT");
-  const auto format = io::voxel_format_for(*out);
-  if (!format && std::filesystem::path(*out).extension() != ".json") {
-    throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
-  }
-  std::error_code ec;
-  if (std::filesystem::equivalent(*out, args.positional[0], ec)) {
-    throw UsageError("-o " + *out + " would overwrite the input");
-  }
+  const TargetOutput out = TargetOutput::of(args, "convert", args.positional[0], "input");
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  const std::vector<geometry::Cell> cells(scenario.target.cells().begin(),
-                                          scenario.target.cells().end());
-  write_file(*out, [&](std::ostream& stream) {
-    if (format) {
-      io::write_voxels(stream, *format, cells, *out);
-    } else {
-      io::write_scenario_json(stream, scenario);
-    }
-  });
-  std::cout << "wrote " << *out << " (" << cells.size() << " voxels)\n";
+  out.write(scenario);
+  std::cout << "wrote " << out.path << " (" << scenario.target.size() << " voxels)\n";
   return 0;
 }
 

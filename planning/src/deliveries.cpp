@@ -5,7 +5,6 @@
 #include <limits>
 #include <queue>
 #include <random>
-#include <unordered_set>
 
 #include "voxplan/planning/robot_spaces.hpp"
 
@@ -14,6 +13,8 @@ namespace voxplan::planning {
 namespace {
 
 constexpr Direction kUp = Direction::plus_z;
+/// Steps a robot is assumed to need to clear the depot after loading, for pacing the next robot.
+constexpr std::int64_t kStepsToLeaveDepot = 2;
 
 // The base cells of the outermost ring, in order around the rectangle.
 std::vector<Cell> ring(const BaseRectangle& b) {
@@ -27,14 +28,23 @@ std::vector<Cell> ring(const BaseRectangle& b) {
   return cells;
 }
 
+// Reserves a path MLA* planned around the table; a refusal means the two disagree (a bug).
 void reserve_path(ReservationTable& table, const std::vector<Stance>& poses, std::int64_t start,
                   RobotId robot) {
+  auto reserve = [&](const Stance& s, Tick tick) {
+    for (const Cell& c : stance_cells(s)) {
+      if (!table.reserve(c, tick, robot)) {
+        throw std::logic_error("plan_deliveries: a planned path collides with a reservation at " +
+                               geometry::to_string(c));
+      }
+    }
+  };
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const std::int64_t t = start + static_cast<std::int64_t>(k);
-    for (const Cell& c : stance_cells(poses[k])) table.reserve(c, instant(t), robot);
+    reserve(poses[k], instant(t));
     if (k + 1 < poses.size()) {
-      for (const Cell& c : stance_cells(poses[k])) table.reserve(c, move_after(t), robot);
-      for (const Cell& c : stance_cells(poses[k + 1])) table.reserve(c, move_after(t), robot);
+      reserve(poses[k], move_after(t));
+      reserve(poses[k + 1], move_after(t));
     }
   }
 }
@@ -126,19 +136,25 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
   const std::vector<Stance> endpoints = rim_endpoints(scenario, structure, options.robots);
   const std::vector<Stance> loading = depot_stances(structure, scenario.depot, model);
   if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
-  // Task cells: free cells face-adjacent to the structure with somewhere to hand off.
-  std::vector<Cell> task_cells;
+  // Task cells: free cells face-adjacent to the structure with somewhere to hand off, each with
+  // its hand-off stances (computed once).
+  std::vector<Cell> candidates;
   for (const Cell& v : scenario.target.cells()) {
     for (const Direction d : geometry::kDirections) {
       const Cell c = geometry::neighbour(v, d);
-      if (c.z >= 1 && !structure.is_occupied(c) &&
-          std::find(task_cells.begin(), task_cells.end(), c) == task_cells.end() &&
-          !handoff_stances(structure, c, model).empty()) {
-        task_cells.push_back(c);
-      }
+      if (c.z >= 1 && !structure.is_occupied(c)) candidates.push_back(c);
     }
   }
-  std::sort(task_cells.begin(), task_cells.end());
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::vector<Cell> task_cells;
+  std::vector<std::vector<Stance>> task_handoffs;
+  for (const Cell& c : candidates) {
+    std::vector<Stance> handoffs = handoff_stances(structure, c, model);
+    if (handoffs.empty()) continue;
+    task_cells.push_back(c);
+    task_handoffs.push_back(std::move(handoffs));
+  }
   if (task_cells.empty())
     throw IllFormedScenario("no free cell beside the structure can be reached for a hand-off");
 
@@ -185,11 +201,12 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
       continue;
     }
     const std::int64_t t = free_time;
-    const Cell target = task_cells[rng() % task_cells.size()];
+    const std::size_t task = rng() % task_cells.size();
+    const Cell target = task_cells[task];
     MultiLabelRequest<Stance> request{
         endpoints[r],
         t,
-        {{loading, timings.load}, {handoff_stances(structure, target, model), timings.handoff}},
+        {{loading, timings.load}, {task_handoffs[task], timings.handoff}},
         endpoints[r]};
     const auto path = multi_label_astar(space, request, table, r, options.limits);
     expansions += path.expansions;
@@ -202,7 +219,8 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
     while (static_cast<std::int64_t>(timeline.size()) < t + 1) timeline.push_back(endpoints[r]);
     timeline.insert(timeline.end(), path.poses.begin() + 1, path.poses.end());
     plan.events.push_back({path.goal_times[0], PlanEvent::load, r, std::nullopt, std::nullopt});
-    depot_free_from = std::max(depot_free_from, path.goal_times[0] + timings.load + 2);
+    depot_free_from =
+        std::max(depot_free_from, path.goal_times[0] + timings.load + kStepsToLeaveDepot);
     plan.events.push_back({path.goal_times[1], PlanEvent::handoff, r, std::nullopt, target});
     ++done[r];
     free_at.emplace(t + static_cast<std::int64_t>(path.poses.size()) - 1, r);

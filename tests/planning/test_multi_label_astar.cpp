@@ -134,6 +134,15 @@ TEST(MultiLabelAStar, AvoidsReservedCellsAndWaitsWhenItMust) {
   EXPECT_FALSE(blocked.status);
 }
 
+TEST(MultiLabelAStar, AGoalWithoutPosesHasNoPath) {
+  BlockSite site;
+  const CrawlerSpace space{site.structure};
+  const auto path = multi_label_astar(
+      space, MultiLabelRequest<Cell>{{1, 1, 1}, 0, {{{}, 1}}, {1, 1, 1}}, ReservationTable{}, 0);
+  EXPECT_FALSE(path.status);
+  EXPECT_EQ(path.expansions, 0u);
+}
+
 TEST(ReservationTable, OwnersPermanentReservationsAndRelease) {
   ReservationTable t;
   EXPECT_TRUE(t.reserve({0, 0, 1}, 4, 1));

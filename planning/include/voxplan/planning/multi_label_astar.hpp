@@ -61,7 +61,8 @@ struct SearchLimits {
 /// per move). The label of a state counts the goals done; h(pose, label) adds the heuristic to the
 /// current goal, the dwells, and the heuristic distances between the remaining goals and the
 /// endpoint, so it stays admissible and consistent and A* returns a path of minimum arrival time.
-/// Each move and each wait take one step. Complexity: O(E log E) in the expanded states E.
+/// Each move and each wait take one step. A goal with no poses gives no_path at once.
+/// Complexity: O(E log E) in the expanded states E.
 template <class Space>
 MultiLabelPath<typename Space::Pose> multi_label_astar(
     const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
@@ -69,6 +70,9 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
   using Pose = typename Space::Pose;
   MultiLabelPath<Pose> result;
   const std::size_t goal_count = request.goals.size();
+  for (const auto& goal : request.goals) {
+    if (goal.poses.empty()) return result;  // no_path: a goal nobody can reach
+  }
 
   // Heuristic to the end from each label's goal set onwards.
   auto to_set = [&](const Pose& p, const std::vector<Pose>& set) {
