@@ -98,12 +98,7 @@ class CellSaxHandler {
   }
 
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
-    std::string what = e.what();
-    if (const auto end = what.find("] ");
-        what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
-      what.erase(0, end + 2);
-    }
-    return fail("malformed JSON: " + what);
+    return fail("malformed JSON: " + without_exception_id(e.what()));
   }
 
  private:

@@ -13,17 +13,21 @@ namespace voxplan::io::detail {
 
 using Json = nlohmann::json;
 
+/// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+inline std::string without_exception_id(std::string what) {
+  if (const auto end = what.find("] ");
+      what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
+    what.erase(0, end + 2);
+  }
+  return what;
+}
+
 /// Parses JSON text. @throws FormatError "malformed JSON: ..." with nlohmann's position.
 inline Json parse_json(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
-    std::string what = e.what();
-    if (const auto end = what.find("] ");
-        what.rfind("[json.exception", 0) == 0 && end != std::string::npos) {
-      what.erase(0, end + 2);
-    }
-    throw FormatError(source, "malformed JSON: " + what);
+    throw FormatError(source, "malformed JSON: " + without_exception_id(e.what()));
   }
 }
 

@@ -51,7 +51,7 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
 
   planning::GridMapping mapping{{0, 0, 0}, result.grid.pitch, result.grid.origin};
   try {
-    result.scenario = planning::scenario_from_grid_cells(stem(path), cells, mapping);
+    result.scenario = planning::scenario_from_grid_cells(stem(path), std::move(cells), mapping);
     const geometry::GroundedConnectivity grounding =
         geometry::analyse_grounded_connectivity(result.scenario.target);
     result.floating_voxels = grounding.floating.size();
