@@ -25,6 +25,8 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Before the libraries: their install interface names CMAKE_INSTALL_INCLUDEDIR.
+include(GNUInstallDirs)
 include(cmake/VoxplanHelpers.cmake)
 
 # Libraries, in dependency order: geometry <- graphs <- planning, io on top, apps last.
@@ -47,7 +49,6 @@ if(VOXPLAN_BUILD_TESTS)
 endif()
 
 # Installation: headers, libraries and a package config so `find_package(voxplan)` works.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS voxplan_geometry voxplan_graphs voxplan_planning voxplan_io
         EXPORT voxplanTargets

@@ -1,3 +1,6 @@
+# The libraries' install interface names CMAKE_INSTALL_INCLUDEDIR, so GNUInstallDirs comes first.
+include(GNUInstallDirs)
+
 # voxplan_add_library(<part> SOURCES ... [DEPENDS ...])
 # One library per folder: target voxplan_<part>, alias voxplan::<part>, headers in <part>/include.
 function(voxplan_add_library part)
