@@ -4,6 +4,7 @@
 //   voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]
 //   voxplan convert SCENARIO -o OUT
 //   voxplan voxelize MESH (--resolution R | --pitch P) [grid and transform options] -o OUT
+//   voxplan plan SCENARIO --teams N [--order paper|sorted] [--plan FILE] [--dot FILE] [--seed S]
 //   voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE]
 //   voxplan verify-plan SCENARIO PLAN_JSON
 //
@@ -33,6 +34,7 @@
 #include "voxplan/io/scenario_json.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
+#include "voxplan/planning/construction.hpp"
 #include "voxplan/planning/deliveries.hpp"
 #include "voxplan/planning/plan_verifier.hpp"
 
@@ -53,6 +55,10 @@ constexpr const char* kUsage =
     "      allow (exactly) plus N random interleavings (default 100, seed 1)\n"
     "  voxplan convert SCENARIO -o OUT\n"
     "      write the target as OUT: .json scenario, .txt Goxel, .binvox or .vox\n"
+    "  voxplan plan SCENARIO --teams N [--order paper|sorted] [--plan FILE] [--dot FILE] [--seed S]\n"
+    "      build the target with N teams (cargo, crane, bolter) following G_C (paper) or the\n"
+    "      (z, y, x) order (sorted); prints the build time, the paper's baseline, a lower bound,\n"
+    "      and per-role utilisation and waiting; the plan file passes verify-plan\n"
     "  voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE] [--depot-lead L]\n"
     "      K SOLL-Es carry M voxels each from the depot to hand-off stances around the prebuilt\n"
     "      structure (Multi-Label A*, dedicated endpoints); prints makespan and planning figures\n"
@@ -419,6 +425,97 @@ int run_deliveries(const Arguments& args) {
   return 0;
 }
 
+planning::OrderKind order_kind(const Arguments& args) {
+  const std::string order = args.option("--order").value_or("paper");
+  if (order == "paper") return planning::OrderKind::paper;
+  if (order == "sorted") return planning::OrderKind::sorted;
+  throw UsageError("--order takes 'paper' or 'sorted', not '" + order + "'");
+}
+
+/// Runs a build, turning the library's refusals into one-line input errors naming the scenario.
+planning::ConstructionResult build(const std::string& source, const planning::Scenario& scenario,
+                                   const planning::ConstructionOptions& options) {
+  try {
+    return planning::plan_construction(scenario, options);
+  } catch (const planning::IllFormedScenario& e) {
+    throw io::FormatError(source, std::string("ill-formed for ") + std::to_string(options.teams) +
+                                      " teams: " + e.what());
+  } catch (const planning::SortedOrderCannotBuild& e) {
+    throw io::FormatError(source, e.what());
+  }
+}
+
+int run_plan(const Arguments& args) {
+  if (args.positional.size() != 1) throw UsageError("plan takes one SCENARIO");
+  if (!args.option("--teams")) throw UsageError("plan needs --teams N");
+  for (const char* option : {"--plan", "--dot"})
+    refuse_overwrite(option, args.option(option), args.positional[0], "scenario");
+  planning::ConstructionOptions options;
+  options.teams = args.number("--teams", 0);
+  if (options.teams == 0) throw UsageError("--teams must be at least 1");
+  options.order = order_kind(args);
+  options.seed = args.number("--seed", 1);
+  options.depot_lead = static_cast<std::int64_t>(args.number("--depot-lead", 8));
+  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
+  const auto result = build(args.positional[0], scenario, options);
+
+  // The paper's baseline: one team on the sorted order, its time divided by the teams.
+  std::optional<double> baseline;
+  std::string no_baseline;
+  if (options.order == planning::OrderKind::sorted && options.teams == 1) {
+    baseline = static_cast<double>(result.build_time);
+  } else {
+    planning::ConstructionOptions single = options;
+    single.teams = 1;
+    single.order = planning::OrderKind::sorted;
+    try {
+      baseline = static_cast<double>(planning::plan_construction(scenario, single).build_time) /
+                 static_cast<double>(options.teams);
+    } catch (const planning::SortedOrderCannotBuild& e) {
+      no_baseline = e.what();
+    }
+  }
+  const auto usage = planning::role_usage(result.plan, result.build_time);
+  const std::int64_t bound = result.bounds.lower();
+  std::printf("scenario %s: %zu voxels, %zu teams, %s order (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
+              scenario.name.c_str(), scenario.target.size(), options.teams,
+              std::string(planning::to_string(options.order)).c_str(), result.site.base.min.x,
+              result.site.base.min.y, result.site.base.max.x, result.site.base.max.y,
+              result.site.depot.x, result.site.depot.y);
+  std::printf("makespan: %lld steps (last voxel placed; all robots home at %lld)\n",
+              static_cast<long long>(result.build_time),
+              static_cast<long long>(result.plan.makespan));
+  if (baseline) {
+    std::printf("baseline: %.1f steps (sorted order, one team, divided by %zu); makespan / baseline %.3f\n",
+                *baseline, options.teams, static_cast<double>(result.build_time) / *baseline);
+  } else {
+    std::printf("baseline: none (%s)\n", no_baseline.c_str());
+  }
+  std::printf("lower bound: %lld steps (depot %lld, work %lld); makespan / bound %.3f\n",
+              static_cast<long long>(bound), static_cast<long long>(result.bounds.depot),
+              static_cast<long long>(result.bounds.work),
+              bound > 0 ? static_cast<double>(result.build_time) / static_cast<double>(bound) : 1.0);
+  const char* roles[] = {"cargo", "crane", "bolter"};
+  for (std::size_t r = 0; r < 3; ++r) {
+    std::printf("%-6s  busy %5.1f%%  waiting %5.1f%%  at endpoint %5.1f%%\n", roles[r],
+                100 * usage[r].busy, 100 * usage[r].waiting,
+                100 * (1 - usage[r].busy - usage[r].waiting));
+  }
+  std::printf("planning: %.3f s, %zu searches, %zu A* expansions\n", result.planning_seconds,
+              result.searches, result.expansions);
+  std::fflush(stdout);
+  if (const auto path = args.option("--plan")) {
+    write_file(*path, [&](std::ostream& out) { io::write_plan_json(out, result.plan); });
+    std::cout << "wrote " << *path << "\n";
+  }
+  if (const auto path = args.option("--dot")) {
+    const graphs::BuildOrder order = graphs::compute_build_order(scenario.target);
+    write_file(*path, [&](std::ostream& out) { io::write_dependency_dot(out, order.graph); });
+    std::cout << "wrote " << *path << "\n";
+  }
+  return 0;
+}
+
 int run_verify_plan(const Arguments& args) {
   if (args.positional.size() != 2) throw UsageError("verify-plan takes SCENARIO and PLAN_JSON");
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
@@ -445,7 +542,7 @@ int main(int argc, char** argv) {
   try {
     if (argc < 2)
       throw UsageError(
-          "missing command (order, verify-order, convert, voxelize, deliveries, verify-plan)");
+          "missing command (order, plan, verify-order, convert, voxelize, deliveries, verify-plan)");
     const std::string command = argv[1];
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
@@ -467,6 +564,12 @@ int main(int argc, char** argv) {
           with({"--robots", "--tasks", "--seed", "--plan", "--depot-lead"}, kMeshOptions),
           kMeshFlags));
     }
+    if (command == "plan") {
+      return run_plan(Arguments::parse(
+          argc, argv, 2,
+          with({"--teams", "--order", "--seed", "--plan", "--dot", "--depot-lead"}, kMeshOptions),
+          kMeshFlags));
+    }
     if (command == "verify-plan")
       return run_verify_plan(Arguments::parse(argc, argv, 2, kMeshOptions, kMeshFlags));
     if (command == "voxelize") {
@@ -474,7 +577,7 @@ int main(int argc, char** argv) {
                                            with({"--quiet", "--timings"}, kMeshFlags)));
     }
     throw UsageError("unknown command '" + command +
-                     "' (order, verify-order, convert, voxelize, deliveries, verify-plan)");
+                     "' (order, plan, verify-order, convert, voxelize, deliveries, verify-plan)");
   } catch (const UsageError& e) {
     std::cerr << "voxplan: " << e.what() << " (see voxplan --help)\n";
   } catch (const io::FormatError& e) {

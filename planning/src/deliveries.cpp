@@ -6,6 +6,7 @@
 #include <queue>
 #include <random>
 
+#include "stage_common.hpp"
 #include "voxplan/planning/robot_spaces.hpp"
 
 namespace voxplan::planning {
@@ -13,8 +14,7 @@ namespace voxplan::planning {
 namespace {
 
 constexpr Direction kUp = Direction::plus_z;
-/// Steps a robot is assumed to need to clear the depot after loading, for pacing the next robot.
-constexpr std::int64_t kStepsToLeaveDepot = 2;
+using detail::kStepsToLeaveDepot;
 
 // The base cells of the outermost ring, in order around the rectangle.
 std::vector<Cell> ring(const BaseRectangle& b) {
@@ -26,27 +26,6 @@ std::vector<Cell> ring(const BaseRectangle& b) {
   for (std::int32_t y = b.max.y - 1; y > b.min.y && b.max.x > b.min.x; --y)
     cells.push_back({b.min.x, y, 0});
   return cells;
-}
-
-// Reserves a path MLA* planned around the table; a refusal means the two disagree (a bug).
-void reserve_path(ReservationTable& table, const std::vector<Stance>& poses, std::int64_t start,
-                  RobotId robot) {
-  auto reserve = [&](const Stance& s, Tick tick) {
-    for (const Cell& c : stance_cells(s)) {
-      if (!table.reserve(c, tick, robot)) {
-        throw std::logic_error("plan_deliveries: a planned path collides with a reservation at " +
-                               geometry::to_string(c));
-      }
-    }
-  };
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    const std::int64_t t = start + static_cast<std::int64_t>(k);
-    reserve(poses[k], instant(t));
-    if (k + 1 < poses.size()) {
-      reserve(poses[k], move_after(t));
-      reserve(poses[k + 1], move_after(t));
-    }
-  }
 }
 
 }  // namespace
@@ -172,7 +151,7 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
     robot.role = Role::cargo;
     robot.stances.push_back(endpoints[r]);
     plan.robots.push_back(std::move(robot));
-    for (const Cell& c : stance_cells(endpoints[r])) table.reserve_from(c, instant(0), r);
+    for (const Cell& c : stance_cells(endpoints[r])) table.reserve_endpoint(c, r);
   }
 
   std::mt19937_64 rng(options.seed);
@@ -214,7 +193,7 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
       throw std::runtime_error("robot " + std::to_string(r) + ", task " +
                                std::to_string(done[r] + 1) + ": " + path.status.to_string());
     }
-    reserve_path(table, path.poses, t, r);
+    detail::reserve_path<SolleSpace>(table, path.poses, t, r);
     auto& timeline = plan.robots[r].stances;
     while (static_cast<std::int64_t>(timeline.size()) < t + 1) timeline.push_back(endpoints[r]);
     timeline.insert(timeline.end(), path.poses.begin() + 1, path.poses.end());

@@ -62,6 +62,11 @@ std::vector<Cell> body(const Stance& s) {
   return a == b ? std::vector<Cell>{a} : std::vector<Cell>{a, b};
 }
 
+bool beside(const Cell& a, const Cell& b) {
+  const Cell d = a - b;
+  return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
+}
+
 std::string where(std::int64_t t, std::initializer_list<RobotId> robots) {
   std::string text = "step " + std::to_string(t) + ", robot";
   if (robots.size() > 1) text += "s";
@@ -183,7 +188,17 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
     }
     return t + duration < steps;
   };
+  auto still = [&](const RobotTrajectory& r, std::int64_t from, std::int64_t to) {
+    if (from < 0 || to >= steps) return false;
+    for (std::int64_t u = from; u <= to; ++u) {
+      if (!(r.cells[static_cast<std::size_t>(u)] == r.cells[static_cast<std::size_t>(from)]))
+        return false;
+    }
+    return true;
+  };
   const Face depot_top{{plan.depot.x, plan.depot.y, 0}, Direction::plus_z};
+  // Construction: hand-offs not yet placed, by (team, packed cell), with their step.
+  std::map<std::pair<int, std::uint64_t>, std::int64_t> handed_to_team;
   std::map<RobotId, bool> loaded;
   std::vector<Cell> placements;
   for (const PlanEvent& e : plan.events) {
@@ -192,30 +207,39 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       if (!e.cell) return fault(e.t, {}, "a place event without a cell");
       placements.push_back(*e.cell);
       if (e.team) {
-        // The team's crane holds the voxel from outside (a body cell face-adjacent to it) and its
-        // bolter sits in an occupied cell face-adjacent to it, at the step the voxel is placed.
-        const auto beside = [&](const Cell& c) {
-          const Cell d = c - *e.cell;
-          return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
-        };
+        // The team's cargo robot handed this voxel to the team's crane at least hand-off + bolt
+        // steps before; the crane held still beside the cell (a body cell face-adjacent to it)
+        // from the hand-off on and the bolter still in an occupied cell beside it while bolting.
+        const std::string what =
+            "team " + std::to_string(*e.team) + " places " + geometry::to_string(*e.cell);
+        const auto handed = handed_to_team.find({*e.team, geometry::pack(*e.cell)});
+        if (handed == handed_to_team.end())
+          return fault(e.t, {}, what + " without a hand-off by its cargo robot");
+        const std::int64_t from = handed->second;
+        if (from + plan.timings.handoff + plan.timings.bolt > e.t)
+          return fault(e.t, {}, what + " before the hand-off and the bolting are done");
         bool crane = false, bolter = false;
         for (const RobotTrajectory& r : plan.robots) {
           if (r.team != e.team) continue;
-          const auto k = static_cast<std::size_t>(e.t);
-          if (r.role == Role::crane && r.kind == RobotKind::soll_e) {
-            for (const Cell& c : body(r.stances[k])) crane = crane || beside(c);
+          if (r.role == Role::crane && r.kind == RobotKind::soll_e &&
+              holds(r, from, static_cast<int>(e.t - from))) {
+            const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
+            for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
+            // Or it swings the voxel in like a foot: a foot edge-adjacent to a face of an
+            // occupied neighbour of the cell that faces into the cell.
+            for (const Direction d : geometry::kDirections) {
+              const Face into{geometry::neighbour(*e.cell, geometry::opposite(d)), d};
+              if (!structure.occupied(into.cell, e.t)) continue;
+              crane = crane || edge_adjacent(s.a, into, model) || edge_adjacent(s.b, into, model);
+            }
           }
-          if (r.role == Role::bolter && r.kind == RobotKind::mmic_i)
-            bolter = bolter || beside(r.cells[k]);
+          if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
+              still(r, e.t - plan.timings.bolt, e.t))
+            bolter = bolter || beside(r.cells[static_cast<std::size_t>(e.t)], *e.cell);
         }
-        if (!crane)
-          return fault(e.t, {},
-                       "team " + std::to_string(*e.team) + " places " +
-                           geometry::to_string(*e.cell) + " without its crane beside it");
-        if (!bolter)
-          return fault(e.t, {},
-                       "team " + std::to_string(*e.team) + " places " +
-                           geometry::to_string(*e.cell) + " without its bolter beside it");
+        if (!crane) return fault(e.t, {}, what + " without its crane holding still beside it");
+        if (!bolter) return fault(e.t, {}, what + " without its bolter still beside it");
+        handed_to_team.erase(handed);
       }
       continue;
     }
@@ -234,15 +258,30 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       if (!loaded[e.robot]) return fault(e.t, {e.robot}, "hands off a voxel it never loaded");
       if (!holds(*r, e.t, plan.timings.handoff))
         return fault(e.t, {e.robot}, "moves while handing off");
-      if (e.cell) {
-        bool beside = false;
+      if (e.cell && (plan.prebuilt || !r->team)) {
+        // A delivery: brought next to the cell.
+        bool next_to = false;
         for (const Cell& c : body(s)) {
-          const Cell d = c - *e.cell;
-          beside = beside || std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
+          next_to = next_to || beside(c, *e.cell);
           if (c == *e.cell) return fault(e.t, {e.robot}, "stands in the cell it delivers to");
         }
-        if (!beside)
+        if (!next_to)
           return fault(e.t, {e.robot}, "hands off away from " + geometry::to_string(*e.cell));
+      } else if (e.cell) {
+        // Construction: handed to the team's crane, which stands still next to the cargo robot.
+        bool to_crane = false;
+        for (const RobotTrajectory& k : plan.robots) {
+          if (k.team != r->team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
+          if (!holds(k, e.t, plan.timings.handoff)) continue;
+          for (const Cell& a : body(s))
+            for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
+              to_crane = to_crane || beside(a, b);
+        }
+        if (!to_crane)
+          return fault(e.t, {e.robot},
+                       "hands off " + geometry::to_string(*e.cell) +
+                           " with no crane of its team holding still beside it");
+        handed_to_team[{*r->team, geometry::pack(*e.cell)}] = e.t;
       }
       loaded[e.robot] = false;
     }

@@ -32,6 +32,7 @@ ReservationTable::Timeline& ReservationTable::get(const Cell& c) {
 bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const {
   const Timeline* line = find(cell);
   if (!line) return true;
+  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (tick >= line->permanent_from && line->permanent_owner != owner) return false;
   const auto it =
       std::lower_bound(line->ticks.begin(), line->ticks.end(), std::make_pair(tick, RobotId{0}));
@@ -41,6 +42,7 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
 bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) const {
   const Timeline* line = find(cell);
   if (!line) return true;
+  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (line->permanent_from != kForever && line->permanent_owner != owner) return false;
   for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
                                   std::make_pair(from, RobotId{0}));
@@ -73,6 +75,19 @@ bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) 
   line.permanent_owner = owner;
   cells_of_[owner].push_back(cell);
   return true;
+}
+
+bool ReservationTable::reserve_endpoint(const Cell& cell, RobotId owner) {
+  if (!is_free_from(cell, std::numeric_limits<Tick>::min(), owner)) return false;
+  get(cell).endpoint_owner = owner;
+  return true;
+}
+
+Tick ReservationTable::free_for_ever_from(const Cell& cell) const {
+  const Timeline* line = find(cell);
+  if (!line) return 0;
+  if (line->endpoint_owner != kStructureOwner || line->permanent_from != kForever) return kForever;
+  return line->ticks.empty() ? 0 : line->ticks.back().first + 1;
 }
 
 void ReservationTable::release_from(RobotId owner, Tick from) {

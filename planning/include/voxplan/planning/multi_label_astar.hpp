@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -30,11 +31,16 @@ struct MultiLabelRequest {
   struct Goal {
     std::vector<Pose> poses;  ///< reach any of them...
     int dwell = 0;            ///< ...then stay there this many steps (loading, handing off)
+    /// The dwell starts no earlier than this step (a partner must be in place first).
+    std::int64_t not_before = std::numeric_limits<std::int64_t>::min();
   };
   Pose start;
   std::int64_t start_time = 0;
   std::vector<Goal> goals;  ///< in this order
   Pose endpoint;            ///< where the path ends; the robot may wait there for ever
+  /// If not empty, the path ends instead at any of these poses, parked: free of other robots'
+  /// reservations for ever from the arrival on (a crane waiting at a site until it is released).
+  std::vector<Pose> park{};
 };
 
 /// A path: the pose at start_time, start_time + 1, ..., arrival at the endpoint.
@@ -61,7 +67,9 @@ struct SearchLimits {
 /// per move). The label of a state counts the goals done; h(pose, label) adds the heuristic to the
 /// current goal, the dwells, and the heuristic distances between the remaining goals and the
 /// endpoint, so it stays admissible and consistent and A* returns a path of minimum arrival time.
-/// Each move and each wait take one step. A goal with no poses gives no_path at once.
+/// A goal's `not_before` adds the time still to wait to h (max(h, not_before - t + what follows)),
+/// which keeps it consistent. Each move and each wait take one step. A goal with no poses gives
+/// no_path at once.
 /// Complexity: O(E log E) in the expanded states E.
 template <class Space>
 MultiLabelPath<typename Space::Pose> multi_label_astar(
@@ -73,6 +81,10 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
   for (const auto& goal : request.goals) {
     if (goal.poses.empty()) return result;  // no_path: a goal nobody can reach
   }
+  const bool parking = !request.park.empty();
+  std::vector<Pose> single_end;
+  if (!parking) single_end.push_back(request.endpoint);
+  const std::vector<Pose>& ends = parking ? request.park : single_end;
 
   // Heuristic to the end from each label's goal set onwards.
   auto to_set = [&](const Pose& p, const std::vector<Pose>& set) {
@@ -88,15 +100,30 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
       for (const Pose& p : here)
         next = std::min<std::int64_t>(next, to_set(p, request.goals[l + 1].poses));
     } else {
-      for (const Pose& p : here)
-        next = std::min<std::int64_t>(next, space.heuristic(p, request.endpoint));
+      for (const Pose& p : here) next = std::min<std::int64_t>(next, to_set(p, ends));
     }
     rest[l] = request.goals[l].dwell + next + (l + 1 < goal_count ? rest[l + 1] : 0);
   }
-  // h depends on (pose, label) only: a wait inherits its parent's value (see push).
+  // ready[l]: the earliest arrival at the end implied by the not_before of goals l, l + 1, ...
+  std::vector<std::int64_t> ready(goal_count + 1, std::numeric_limits<std::int64_t>::min());
+  for (std::size_t l = goal_count; l-- > 0;) {
+    const auto& goal = request.goals[l];
+    ready[l] = ready[l + 1];
+    if (goal.not_before != std::numeric_limits<std::int64_t>::min())
+      ready[l] = std::max(ready[l], goal.not_before + rest[l]);
+  }
+  // The static part depends on (pose, label) only: a wait inherits its parent's value (see push).
   auto h = [&](const Pose& p, std::size_t label) -> std::int64_t {
-    return label == goal_count ? space.heuristic(p, request.endpoint)
+    return label == goal_count ? to_set(p, ends)
                                : to_set(p, request.goals[label].poses) + rest[label];
+  };
+  auto h_at = [&](std::int64_t static_h, std::size_t label, std::int64_t t) {
+    return ready[label] == std::numeric_limits<std::int64_t>::min()
+               ? static_h
+               : std::max(static_h, ready[label] - t);
+  };
+  auto is_end_pose = [&](const Pose& p) {
+    return std::find(ends.begin(), ends.end(), p) != ends.end();
   };
   auto is_goal_pose = [&](const Pose& p, std::size_t label) {
     const auto& poses = request.goals[label].poses;
@@ -195,7 +222,7 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     const std::int64_t value =
         from && from->label == label && from->pose == p ? from->h : h(p, label);
     nodes.push_back({p, t, label, parent, value});
-    open.emplace_back(t - request.start_time + value, -(t - request.start_time),
+    open.emplace_back(t - request.start_time + h_at(value, label, t), -(t - request.start_time),
                       static_cast<std::int64_t>(nodes.size()) - 1);
     std::push_heap(open.begin(), open.end(), std::greater<>{});
     if (2 * nodes.size() > slots.size()) grow();
@@ -215,7 +242,7 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     open.pop_back();
     ++result.expansions;
     const Node node = nodes[static_cast<std::size_t>(index)];
-    if (node.label == goal_count && node.pose == request.endpoint && can_park(node.pose, node.t)) {
+    if (node.label == goal_count && is_end_pose(node.pose) && can_park(node.pose, node.t)) {
       // Rebuild the path; a dwell appears as repeated poses.
       std::vector<const Node*> chain;
       for (std::int64_t k = index; k >= 0; k = nodes[static_cast<std::size_t>(k)].parent)
@@ -235,7 +262,8 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
       return result;
     }
     // Dwell at the current goal: stay `dwell` steps, then the label advances.
-    if (node.label < goal_count && is_goal_pose(node.pose, node.label)) {
+    if (node.label < goal_count && is_goal_pose(node.pose, node.label) &&
+        node.t >= request.goals[node.label].not_before) {
       const int dwell = request.goals[node.label].dwell;
       bool clear = true;
       for (std::int64_t t = node.t; t < node.t + dwell && clear; ++t)

@@ -41,10 +41,17 @@ class ReservationTable {
   /// Reserves `cell` for `owner` at every tick from `from` on (a parked robot, a placed voxel).
   /// @returns false if another owner holds it at some tick >= from. O(k).
   bool reserve_from(const Cell& cell, Tick from, RobotId owner);
+  /// Makes `cell` the dedicated endpoint of `owner` (Ma, Li, Kumar, Koenig 2017): closed to every
+  /// other owner at every tick, for ever, and kept by `release_from`. @returns false if another
+  /// owner holds the cell at some tick or it is already another owner's endpoint. O(k).
+  bool reserve_endpoint(const Cell& cell, RobotId owner);
   /// True if no owner other than `owner` holds `cell` at `tick`. O(log k).
   bool is_free(const Cell& cell, Tick tick, RobotId owner) const;
   /// True if no owner other than `owner` holds `cell` at any tick >= from. O(k).
   bool is_free_from(const Cell& cell, Tick from, RobotId owner) const;
+  /// The first tick from which no one at all holds `cell`: one past its last reservation, 0 if it
+  /// has none, kForever if it is held for ever (a permanent reservation or an endpoint). O(1).
+  Tick free_for_ever_from(const Cell& cell) const;
   /// Drops every reservation of `owner` at ticks >= from (a path being replanned). O(its cells ·
   /// k).
   void release_from(RobotId owner, Tick from);
@@ -54,6 +61,7 @@ class ReservationTable {
     std::vector<std::pair<Tick, RobotId>> ticks;  // sorted by tick, one owner per tick
     Tick permanent_from = kForever;
     RobotId permanent_owner = kStructureOwner;
+    RobotId endpoint_owner = kStructureOwner;  ///< kStructureOwner: no robot's endpoint
   };
   const Timeline* find(const Cell& c) const;
   Timeline& get(const Cell& c);

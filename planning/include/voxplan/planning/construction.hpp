@@ -1,0 +1,131 @@
+// Building a structure with teams of robots (paper §III.C and §IV): each team — a cargo SOLL-E, a
+// crane SOLL-E and a bolter MMIC-I — places voxels one at a time, following G_C (the paper's
+// order) or the lexicographic (z, y, x) order, with every path planned by Multi-Label A*.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "voxplan/planning/deliveries.hpp"
+#include "voxplan/planning/plan.hpp"
+
+namespace voxplan::planning {
+
+/// Which order the teams follow.
+enum class OrderKind : std::uint8_t {
+  paper,  ///< G_C: a team takes a node and builds it in its order (§III.C)
+  sorted  ///< the lexicographic baseline: voxels sorted by z, then y, then x (§IV)
+};
+std::string_view to_string(OrderKind kind);
+
+/// Thrown when the sorted order cannot build a configuration: some voxel above the first layer
+/// has no face-neighbour before it in (z, y, x) order, so it could never be attached (an overhang).
+class SortedOrderCannotBuild : public std::invalid_argument {
+ public:
+  SortedOrderCannotBuild(const std::string& message, Cell cell)
+      : std::invalid_argument(message), cell_(cell) {}
+  /// The first such voxel in (z, y, x) order.
+  const Cell& cell() const { return cell_; }
+
+ private:
+  Cell cell_;
+};
+
+/// The voxels of `target` in (z, y, x) order.
+/// @throws SortedOrderCannotBuild naming the first voxel that order could not attach. O(n log n).
+std::vector<Cell> sorted_build_order(const geometry::Configuration& target);
+
+/// The stances from which a crane can put a voxel into the empty cell `cell`: those with a cell
+/// face-adjacent to it (and not covering it), and those with a foot edge-adjacent to a foothold
+/// whose outside cell is `cell` — the crane swings the voxel in as it would swing that foot.
+/// The second kind is what makes convex corners buildable: a corner voxel whose neighbours in its
+/// layer stand already has no empty face-neighbour next to the structure (docs/robot-model.md).
+/// Sorted, without duplicates. O(1).
+std::vector<Stance> crane_stances(const Structure& structure, const Cell& cell,
+                                  const SolleModel& model);
+
+/// Options of `plan_construction`.
+struct ConstructionOptions {
+  std::size_t teams = 1;
+  OrderKind order = OrderKind::paper;
+  /// Draws which rim endpoints each team gets; the plan is a function of the scenario, the options
+  /// and this seed only.
+  std::uint64_t seed = 1;
+  RobotModel model;
+  SearchLimits limits;
+  /// As in DeliveryOptions: how far ahead of the depot freeing up a cargo robot may set out.
+  std::int64_t depot_lead = 8;
+};
+
+/// Lower bounds on the build time (the step the last voxel is placed) that hold for every plan
+/// under the robot model on the site, whatever the order (docs/algorithms.md, "Bounds"):
+///  - depot: the single depot loads one voxel at a time, and each load holds the depot's cell for
+///    load + 2 steps (moving in and out); then the last voxel is still to be handed off and bolted;
+///  - work: each team's cargo robot carries its voxels one by one, each trip at least the load,
+///    the hand-off and the moves between the depot and the voxel there and back, shared evenly.
+struct BuildTimeBounds {
+  std::int64_t depot = 0;
+  std::int64_t work = 0;
+  std::int64_t lower() const { return std::max(depot, work); }
+};
+
+/// The bounds for `teams` teams whose cargo robots start at `cargo_endpoints` on `site`.
+/// O(n + endpoints).
+BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> cargo_endpoints,
+                                  std::size_t teams, const Timings& timings);
+
+/// How one role's robots spent the build time, as fractions of it, averaged over the role's robots:
+/// busy (moving or working: loading, handing off, holding, bolting), and waiting (standing still
+/// away from the endpoint, not working). The rest of the time they are parked at their endpoints.
+struct RoleUsage {
+  double busy = 0;
+  double waiting = 0;
+};
+
+/// Usage of each role (index: Role::cargo, crane, bolter) over steps [0, build_time), from the
+/// plan's trajectories and events alone. O(robots · build_time).
+std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time);
+
+/// The outcome of a build.
+struct ConstructionResult {
+  Plan plan;
+  /// The scenario as built on: the base (and default depot) grown until the rim holds every robot.
+  Scenario site;
+  /// The step at which the last voxel becomes part of the structure (the paper's build time). The
+  /// plan goes on until every robot is back at its endpoint (plan.makespan >= build_time).
+  std::int64_t build_time = 0;
+  BuildTimeBounds bounds;
+  std::size_t searches = 0;
+  std::size_t expansions = 0;
+  double planning_seconds = 0;
+};
+
+/// Builds `scenario`'s target with `options.teams` teams (§III.C, §IV).
+///
+/// Team k has robots 3k (cargo), 3k + 1 (crane) and 3k + 2 (bolter); the two SOLL-Es get flat
+/// endpoints on the base rim (rim_endpoints, drawn with the seed) and the bolter the base cell under
+/// its crane's endpoint. A free team takes a voxel — paper: the next of its node's order, a new node
+/// by choose_node_for_team when its node has none left; sorted: the first unclaimed voxel in
+/// (z, y, x) order whose earlier face-neighbours are all placed — and plans, in this order, with
+/// MLA* around every reservation made so far: the bolter to a structure cell face-adjacent to the
+/// voxel, the crane to a stance with a cell face-adjacent to it (both parking there), the cargo
+/// robot to the depot (load) and to a stance with a cell face-adjacent to the crane's (hand-off,
+/// once crane and bolter are in place), and crane and bolter back towards their endpoints from
+/// the step the voxel is bolted. The voxel's cell is closed to SOLL-E bodies from the claim on and
+/// is part of the structure from the end of the bolting. Within a node, voxels are placed in the
+/// node's order; across nodes, a node starts once its predecessors are complete, so every
+/// placement sequence is one the order verifier accepts.
+///
+/// @throws IllFormedScenario if the site cannot hold the robots; SortedOrderCannotBuild for the
+///         sorted order on an overhang; graphs::UnbuildableConfiguration for the paper order on a
+///         configuration with no valid order; std::runtime_error naming the team and voxel if a
+///         search fails or the build stalls (neither happens on well-formed scenarios — tested).
+ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
+
+}  // namespace voxplan::planning

@@ -1,0 +1,619 @@
+#include "voxplan/planning/construction.hpp"
+
+#include <chrono>
+#include <optional>
+#include <tuple>
+#include <unordered_map>
+#include <limits>
+#include <queue>
+#include <random>
+
+#include "stage_common.hpp"
+#include "voxplan/graphs/build_order.hpp"
+#include "voxplan/planning/robot_spaces.hpp"
+#include "voxplan/planning/team_assignment.hpp"
+
+namespace voxplan::planning {
+
+std::string_view to_string(OrderKind kind) { return kind == OrderKind::paper ? "paper" : "sorted"; }
+
+namespace {
+
+using geometry::VoxelId;
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
+int manhattan(const Cell& a, const Cell& b) {
+  return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+}
+
+bool before_in_sorted_order(const Cell& a, const Cell& b) {
+  return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
+}
+
+// The face-neighbours of `c` that come before it in (z, y, x) order: below, -y and -x.
+constexpr std::array<Direction, 3> kEarlier{Direction::minus_z, Direction::minus_y,
+                                            Direction::minus_x};
+
+}  // namespace
+
+std::vector<Cell> sorted_build_order(const geometry::Configuration& target) {
+  std::vector<Cell> order(target.cells().begin(), target.cells().end());
+  std::sort(order.begin(), order.end(), before_in_sorted_order);
+  for (const Cell& c : order) {
+    if (c.z == 1) continue;
+    const bool attached = std::any_of(kEarlier.begin(), kEarlier.end(), [&](Direction d) {
+      return target.contains(geometry::neighbour(c, d));
+    });
+    if (!attached) {
+      throw SortedOrderCannotBuild(
+          "the sorted (z, y, x) order cannot build this configuration: voxel " +
+              geometry::to_string(c) +
+              " has no face-neighbour before it to attach to (an overhang); use the paper's order",
+          c);
+    }
+  }
+  return order;
+}
+
+std::vector<Stance> crane_stances(const Structure& structure, const Cell& cell,
+                                  const SolleModel& model) {
+  std::vector<Stance> result = handoff_stances(structure, cell, model);
+  auto covers = [&](const Face& f) { return f.outside() == cell; };
+  for (const Direction side : geometry::kDirections) {
+    // g: a face whose outside cell is `cell` — where a swung foot would land.
+    const Face g{geometry::neighbour(cell, geometry::opposite(side)), side};
+    if (!structure.is_foothold(g)) continue;
+    for_each_adjacent_foothold(structure, g, model, [&](const Face& kept, Adjacency) {
+      if (covers(kept)) return;
+      for_each_adjacent_foothold(structure, kept, model, [&](const Face& other, Adjacency) {
+        if (!covers(other)) result.push_back(Stance::of(kept, other));
+      });
+    });
+  }
+  std::sort(result.begin(), result.end(), [](const Stance& a, const Stance& b) {
+    return std::tie(a.a.cell, a.a.normal, a.b.cell, a.b.normal) <
+           std::tie(b.a.cell, b.a.normal, b.b.cell, b.b.normal);
+  });
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  return result;
+}
+
+BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> cargo_endpoints,
+                                  std::size_t teams, const Timings& timings) {
+  BuildTimeBounds bounds;
+  const auto cells = site.target.cells();
+  if (cells.empty() || teams == 0) return bounds;
+  const Cell depot{site.depot.x, site.depot.y, 1};  // the cell a loading robot's foot faces into
+  // Moves from a loading stance to a hand-off stance for v: a loading robot has a cell at `depot`
+  // and its other cell within 2 of it; a hand-off stance has a cell within 2 of v (next to the
+  // crane, next to v); a move keeps one cell and puts the other within 2 of it, so the nearest
+  // cell to v gets at most 2 closer per move.
+  auto trip = [&](const Cell& v) -> std::int64_t {
+    return std::max(0, (manhattan(depot, v) - 4 + 1) / 2);
+  };
+  // First arrival at a loading stance.
+  std::int64_t first = kNever;
+  const Face depot_top{{site.depot.x, site.depot.y, 0}, Direction::plus_z};
+  for (const Stance& s : cargo_endpoints) {
+    const int d = std::min(SolleSpace::face_distance(s.a, depot_top),
+                           SolleSpace::face_distance(s.b, depot_top));
+    first = std::min<std::int64_t>(first, (d + 3) / 4);
+  }
+  if (first == kNever) first = 0;
+  std::int64_t nearest = kNever, farthest = 0, total = 0;
+  int closest_to_depot = std::numeric_limits<int>::max();
+  for (const Cell& v : cells) {
+    const std::int64_t m = trip(v);
+    nearest = std::min(nearest, m);
+    farthest = std::max(farthest, m);
+    total += timings.load + timings.handoff + 2 * m;
+    closest_to_depot = std::min(closest_to_depot, manhattan(depot, v));
+  }
+  // A loading robot holds the depot cell from the move in to the move out: load + 2 steps between
+  // consecutive loads, unless a robot could hand off without leaving the depot cell (only when a
+  // voxel lies within 2 of it), then load + hand-off.
+  const std::int64_t gap =
+      timings.load + (closest_to_depot > 2 ? 2 : std::min(2, std::max(1, timings.handoff)));
+  const auto n = static_cast<std::int64_t>(cells.size());
+  bounds.depot = first + (n - 1) * gap + timings.load + nearest + timings.handoff + timings.bolt;
+  const auto k = static_cast<std::int64_t>(teams);
+  const std::int64_t shared = total - k * farthest;
+  bounds.work = first + timings.bolt + std::max<std::int64_t>(0, (shared + k - 1) / k);
+  bounds.work = std::max(bounds.work, first + timings.load + nearest + timings.handoff + timings.bolt);
+  return bounds;
+}
+
+std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
+  std::array<RoleUsage, 3> usage{};
+  if (build_time <= 0) return usage;
+  const auto steps = static_cast<std::size_t>(build_time);
+  // Working steps from the events: loads and hand-offs of the cargo robots; for each placement,
+  // the crane from the hand-off to the end of the bolting and the bolter during the bolting.
+  std::vector<std::vector<char>> working(plan.robots.size(), std::vector<char>(steps, 0));
+  auto mark = [&](std::size_t r, std::int64_t from, std::int64_t to) {
+    for (std::int64_t t = std::max<std::int64_t>(0, from); t < to && t < build_time; ++t)
+      working[r][static_cast<std::size_t>(t)] = 1;
+  };
+  std::unordered_map<RobotId, std::size_t> by_id;
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) by_id[plan.robots[i].id] = i;
+  // The last hand-off of each team's cargo robot, to find the crane's holding interval.
+  std::unordered_map<int, std::int64_t> last_handoff;
+  for (const PlanEvent& e : plan.events) {
+    if (e.type == PlanEvent::load || e.type == PlanEvent::handoff) {
+      const auto it = by_id.find(e.robot);
+      if (it == by_id.end()) continue;
+      const int duration = e.type == PlanEvent::load ? plan.timings.load : plan.timings.handoff;
+      mark(it->second, e.t, e.t + duration);
+      if (e.type == PlanEvent::handoff && plan.robots[it->second].team)
+        last_handoff[*plan.robots[it->second].team] = e.t;
+    } else if (e.team) {
+      const std::int64_t start =
+          last_handoff.count(*e.team) ? last_handoff[*e.team] : e.t - plan.timings.bolt;
+      for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+        const RobotTrajectory& r = plan.robots[i];
+        if (r.team != e.team) continue;
+        if (r.role == Role::crane) mark(i, start, e.t);
+        if (r.role == Role::bolter) mark(i, e.t - plan.timings.bolt, e.t);
+      }
+    }
+  }
+  std::array<std::size_t, 3> count{};
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    const RobotTrajectory& r = plan.robots[i];
+    if (r.role == Role::free) continue;
+    const auto role = static_cast<std::size_t>(r.role);
+    std::size_t busy = 0, waiting = 0;
+    for (std::size_t t = 0; t < steps && t + 1 < r.steps(); ++t) {
+      const bool moved = r.kind == RobotKind::soll_e ? !(r.stances[t] == r.stances[t + 1])
+                                                     : !(r.cells[t] == r.cells[t + 1]);
+      const bool home = r.kind == RobotKind::soll_e ? r.stances[t] == r.stances.front()
+                                                    : r.cells[t] == r.cells.front();
+      if (moved || working[i][t]) {
+        ++busy;
+      } else if (!home) {
+        ++waiting;
+      }
+    }
+    usage[role].busy += static_cast<double>(busy) / static_cast<double>(steps);
+    usage[role].waiting += static_cast<double>(waiting) / static_cast<double>(steps);
+    ++count[role];
+  }
+  for (std::size_t role = 0; role < 3; ++role) {
+    if (count[role] == 0) continue;
+    usage[role].busy /= static_cast<double>(count[role]);
+    usage[role].waiting /= static_cast<double>(count[role]);
+  }
+  return usage;
+}
+
+namespace {
+
+// One robot of a team: its trajectory so far and when it is next free.
+template <class Pose>
+struct Member {
+  RobotId id = 0;
+  Pose endpoint;
+  std::vector<Pose>* line = nullptr;  // the plan's trajectory of this robot
+  std::int64_t available = 0;         // first step it may be given a new path from
+  const Pose& at(std::int64_t t) const {
+    return (*line)[static_cast<std::size_t>(std::min<std::int64_t>(
+        t, static_cast<std::int64_t>(line->size()) - 1))];
+  }
+};
+
+struct Team {
+  Member<Stance> cargo, crane;
+  Member<Cell> bolter;
+  std::optional<NodeId> node;  // paper order: the node it works on
+};
+
+// A site for one placement, as found on the current structure.
+struct Site {
+  std::vector<Cell> bolter_cells;
+  std::vector<Stance> crane_stances;
+  std::vector<std::vector<Stance>> handoffs;  // per crane stance
+};
+
+class Builder {
+ public:
+  Builder(const Scenario& scenario, const ConstructionOptions& options)
+      : options_(options),
+        site_(site_for_robots(scenario, 2 * options.teams)),
+        structure_(site_),
+        soll_(structure_.bounds().first, structure_.bounds().second),
+        crawl_(structure_.bounds().first, structure_.bounds().second),
+        solle_space_{structure_, options.model.soll_e},
+        crawler_space_{structure_} {}
+
+  ConstructionResult run();
+
+ private:
+  const Timings& timings() const { return options_.model.timings; }
+  void set_up_teams();
+  void set_up_order();
+  void apply_placements_until(std::int64_t t);
+  std::optional<Site> find_site(const Cell& cell, const Team& team) const;
+  void place(std::size_t team_index, VoxelId voxel, const Site& site, std::int64_t now);
+  bool try_claim(std::size_t team_index, std::int64_t now);
+
+  template <class Space, class Pose>
+  MultiLabelPath<Pose> plan(const Space& space, ReservationTable& table, Member<Pose>& robot,
+                            std::int64_t start, MultiLabelRequest<Pose> request, bool park,
+                            const std::string& what);
+
+  ConstructionOptions options_;
+  Scenario site_;
+  Structure structure_;
+  ReservationTable soll_;   // SOLL-E bodies and cells receiving voxels (empty cells)
+  ReservationTable crawl_;  // MMIC-Is (occupied cells); the two kinds never share a cell
+  SolleSpace solle_space_;
+  CrawlerSpace crawler_space_;
+  Plan plan_;
+  std::vector<Team> teams_;
+  std::vector<Stance> loading_;
+  std::int64_t depot_free_from_ = 0;
+  std::size_t searches_ = 0, expansions_ = 0;
+
+  // The target and the progress of the build.
+  std::vector<Cell> cells_;     // by VoxelId
+  std::vector<char> placed_;    // by VoxelId: part of the structure
+  std::vector<char> claimed_;   // by VoxelId
+  std::size_t placed_count_ = 0;
+  using Pending = std::pair<std::int64_t, VoxelId>;  // placed at, voxel
+  std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending_;
+  std::int64_t build_time_ = 0;
+  // Paper order.
+  graphs::BuildOrder order_;
+  std::vector<NodeProgress> progress_;
+  std::vector<std::size_t> next_in_node_, placed_in_node_;
+  std::vector<std::int64_t> last_placement_in_node_;
+  std::vector<NodeId> node_of_voxel_;
+  // Sorted order.
+  std::vector<VoxelId> sorted_;
+  std::size_t first_unclaimed_ = 0;
+};
+
+void Builder::set_up_order() {
+  const geometry::Configuration& target = site_.target;
+  cells_.assign(target.cells().begin(), target.cells().end());
+  placed_.assign(cells_.size(), 0);
+  claimed_.assign(cells_.size(), 0);
+  if (options_.order == OrderKind::sorted) {
+    for (const Cell& c : sorted_build_order(target)) sorted_.push_back(target.find(c));
+    return;
+  }
+  order_ = graphs::compute_build_order(target);
+  const auto nodes = boost::num_vertices(order_.graph);
+  progress_.resize(nodes);
+  next_in_node_.assign(nodes, 0);
+  placed_in_node_.assign(nodes, 0);
+  last_placement_in_node_.assign(nodes, std::numeric_limits<std::int64_t>::min() / 4);
+  node_of_voxel_.assign(cells_.size(), 0);
+  for (NodeId v = 0; v < nodes; ++v) {
+    progress_[v].unclaimed = order_.graph[v].voxels.size();
+    for (const VoxelId id : order_.graph[v].voxels) node_of_voxel_[id] = v;
+  }
+}
+
+void Builder::set_up_teams() {
+  std::vector<Stance> endpoints = rim_endpoints(site_, structure_, 2 * options_.teams);
+  std::mt19937_64 rng(options_.seed);
+  std::shuffle(endpoints.begin(), endpoints.end(), rng);
+  loading_ = depot_stances(structure_, site_.depot, options_.model.soll_e);
+  if (loading_.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
+
+  plan_.scenario = site_.name;
+  plan_.base = site_.base;
+  plan_.depot = site_.depot;
+  plan_.timings = timings();
+  plan_.prebuilt = false;
+  plan_.robots.resize(3 * options_.teams);
+  teams_.resize(options_.teams);
+  for (std::size_t k = 0; k < options_.teams; ++k) {
+    const Stance cargo_end = endpoints[2 * k], crane_end = endpoints[2 * k + 1];
+    const Cell bolter_end = crane_end.a.cell;  // a base cell under the crane's endpoint
+    const auto id = static_cast<RobotId>(3 * k);
+    const std::array<Role, 3> roles{Role::cargo, Role::crane, Role::bolter};
+    for (std::size_t j = 0; j < 3; ++j) {
+      RobotTrajectory& r = plan_.robots[3 * k + j];
+      r.id = id + static_cast<RobotId>(j);
+      r.role = roles[j];
+      r.team = static_cast<int>(k);
+      r.kind = j == 2 ? RobotKind::mmic_i : RobotKind::soll_e;
+    }
+    plan_.robots[3 * k].stances = {cargo_end};
+    plan_.robots[3 * k + 1].stances = {crane_end};
+    plan_.robots[3 * k + 2].cells = {bolter_end};
+    Team& team = teams_[k];
+    team.cargo = {id, cargo_end, &plan_.robots[3 * k].stances, 0};
+    team.crane = {id + 1, crane_end, &plan_.robots[3 * k + 1].stances, 0};
+    team.bolter = {id + 2, bolter_end, &plan_.robots[3 * k + 2].cells, 0};
+    for (const Cell& c : stance_cells(cargo_end)) soll_.reserve_endpoint(c, id);
+    for (const Cell& c : stance_cells(crane_end)) soll_.reserve_endpoint(c, id + 1);
+    crawl_.reserve_endpoint(bolter_end, id + 2);
+  }
+}
+
+void Builder::apply_placements_until(std::int64_t t) {
+  while (!pending_.empty() && pending_.top().first <= t) {
+    const VoxelId v = pending_.top().second;
+    pending_.pop();
+    structure_.place(cells_[v]);
+    placed_[v] = 1;
+    ++placed_count_;
+    if (options_.order == OrderKind::paper) {
+      const NodeId node = node_of_voxel_[v];
+      if (++placed_in_node_[node] == order_.graph[node].voxels.size())
+        progress_[node].complete = true;
+    }
+  }
+}
+
+// Eventually free for `owner`: no other owner holds the cell for ever.
+bool eventually_free(const ReservationTable& table, const Cell& c, RobotId owner) {
+  return table.is_free_from(c, kForever - 1, owner);
+}
+
+std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const {
+  if (soll_.free_for_ever_from(cell) == kForever) return std::nullopt;
+  Site site;
+  for (const Direction d : geometry::kDirections) {
+    const Cell c = geometry::neighbour(cell, d);
+    if (structure_.is_occupied(c) && eventually_free(crawl_, c, team.bolter.id))
+      site.bolter_cells.push_back(c);
+  }
+  if (site.bolter_cells.empty()) return std::nullopt;
+  auto usable = [&](const Stance& s, RobotId owner, const std::vector<Cell>& avoid) {
+    for (const Cell& c : stance_cells(s)) {
+      if (c == cell || std::find(avoid.begin(), avoid.end(), c) != avoid.end()) return false;
+      if (!eventually_free(soll_, c, owner)) return false;
+    }
+    return true;
+  };
+  for (const Stance& crane : crane_stances(structure_, cell, options_.model.soll_e)) {
+    if (!usable(crane, team.crane.id, {})) continue;
+    const std::vector<Cell> crane_cells = stance_cells(crane);
+    std::vector<Stance> handoffs;
+    for (const Cell& k : crane_cells) {
+      for (const Stance& s : handoff_stances(structure_, k, options_.model.soll_e)) {
+        if (usable(s, team.cargo.id, crane_cells) &&
+            std::find(handoffs.begin(), handoffs.end(), s) == handoffs.end())
+          handoffs.push_back(s);
+      }
+    }
+    if (handoffs.empty()) continue;
+    site.crane_stances.push_back(crane);
+    site.handoffs.push_back(std::move(handoffs));
+  }
+  if (site.crane_stances.empty()) return std::nullopt;
+  return site;
+}
+
+template <class Space, class Pose>
+MultiLabelPath<Pose> Builder::plan(const Space& space, ReservationTable& table,
+                                   Member<Pose>& robot, std::int64_t start,
+                                   MultiLabelRequest<Pose> request, bool park,
+                                   const std::string& what) {
+  // Keep the trajectory up to `start` (standing at its end if it ended earlier), drop the rest.
+  std::vector<Pose>& line = *robot.line;
+  while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
+  line.resize(static_cast<std::size_t>(start) + 1);
+  table.release_from(robot.id, move_after(start));
+  request.start = line.back();
+  request.start_time = start;
+  request.endpoint = robot.endpoint;
+  auto path = multi_label_astar(space, request, table, robot.id, options_.limits);
+  ++searches_;
+  expansions_ += path.expansions;
+  if (!path.status) {
+    throw std::runtime_error("robot " + std::to_string(robot.id) + " (" + what +
+                             ") at step " + std::to_string(start) + ": " +
+                             path.status.to_string());
+  }
+  detail::reserve_path<Space>(table, path.poses, start, robot.id);
+  if (park) {
+    std::vector<Cell> cells;
+    Space::cells(path.poses.back(), cells);
+    const std::int64_t arrival = start + static_cast<std::int64_t>(path.poses.size()) - 1;
+    for (const Cell& c : cells) {
+      if (!table.reserve_from(c, instant(arrival), robot.id))
+        throw std::logic_error("robot " + std::to_string(robot.id) + " cannot park where planned");
+    }
+  }
+  line.insert(line.end(), path.poses.begin() + 1, path.poses.end());
+  return path;
+}
+
+void Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t now) {
+  Team& team = teams_[k];
+  const Cell cell = cells_[voxel];
+  const Timings& time = timings();
+  const std::string which = "team " + std::to_string(k) + ", voxel " + geometry::to_string(cell);
+  // Close the cell to SOLL-E bodies from the first tick nobody holds it any more.
+  const Tick closed_from = soll_.free_for_ever_from(cell);
+  soll_.reserve_from(cell, closed_from, kStructureOwner);
+  const std::int64_t cell_ready = (closed_from + 1) / 2;
+
+  // Bolter and crane go to the site and park there.
+  const std::int64_t bolter_start = std::max(now, team.bolter.available);
+  MultiLabelRequest<Cell> bolter_request;
+  bolter_request.park = site.bolter_cells;
+  const auto bolter =
+      plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true,
+           "bolter of " + which);
+  const std::int64_t bolter_arrival =
+      bolter_start + static_cast<std::int64_t>(bolter.poses.size()) - 1;
+
+  const std::int64_t crane_start = std::max(now, team.crane.available);
+  MultiLabelRequest<Stance> crane_request;
+  crane_request.park = site.crane_stances;
+  const auto crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true,
+                          "crane of " + which);
+  const std::int64_t crane_arrival = crane_start + static_cast<std::int64_t>(crane.poses.size()) - 1;
+  const Stance crane_stance = crane.poses.back();
+  const auto chosen = static_cast<std::size_t>(
+      std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
+      site.crane_stances.begin());
+  const std::vector<Stance>& handoffs = site.handoffs[chosen];
+
+  // The cargo robot: the depot, then the hand-off once crane and bolter are in place (and, in the
+  // paper's order, late enough that the node's previous voxel is placed first).
+  std::int64_t ready = std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
+  if (options_.order == OrderKind::paper) {
+    const NodeId node = node_of_voxel_[voxel];
+    ready = std::max(ready, last_placement_in_node_[node] + 1 - time.handoff - time.bolt);
+  }
+  const Stance from = team.cargo.at(now);
+  auto min_heuristic = [](const std::vector<Stance>& as, const std::vector<Stance>& bs) {
+    int best = std::numeric_limits<int>::max();
+    for (const Stance& a : as)
+      for (const Stance& b : bs) best = std::min(best, SolleSpace::heuristic(a, b));
+    return static_cast<std::int64_t>(best);
+  };
+  const std::int64_t to_depot = min_heuristic({from}, loading_);
+  const std::int64_t to_handoff = min_heuristic(loading_, handoffs);
+  const std::int64_t cargo_start =
+      std::max({now, depot_free_from_ - to_depot - options_.depot_lead,
+                ready - (to_depot + time.load + to_handoff) - options_.depot_lead});
+  MultiLabelRequest<Stance> cargo_request;
+  cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
+  const auto cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false,
+                          "cargo robot of " + which);
+  const std::int64_t loaded_at = cargo.goal_times[0], handed_at = cargo.goal_times[1];
+  depot_free_from_ =
+      std::max(depot_free_from_, loaded_at + time.load + detail::kStepsToLeaveDepot);
+  const std::int64_t placed_at = handed_at + time.handoff + time.bolt;
+
+  // Crane and bolter hold their places until the voxel is bolted, then head home (their next
+  // placement replans from there).
+  MultiLabelRequest<Stance> crane_home;
+  plan(solle_space_, soll_, team.crane, placed_at, crane_home, false, "crane of " + which);
+  MultiLabelRequest<Cell> bolter_home;
+  plan(crawler_space_, crawl_, team.bolter, placed_at, bolter_home, false, "bolter of " + which);
+  team.crane.available = team.bolter.available = placed_at;
+  team.cargo.available = handed_at + time.handoff;
+
+  plan_.events.push_back({loaded_at, PlanEvent::load, team.cargo.id, std::nullopt, cell});
+  plan_.events.push_back({handed_at, PlanEvent::handoff, team.cargo.id, std::nullopt, cell});
+  plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
+  pending_.emplace(placed_at, voxel);
+  build_time_ = std::max(build_time_, placed_at);
+  claimed_[voxel] = 1;
+  if (options_.order == OrderKind::paper) last_placement_in_node_[node_of_voxel_[voxel]] = placed_at;
+}
+
+bool Builder::try_claim(std::size_t k, std::int64_t now) {
+  Team& team = teams_[k];
+  if (options_.order == OrderKind::sorted) {
+    while (first_unclaimed_ < sorted_.size() && claimed_[sorted_[first_unclaimed_]])
+      ++first_unclaimed_;
+    for (std::size_t i = first_unclaimed_; i < sorted_.size(); ++i) {
+      const VoxelId v = sorted_[i];
+      if (claimed_[v]) continue;
+      const bool ready = std::all_of(kEarlier.begin(), kEarlier.end(), [&](Direction d) {
+        const VoxelId u = site_.target.find(geometry::neighbour(cells_[v], d));
+        return u == geometry::kNoVoxel || placed_[u];
+      });
+      if (!ready) continue;
+      if (const auto site = find_site(cells_[v], team)) {
+        place(k, v, *site, now);
+        return true;
+      }
+    }
+    return false;
+  }
+  // Paper order: stay on the node while it has unclaimed voxels, else take another (§III.C).
+  if (team.node && progress_[*team.node].unclaimed == 0) {
+    --progress_[*team.node].teams;
+    team.node.reset();
+  }
+  if (!team.node) {
+    team.node = choose_node_for_team(order_.graph, progress_);
+    if (!team.node) return false;
+    ++progress_[*team.node].teams;
+  }
+  const NodeId node = *team.node;
+  const VoxelId v = order_.graph[node].voxels[next_in_node_[node]];
+  const auto site = find_site(cells_[v], team);
+  if (!site) return false;
+  place(k, v, *site, now);
+  ++next_in_node_[node];
+  --progress_[node].unclaimed;
+  return true;
+}
+
+ConstructionResult Builder::run() {
+  const auto started = std::chrono::steady_clock::now();
+  if (options_.teams == 0) throw std::invalid_argument("a build needs at least one team");
+  if (timings().move != 1)
+    throw std::invalid_argument("the planner supports moves of one step only (timings.move = 1)");
+  set_up_order();
+  set_up_teams();
+
+  // Teams in the order they become free (ties by index); teams with nothing to do wait for the
+  // next placement, which may make a voxel or a node available.
+  using Free = std::pair<std::int64_t, std::size_t>;
+  std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
+  for (std::size_t k = 0; k < teams_.size(); ++k) free_at.emplace(0, k);
+  std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
+  std::size_t claimed = 0;
+  while (claimed < cells_.size()) {
+    if (free_at.empty()) {
+      throw std::runtime_error("the build stalled with " +
+                               std::to_string(cells_.size() - claimed) +
+                               " voxels unclaimed: no team can place any of them");
+    }
+    const auto [now, k] = free_at.top();
+    free_at.pop();
+    apply_placements_until(now);
+    if (try_claim(k, now)) {
+      ++claimed;
+      free_at.emplace(teams_[k].cargo.available, k);
+      for (const std::size_t waiting : idle) free_at.emplace(pending_.top().first, waiting);
+      idle.clear();
+    } else if (!pending_.empty()) {
+      free_at.emplace(pending_.top().first, k);  // the structure changes next then
+    } else {
+      idle.push_back(k);
+    }
+  }
+  apply_placements_until(kNever);
+
+  // Everyone's trajectory runs to the end of the plan, at its endpoint.
+  for (const RobotTrajectory& r : plan_.robots)
+    plan_.makespan = std::max<std::int64_t>(plan_.makespan, static_cast<std::int64_t>(r.steps()) - 1);
+  for (RobotTrajectory& r : plan_.robots) {
+    const auto length = static_cast<std::size_t>(plan_.makespan) + 1;
+    if (r.kind == RobotKind::soll_e) {
+      r.stances.resize(length, r.stances.back());
+    } else {
+      r.cells.resize(length, r.cells.back());
+    }
+  }
+  std::stable_sort(plan_.events.begin(), plan_.events.end(),
+                   [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
+
+  ConstructionResult result;
+  std::vector<Stance> cargo_endpoints;
+  for (const Team& team : teams_) cargo_endpoints.push_back(team.cargo.endpoint);
+  result.bounds = build_time_bounds(site_, cargo_endpoints, teams_.size(), timings());
+  result.plan = std::move(plan_);
+  result.site = std::move(site_);
+  result.build_time = build_time_;
+  result.searches = searches_;
+  result.expansions = expansions_;
+  result.planning_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace
+
+ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options) {
+  if (options.teams == 0) throw std::invalid_argument("a build needs at least one team");
+  if (options.order == OrderKind::sorted) sorted_build_order(scenario.target);  // refuse early
+  Builder builder(scenario, options);
+  return builder.run();
+}
+
+}  // namespace voxplan::planning
