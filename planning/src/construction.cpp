@@ -1,8 +1,10 @@
 #include "voxplan/planning/construction.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
 #include <tuple>
+#include <type_traits>
 #include <unordered_map>
 #include <limits>
 #include <queue>
@@ -195,6 +197,7 @@ struct Member {
   Pose endpoint;
   std::vector<Pose>* line = nullptr;  // the plan's trajectory of this robot
   std::int64_t available = 0;         // first step it may be given a new path from
+  bool parked = false;                // its last path ends parked away from its endpoint
   const Pose& at(std::int64_t t) const {
     return (*line)[static_cast<std::size_t>(std::min<std::int64_t>(
         t, static_cast<std::int64_t>(line->size()) - 1))];
@@ -233,13 +236,28 @@ class Builder {
   void set_up_order();
   void apply_placements_until(std::int64_t t);
   std::optional<Site> find_site(const Cell& cell, const Team& team) const;
-  void place(std::size_t team_index, VoxelId voxel, const Site& site, std::int64_t now);
+  bool place(std::size_t team_index, VoxelId voxel, const Site& site, std::int64_t now);
   bool try_claim(std::size_t team_index, std::int64_t now);
+  bool send_home(std::size_t team_index, std::int64_t now);
 
+  // Plans `robot`'s path from `start` (see plan_construction); nullopt, touching nothing, when
+  // the request cannot be served for now (reachable_eventually).
   template <class Space, class Pose>
-  MultiLabelPath<Pose> plan(const Space& space, ReservationTable& table, Member<Pose>& robot,
-                            std::int64_t start, MultiLabelRequest<Pose> request, bool park,
-                            const std::string& what);
+  std::optional<MultiLabelPath<Pose>> plan(const Space& space, ReservationTable& table,
+                                           Member<Pose>& robot, std::int64_t start,
+                                           MultiLabelRequest<Pose> request, bool park);
+  template <class Pose>
+  void park_at(ReservationTable& table, const Member<Pose>& robot, const Pose& pose,
+               std::int64_t from);
+  // What a robot had planned before a claim, to undo the claim.
+  template <class Pose>
+  struct Saved {
+    std::vector<Pose> line;
+    bool parked = false;
+    std::int64_t start = 0;
+  };
+  template <class Space, class Pose>
+  void restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved);
 
   ConstructionOptions options_;
   Scenario site_;
@@ -252,7 +270,7 @@ class Builder {
   std::vector<Team> teams_;
   std::vector<Stance> loading_;
   std::int64_t depot_free_from_ = 0;
-  std::size_t searches_ = 0, expansions_ = 0;
+  std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0;
 
   // The target and the progress of the build.
   std::vector<Cell> cells_;     // by VoxelId
@@ -363,9 +381,12 @@ std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const
       site.bolter_cells.push_back(c);
   }
   if (site.bolter_cells.empty()) return std::nullopt;
+  // Robots park at these stances: never on the voxel's cell, the partner's cells or the depot.
+  const Cell depot{site_.depot.x, site_.depot.y, 1};
   auto usable = [&](const Stance& s, RobotId owner, const std::vector<Cell>& avoid) {
     for (const Cell& c : stance_cells(s)) {
-      if (c == cell || std::find(avoid.begin(), avoid.end(), c) != avoid.end()) return false;
+      if (c == cell || c == depot || std::find(avoid.begin(), avoid.end(), c) != avoid.end())
+        return false;
       if (!eventually_free(soll_, c, owner)) return false;
     }
     return true;
@@ -390,106 +411,136 @@ std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const
 }
 
 template <class Space, class Pose>
-MultiLabelPath<Pose> Builder::plan(const Space& space, ReservationTable& table,
-                                   Member<Pose>& robot, std::int64_t start,
-                                   MultiLabelRequest<Pose> request, bool park,
-                                   const std::string& what) {
+std::optional<MultiLabelPath<Pose>> Builder::plan(const Space& space, ReservationTable& table,
+                                                  Member<Pose>& robot, std::int64_t start,
+                                                  MultiLabelRequest<Pose> request, bool park) {
+  request.start = robot.at(start);
+  request.start_time = start;
+  request.endpoint = robot.endpoint;
+  // Robots parked for ever (for now) may wall a goal off; then the request waits for later.
+  if (!reachable_eventually(space, request, table, robot.id)) return std::nullopt;
   // Keep the trajectory up to `start` (standing at its end if it ended earlier), drop the rest.
+  const Saved<Pose> before{*robot.line, robot.parked, start};
   std::vector<Pose>& line = *robot.line;
   while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
   line.resize(static_cast<std::size_t>(start) + 1);
   table.release_from(robot.id, move_after(start));
-  request.start = line.back();
-  request.start_time = start;
-  request.endpoint = robot.endpoint;
   auto path = multi_label_astar(space, request, table, robot.id, options_.limits);
   ++searches_;
   expansions_ += path.expansions;
-  if (!path.status) {
-    throw std::runtime_error("robot " + std::to_string(robot.id) + " (" + what +
-                             ") at step " + std::to_string(start) + ": " +
-                             path.status.to_string());
+  if (!path.status) {  // not in time, or not within the limits: as if unreachable, for now
+    ++failed_searches_;
+    restore<Space>(table, robot, before);
+    return std::nullopt;
   }
   detail::reserve_path<Space>(table, path.poses, start, robot.id);
-  if (park) {
-    std::vector<Cell> cells;
-    Space::cells(path.poses.back(), cells);
-    const std::int64_t arrival = start + static_cast<std::int64_t>(path.poses.size()) - 1;
-    for (const Cell& c : cells) {
-      if (!table.reserve_from(c, instant(arrival), robot.id))
-        throw std::logic_error("robot " + std::to_string(robot.id) + " cannot park where planned");
-    }
-  }
+  robot.parked = park;
+  if (park) park_at(table, robot, path.poses.back(),
+                    start + static_cast<std::int64_t>(path.poses.size()) - 1);
   line.insert(line.end(), path.poses.begin() + 1, path.poses.end());
   return path;
 }
 
-void Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t now) {
+template <class Pose>
+void Builder::park_at(ReservationTable& table, const Member<Pose>& robot, const Pose& pose,
+                      std::int64_t from) {
+  std::vector<Cell> cells;
+  if constexpr (std::is_same_v<Pose, Stance>) {
+    SolleSpace::cells(pose, cells);
+  } else {
+    CrawlerSpace::cells(pose, cells);
+  }
+  for (const Cell& c : cells) {
+    if (!table.reserve_from(c, instant(from), robot.id))
+      throw std::logic_error("robot " + std::to_string(robot.id) + " cannot park where planned");
+  }
+}
+
+template <class Space, class Pose>
+void Builder::restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved) {
+  table.release_from(robot.id, move_after(saved.start));
+  *robot.line = saved.line;
+  robot.parked = saved.parked;
+  const auto last = static_cast<std::int64_t>(saved.line.size()) - 1;
+  if (last > saved.start) {
+    const std::vector<Pose> rest(saved.line.begin() + saved.start, saved.line.end());
+    detail::reserve_path<Space>(table, rest, saved.start, robot.id);
+  }
+  if (saved.parked) park_at(table, robot, saved.line.back(), std::max(last, saved.start));
+}
+
+bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t now) {
   Team& team = teams_[k];
   const Cell cell = cells_[voxel];
   const Timings& time = timings();
-  const std::string which = "team " + std::to_string(k) + ", voxel " + geometry::to_string(cell);
   // Close the cell to SOLL-E bodies from the first tick nobody holds it any more.
   const Tick closed_from = soll_.free_for_ever_from(cell);
   soll_.reserve_from(cell, closed_from, kStructureOwner);
   const std::int64_t cell_ready = (closed_from + 1) / 2;
 
-  // Bolter and crane go to the site and park there.
+  // Bolter and crane go to the site and park there. If a robot cannot get there for now, the
+  // claim is given up and every reservation it made is undone.
   const std::int64_t bolter_start = std::max(now, team.bolter.available);
+  const std::int64_t crane_start = std::max(now, team.crane.available);
+  const Saved<Cell> bolter_before{*team.bolter.line, team.bolter.parked, bolter_start};
+  const Saved<Stance> crane_before{*team.crane.line, team.crane.parked, crane_start};
   MultiLabelRequest<Cell> bolter_request;
   bolter_request.park = site.bolter_cells;
-  const auto bolter =
-      plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true,
-           "bolter of " + which);
-  const std::int64_t bolter_arrival =
-      bolter_start + static_cast<std::int64_t>(bolter.poses.size()) - 1;
-
-  const std::int64_t crane_start = std::max(now, team.crane.available);
-  MultiLabelRequest<Stance> crane_request;
-  crane_request.park = site.crane_stances;
-  const auto crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true,
-                          "crane of " + which);
-  const std::int64_t crane_arrival = crane_start + static_cast<std::int64_t>(crane.poses.size()) - 1;
-  const Stance crane_stance = crane.poses.back();
-  const auto chosen = static_cast<std::size_t>(
-      std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
-      site.crane_stances.begin());
-  const std::vector<Stance>& handoffs = site.handoffs[chosen];
-
-  // The cargo robot: the depot, then the hand-off once crane and bolter are in place (and, in the
-  // paper's order, late enough that the node's previous voxel is placed first).
-  std::int64_t ready = std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
-  if (options_.order == OrderKind::paper) {
-    const NodeId node = node_of_voxel_[voxel];
-    ready = std::max(ready, last_placement_in_node_[node] + 1 - time.handoff - time.bolt);
+  const auto bolter = plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true);
+  std::optional<MultiLabelPath<Stance>> crane;
+  if (bolter) {
+    MultiLabelRequest<Stance> crane_request;
+    crane_request.park = site.crane_stances;
+    crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true);
   }
-  const Stance from = team.cargo.at(now);
-  auto min_heuristic = [](const std::vector<Stance>& as, const std::vector<Stance>& bs) {
-    int best = std::numeric_limits<int>::max();
-    for (const Stance& a : as)
-      for (const Stance& b : bs) best = std::min(best, SolleSpace::heuristic(a, b));
-    return static_cast<std::int64_t>(best);
-  };
-  const std::int64_t to_depot = min_heuristic({from}, loading_);
-  const std::int64_t to_handoff = min_heuristic(loading_, handoffs);
-  const std::int64_t cargo_start =
-      std::max({now, depot_free_from_ - to_depot - options_.depot_lead,
-                ready - (to_depot + time.load + to_handoff) - options_.depot_lead});
-  MultiLabelRequest<Stance> cargo_request;
-  cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
-  const auto cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false,
-                          "cargo robot of " + which);
-  const std::int64_t loaded_at = cargo.goal_times[0], handed_at = cargo.goal_times[1];
+  std::optional<MultiLabelPath<Stance>> cargo;
+  std::int64_t ready = 0;
+  if (crane) {
+    const std::int64_t bolter_arrival =
+        bolter_start + static_cast<std::int64_t>(bolter->poses.size()) - 1;
+    const std::int64_t crane_arrival =
+        crane_start + static_cast<std::int64_t>(crane->poses.size()) - 1;
+    const Stance crane_stance = crane->poses.back();
+    const auto chosen = static_cast<std::size_t>(
+        std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
+        site.crane_stances.begin());
+    const std::vector<Stance>& handoffs = site.handoffs[chosen];
+    // The cargo robot: the depot, then the hand-off once crane and bolter are in place (and, in
+    // the paper's order, late enough that the node's previous voxel is placed first).
+    ready = std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
+    if (options_.order == OrderKind::paper) {
+      ready = std::max(ready, last_placement_in_node_[node_of_voxel_[voxel]] + 1 - time.handoff -
+                                  time.bolt);
+    }
+    const Stance from = team.cargo.at(now);
+    auto min_heuristic = [](const std::vector<Stance>& as, const std::vector<Stance>& bs) {
+      int best = std::numeric_limits<int>::max();
+      for (const Stance& a : as)
+        for (const Stance& b : bs) best = std::min(best, SolleSpace::heuristic(a, b));
+      return static_cast<std::int64_t>(best);
+    };
+    const std::int64_t to_depot = min_heuristic({from}, loading_);
+    const std::int64_t to_handoff = min_heuristic(loading_, handoffs);
+    const std::int64_t cargo_start =
+        std::max({now, depot_free_from_ - to_depot - options_.depot_lead,
+                  ready - (to_depot + time.load + to_handoff) - options_.depot_lead});
+    MultiLabelRequest<Stance> cargo_request;
+    cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
+    cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
+  }
+  if (!cargo) {
+    if (crane) restore<SolleSpace>(soll_, team.crane, crane_before);
+    if (bolter) restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
+    soll_.cancel_permanent(cell, kStructureOwner);
+    return false;
+  }
+  const std::int64_t loaded_at = cargo->goal_times[0], handed_at = cargo->goal_times[1];
   depot_free_from_ =
       std::max(depot_free_from_, loaded_at + time.load + detail::kStepsToLeaveDepot);
   const std::int64_t placed_at = handed_at + time.handoff + time.bolt;
 
-  // Crane and bolter hold their places until the voxel is bolted, then head home (their next
-  // placement replans from there).
-  MultiLabelRequest<Stance> crane_home;
-  plan(solle_space_, soll_, team.crane, placed_at, crane_home, false, "crane of " + which);
-  MultiLabelRequest<Cell> bolter_home;
-  plan(crawler_space_, crawl_, team.bolter, placed_at, bolter_home, false, "bolter of " + which);
+  // All three stay parked — crane and bolter at least until the voxel is bolted — until the
+  // team's next placement replans them, or send_home when the team has nothing to do.
   team.crane.available = team.bolter.available = placed_at;
   team.cargo.available = handed_at + time.handoff;
 
@@ -500,6 +551,23 @@ void Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   build_time_ = std::max(build_time_, placed_at);
   claimed_[voxel] = 1;
   if (options_.order == OrderKind::paper) last_placement_in_node_[node_of_voxel_[voxel]] = placed_at;
+  return true;
+}
+
+bool Builder::send_home(std::size_t k, std::int64_t now) {
+  Team& team = teams_[k];
+  bool moved = false;
+  if (team.cargo.parked)
+    moved |= plan(solle_space_, soll_, team.cargo, std::max(now, team.cargo.available), {}, false)
+                 .has_value();
+  if (team.crane.parked)
+    moved |= plan(solle_space_, soll_, team.crane, std::max(now, team.crane.available), {}, false)
+                 .has_value();
+  if (team.bolter.parked)
+    moved |= plan(crawler_space_, crawl_, team.bolter, std::max(now, team.bolter.available), {},
+                  false)
+                 .has_value();
+  return moved;
 }
 
 bool Builder::try_claim(std::size_t k, std::int64_t now) {
@@ -507,6 +575,8 @@ bool Builder::try_claim(std::size_t k, std::int64_t now) {
   if (options_.order == OrderKind::sorted) {
     while (first_unclaimed_ < sorted_.size() && claimed_[sorted_[first_unclaimed_]])
       ++first_unclaimed_;
+    constexpr int kAttempts = 3;
+    int attempts = 0;
     for (std::size_t i = first_unclaimed_; i < sorted_.size(); ++i) {
       const VoxelId v = sorted_[i];
       if (claimed_[v]) continue;
@@ -516,8 +586,8 @@ bool Builder::try_claim(std::size_t k, std::int64_t now) {
       });
       if (!ready) continue;
       if (const auto site = find_site(cells_[v], team)) {
-        place(k, v, *site, now);
-        return true;
+        if (place(k, v, *site, now)) return true;
+        if (++attempts == kAttempts) return false;  // robots in the way: wait for a change
       }
     }
     return false;
@@ -535,8 +605,7 @@ bool Builder::try_claim(std::size_t k, std::int64_t now) {
   const NodeId node = *team.node;
   const VoxelId v = order_.graph[node].voxels[next_in_node_[node]];
   const auto site = find_site(cells_[v], team);
-  if (!site) return false;
-  place(k, v, *site, now);
+  if (!site || !place(k, v, *site, now)) return false;
   ++next_in_node_[node];
   --progress_[node].unclaimed;
   return true;
@@ -571,11 +640,33 @@ ConstructionResult Builder::run() {
       free_at.emplace(teams_[k].cargo.available, k);
       for (const std::size_t waiting : idle) free_at.emplace(pending_.top().first, waiting);
       idle.clear();
+      continue;
+    }
+    // Nothing to do now: the team's robots go home, out of everyone's way; teams waiting for a
+    // change try again (the robots that left may have stood where they wanted to build).
+    if (send_home(k, now)) {
+      for (const std::size_t waiting : idle) free_at.emplace(now, waiting);
+      idle.clear();
+      free_at.emplace(now, k);  // its own robots may have been in its way
     } else if (!pending_.empty()) {
       free_at.emplace(pending_.top().first, k);  // the structure changes next then
     } else {
       idle.push_back(k);
     }
+  }
+  // Everyone home, in the order they are free; a robot walled in by parked ones tries again once
+  // they have left.
+  std::vector<std::pair<std::int64_t, std::size_t>> last;
+  for (std::size_t k = 0; k < teams_.size(); ++k) last.emplace_back(teams_[k].cargo.available, k);
+  std::sort(last.begin(), last.end());
+  auto parked = [&](const Team& t) { return t.cargo.parked || t.crane.parked || t.bolter.parked; };
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (const auto& [t, k] : last) progress |= parked(teams_[k]) && send_home(k, t);
+  }
+  for (std::size_t k = 0; k < teams_.size(); ++k) {
+    if (parked(teams_[k]))
+      throw std::runtime_error("team " + std::to_string(k) + " cannot get back to its endpoints");
   }
   apply_placements_until(kNever);
 

@@ -83,6 +83,24 @@ bool ReservationTable::reserve_endpoint(const Cell& cell, RobotId owner) {
   return true;
 }
 
+Tick ReservationTable::held_for_ever_from(const Cell& cell, RobotId owner) const {
+  const Timeline* line = find(cell);
+  if (!line) return kForever;
+  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner)
+    return std::numeric_limits<Tick>::min();
+  if (line->permanent_from != kForever && line->permanent_owner != owner)
+    return line->permanent_from;
+  return kForever;
+}
+
+void ReservationTable::cancel_permanent(const Cell& cell, RobotId owner) {
+  Timeline& line = get(cell);
+  if (line.permanent_owner == owner) {
+    line.permanent_from = kForever;
+    line.permanent_owner = kStructureOwner;
+  }
+}
+
 Tick ReservationTable::free_for_ever_from(const Cell& cell) const {
   const Timeline* line = find(cell);
   if (!line) return 0;

@@ -287,4 +287,60 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
   return result;  // no_path
 }
 
+/// True if `request` may be served: some pose of every goal and some pose to end at lie in the
+/// connected part of the start in the pose graph when every other pose with a cell that another
+/// robot holds for ever from the start time on (an endpoint, a parked robot) is removed. Moves of
+/// both robot kinds can be undone, so reachability is symmetric, and every other reservation ends,
+/// so a robot that waits long enough gets through; a cell that closes later (a voxel about to be
+/// placed) counts as open, so `true` can still mean "only in time", which the search decides.
+/// A breadth-first search from the start that stops once every set is met. O(poses visited).
+template <class Space>
+bool reachable_eventually(const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
+                          const ReservationTable& table, RobotId robot) {
+  using Pose = typename Space::Pose;
+  std::vector<Cell> cells;
+  // A pose is open while none of its cells is held for ever: a cell closing later (a voxel about
+  // to be placed) can still be passed before it closes.
+  const Tick now = instant(request.start_time);
+  auto open = [&](const Pose& p) {
+    cells.clear();
+    space.cells(p, cells);
+    return std::all_of(cells.begin(), cells.end(),
+                       [&](const Cell& c) { return table.held_for_ever_from(c, robot) > now; });
+  };
+  std::vector<const std::vector<Pose>*> sets;
+  for (const auto& goal : request.goals) sets.push_back(&goal.poses);
+  const std::vector<Pose> end{request.endpoint};
+  sets.push_back(request.park.empty() ? &end : &request.park);
+  std::vector<char> met(sets.size(), 0);
+  std::size_t left = sets.size();
+  auto visit = [&](const Pose& p) {
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      if (!met[i] && std::find(sets[i]->begin(), sets[i]->end(), p) != sets[i]->end()) {
+        met[i] = 1;
+        --left;
+      }
+    }
+  };
+  // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
+  std::unordered_map<Pose, char, typename Space::PoseHash> seen;
+  std::vector<Pose> frontier{request.start}, next, around;
+  seen.emplace(request.start, 1);
+  visit(request.start);
+  while (left > 0 && !frontier.empty()) {
+    next.clear();
+    for (const Pose& p : frontier) {
+      around.clear();
+      space.neighbours(p, around);
+      for (const Pose& q : around) {
+        if (!seen.emplace(q, 1).second || !open(q)) continue;
+        visit(q);
+        next.push_back(q);
+      }
+    }
+    frontier.swap(next);
+  }
+  return left == 0;
+}
+
 }  // namespace voxplan::planning

@@ -49,6 +49,11 @@ class ReservationTable {
   bool is_free(const Cell& cell, Tick tick, RobotId owner) const;
   /// True if no owner other than `owner` holds `cell` at any tick >= from. O(k).
   bool is_free_from(const Cell& cell, Tick from, RobotId owner) const;
+  /// The first tick from which an owner other than `owner` holds `cell` for ever: its endpoint
+  /// (from the beginning of time), a permanent reservation's start, or kForever. O(1).
+  Tick held_for_ever_from(const Cell& cell, RobotId owner) const;
+  /// Withdraws `owner`'s permanent reservation of `cell` (a claim given up). O(1).
+  void cancel_permanent(const Cell& cell, RobotId owner);
   /// The first tick from which no one at all holds `cell`: one past its last reservation, 0 if it
   /// has none, kForever if it is held for ever (a permanent reservation or an endpoint). O(1).
   Tick free_for_ever_from(const Cell& cell) const;
