@@ -391,7 +391,20 @@ std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const
     }
     return true;
   };
-  for (const Stance& crane : crane_stances(structure_, cell, options_.model.soll_e)) {
+  // Robots parked in cells still to be built hold the build up: prefer stances outside them.
+  auto in_the_way = [&](const Stance& s) {
+    for (const Cell& c : stance_cells(s)) {
+      const VoxelId u = site_.target.find(c);
+      if (u != geometry::kNoVoxel && !placed_[u]) return true;
+    }
+    return false;
+  };
+  std::vector<Stance> candidates = crane_stances(structure_, cell, options_.model.soll_e);
+  std::stable_partition(candidates.begin(), candidates.end(),
+                        [&](const Stance& s) { return !in_the_way(s); });
+  for (const Stance& crane : candidates) {
+    if (!site.crane_stances.empty() && in_the_way(crane) && !in_the_way(site.crane_stances[0]))
+      break;  // only stances in the way are left, and better ones were found
     if (!usable(crane, team.crane.id, {})) continue;
     const std::vector<Cell> crane_cells = stance_cells(crane);
     std::vector<Stance> handoffs;
@@ -403,6 +416,11 @@ std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const
       }
     }
     if (handoffs.empty()) continue;
+    std::stable_partition(handoffs.begin(), handoffs.end(),
+                          [&](const Stance& s) { return !in_the_way(s); });
+    if (!in_the_way(handoffs[0])) {
+      handoffs.erase(std::find_if(handoffs.begin(), handoffs.end(), in_the_way), handoffs.end());
+    }
     site.crane_stances.push_back(crane);
     site.handoffs.push_back(std::move(handoffs));
   }

@@ -58,7 +58,9 @@ struct ConstructionOptions {
   /// and this seed only.
   std::uint64_t seed = 1;
   RobotModel model;
-  SearchLimits limits;
+  /// A search that fails within these limits is given up and its claim tried again later, so
+  /// they are lower than a single request's default.
+  SearchLimits limits{100'000};
   /// As in DeliveryOptions: how far ahead of the depot freeing up a cargo robot may set out.
   std::int64_t depot_lead = 8;
 };
