@@ -5,6 +5,7 @@
 //   voxplan convert SCENARIO -o OUT
 //   voxplan voxelize MESH (--resolution R | --pitch P) [grid and transform options] -o OUT
 //   voxplan plan SCENARIO --teams N [--order paper|sorted] [--plan FILE] [--dot FILE] [--seed S]
+//   voxplan sweep SCENARIO... --teams A..B --csv FILE [--jobs J] [--shard i/n] [--orders LIST]
 //   voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE]
 //   voxplan verify-plan SCENARIO PLAN_JSON
 //
@@ -23,6 +24,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "voxplan/geometry/shape_analysis.hpp"
@@ -37,6 +39,7 @@
 #include "voxplan/planning/construction.hpp"
 #include "voxplan/planning/deliveries.hpp"
 #include "voxplan/planning/plan_verifier.hpp"
+#include "voxplan/planning/sweep.hpp"
 
 namespace {
 
@@ -59,6 +62,9 @@ constexpr const char* kUsage =
     "      build the target with N teams (cargo, crane, bolter) following G_C (paper) or the\n"
     "      (z, y, x) order (sorted); prints the build time, the paper's baseline, a lower bound,\n"
     "      and per-role utilisation and waiting; the plan file passes verify-plan\n"
+    "  voxplan sweep SCENARIO... --teams A..B --csv FILE [--jobs J] [--shard i/n] [--orders LIST]\n"
+    "      build every scenario with A..B teams in both orders (LIST: paper,sorted) on J threads;\n"
+    "      one CSV row per build; --shard i/n (0 <= i < n) keeps every n-th build from the i-th\n"
     "  voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE] [--depot-lead L]\n"
     "      K SOLL-Es carry M voxels each from the depot to hand-off stances around the prebuilt\n"
     "      structure (Multi-Label A*, dedicated endpoints); prints makespan and planning figures\n"
@@ -516,6 +522,107 @@ int run_plan(const Arguments& args) {
   return 0;
 }
 
+/// "A..B" or "N" as an inclusive range.
+std::pair<std::size_t, std::size_t> team_range(const std::string& text) {
+  const auto dots = text.find("..");
+  auto parse = [&](const std::string& part) -> std::size_t {
+    std::size_t used = 0;
+    try {
+      const unsigned long long n = std::stoull(part, &used);
+      if (used == part.size() && part[0] != '-' && n >= 1) return n;
+    } catch (const std::exception&) {
+    }
+    throw UsageError("--teams takes N or A..B with 1 <= A <= B, not '" + text + "'");
+  };
+  const std::size_t a = parse(dots == std::string::npos ? text : text.substr(0, dots));
+  const std::size_t b = dots == std::string::npos ? a : parse(text.substr(dots + 2));
+  if (a > b) throw UsageError("--teams takes N or A..B with 1 <= A <= B, not '" + text + "'");
+  return {a, b};
+}
+
+int run_sweep(const Arguments& args) {
+  if (args.positional.empty()) throw UsageError("sweep takes one or more SCENARIO files");
+  const auto teams = team_range(args.option("--teams").value_or("1..16"));
+  const auto csv = args.option("--csv");
+  if (!csv) throw UsageError("sweep needs --csv FILE");
+  for (const std::string& input : args.positional) refuse_overwrite("--csv", csv, input, "scenario");
+  std::size_t shard = 0, shards = 1;
+  if (const auto text = args.option("--shard")) {
+    const auto slash = text->find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("");
+      std::size_t used_i = 0, used_n = 0;
+      shard = std::stoull(text->substr(0, slash), &used_i);
+      shards = std::stoull(text->substr(slash + 1), &used_n);
+      if (used_i != slash || used_n != text->size() - slash - 1 || (*text)[0] == '-' ||
+          shards == 0 || shard >= shards)
+        throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw UsageError("--shard takes i/n with 0 <= i < n, not '" + *text + "'");
+    }
+  }
+  std::vector<planning::OrderKind> orders;
+  const std::string list = args.option("--orders").value_or("paper,sorted");
+  for (std::size_t at = 0; at <= list.size();) {
+    const std::size_t end = std::min(list.find(',', at), list.size());
+    const std::string name = list.substr(at, end - at);
+    if (name == "paper") {
+      orders.push_back(planning::OrderKind::paper);
+    } else if (name == "sorted") {
+      orders.push_back(planning::OrderKind::sorted);
+    } else {
+      throw UsageError("--orders takes paper, sorted or paper,sorted, not '" + list + "'");
+    }
+    at = end + 1;
+  }
+  const std::size_t jobs = args.number("--jobs", std::max(1u, std::thread::hardware_concurrency()));
+  if (jobs == 0) throw UsageError("--jobs must be at least 1");
+  planning::ConstructionOptions options;
+  options.seed = args.number("--seed", 1);
+
+  std::vector<planning::Scenario> scenarios;
+  for (const std::string& input : args.positional)
+    scenarios.push_back(io::read_target(input, mesh_options(args)));
+  const auto runs = planning::sweep_runs(scenarios.size(), orders, teams.first, teams.second,
+                                         shard, shards);
+  const auto started = Clock::now();
+  std::vector<planning::SweepResult> results;
+  {
+    ProgressBar bar("sweep", true);
+    results = planning::run_sweep(scenarios, runs, options, jobs, [&](std::size_t done,
+                                                                       std::size_t total) {
+      bar(static_cast<double>(done) / static_cast<double>(total));
+    });
+  }
+  std::size_t written = 0;
+  write_file(*csv, [&](std::ostream& out) {
+    out << "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds\n";
+    char line[512];
+    for (const planning::SweepResult& r : results) {
+      if (!r.makespan) continue;
+      const std::string baseline = r.baseline ? std::to_string(*r.baseline) : "";
+      std::snprintf(line, sizeof line, "%s,%s,%zu,%lld,%s,%lld,%.3f\n",
+                    scenarios[r.run.scenario].name.c_str(),
+                    std::string(planning::to_string(r.run.order)).c_str(), r.run.teams,
+                    static_cast<long long>(*r.makespan), baseline.c_str(),
+                    static_cast<long long>(r.lower_bound), r.planning_seconds);
+      out << line;
+      ++written;
+    }
+  });
+  for (const planning::SweepResult& r : results) {
+    if (!r.makespan) {
+      std::fprintf(stderr, "voxplan: skipped %s, %s order, %zu teams: %s\n",
+                   scenarios[r.run.scenario].name.c_str(),
+                   std::string(planning::to_string(r.run.order)).c_str(), r.run.teams,
+                   r.error.c_str());
+    }
+  }
+  std::printf("sweep: %zu builds (shard %zu/%zu) on %zu threads in %.2f s; wrote %zu rows to %s\n",
+              runs.size(), shard, shards, jobs, seconds_since(started), written, csv->c_str());
+  return 0;
+}
+
 int run_verify_plan(const Arguments& args) {
   if (args.positional.size() != 2) throw UsageError("verify-plan takes SCENARIO and PLAN_JSON");
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
@@ -542,7 +649,7 @@ int main(int argc, char** argv) {
   try {
     if (argc < 2)
       throw UsageError(
-          "missing command (order, plan, verify-order, convert, voxelize, deliveries, verify-plan)");
+          "missing command (order, plan, sweep, verify-order, convert, voxelize, deliveries, verify-plan)");
     const std::string command = argv[1];
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
@@ -570,6 +677,11 @@ int main(int argc, char** argv) {
           with({"--teams", "--order", "--seed", "--plan", "--dot", "--depot-lead"}, kMeshOptions),
           kMeshFlags));
     }
+    if (command == "sweep") {
+      return run_sweep(Arguments::parse(
+          argc, argv, 2, with({"--teams", "--csv", "--jobs", "--shard", "--orders", "--seed"}, kMeshOptions),
+          kMeshFlags));
+    }
     if (command == "verify-plan")
       return run_verify_plan(Arguments::parse(argc, argv, 2, kMeshOptions, kMeshFlags));
     if (command == "voxelize") {
@@ -577,7 +689,7 @@ int main(int argc, char** argv) {
                                            with({"--quiet", "--timings"}, kMeshFlags)));
     }
     throw UsageError("unknown command '" + command +
-                     "' (order, plan, verify-order, convert, voxelize, deliveries, verify-plan)");
+                     "' (order, plan, sweep, verify-order, convert, voxelize, deliveries, verify-plan)");
   } catch (const UsageError& e) {
     std::cerr << "voxplan: " << e.what() << " (see voxplan --help)\n";
   } catch (const io::FormatError& e) {
