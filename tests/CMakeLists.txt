@@ -23,7 +23,7 @@ voxplan_add_test(test_graphs
   LIBS voxplan::graphs)
 voxplan_add_test(test_planning
   planning/test_scenario.cpp planning/test_team_assignment.cpp planning/test_pose_graph.cpp
-  planning/test_multi_label_astar.cpp planning/test_deliveries.cpp
+  planning/test_multi_label_astar.cpp planning/test_deliveries.cpp planning/test_construction.cpp
   LIBS voxplan::planning)
 # Real meshes: a few of CGAL's sample meshes from Debian's libcgal-demo, extracted at configure time.
 set(VOXPLAN_CGAL_DATA ${CMAKE_CURRENT_BINARY_DIR}/data/cgal)

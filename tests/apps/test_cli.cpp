@@ -3,7 +3,9 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -283,6 +285,71 @@ TEST(Cli, RefusesToOverwriteTheScenario) {
 TEST(Cli, UnwritableOutputKeepsNothingHalfWritten) {
   expect_bad_input("order " + example("block_6x6x6.json") + " --json /nonexistent/dir/o.json",
                    "cannot open for writing");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
+  const std::string plan = temp("plan.json"), dot = temp("gc.dot");
+  const std::string scenario = write_temp(
+      "small.json", R"({"name": "small", "voxels": [[0,0,1],[1,0,1],[0,1,1],[1,1,1],[0,0,2]]})");
+  const CommandResult r = voxplan("plan " + scenario + " --teams 2 --plan " + plan + " --dot " + dot);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line : {"makespan: ", "baseline: ", "lower bound: ", "cargo ", "crane ",
+                           "bolter ", "waiting", "wrote "}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  }
+  EXPECT_NE(slurp(dot).find("digraph"), std::string::npos);
+  const CommandResult v = voxplan("verify-plan " + scenario + " " + plan);
+  EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+  EXPECT_NE(v.out.find("verdict: valid"), std::string::npos) << v.out;
+  // The sorted order gives another valid plan.
+  const CommandResult sorted = voxplan("plan " + scenario + " --teams 1 --order sorted --plan " + plan);
+  ASSERT_EQ(sorted.exit_code, 0) << sorted.err;
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+}
+
+TEST(Cli, PlanBadInput) {
+  const std::string scenario = example("block_6x6x6.json");
+  expect_bad_input("plan " + scenario, "--teams");
+  expect_bad_input("plan " + scenario + " --teams 0", "--teams must be at least 1");
+  expect_bad_input("plan " + scenario + " --teams 1 --order zigzag", "--order");
+  const std::string overhang =
+      write_temp("overhang.json", R"({"name": "o", "voxels": [[1,0,1],[1,0,2],[0,0,2]]})");
+  expect_bad_input("plan " + overhang + " --teams 1 --order sorted", "overhang");
+}
+
+TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
+  const std::string scenario = write_temp(
+      "small.json", R"({"name": "small", "voxels": [[0,0,1],[1,0,1],[0,1,1],[1,1,1]]})");
+  const std::string whole = temp("whole.csv");
+  const CommandResult r = voxplan("sweep " + scenario + " --teams 1..3 --csv " + whole + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string header = "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds\n";
+  const std::string all = slurp(whole);
+  ASSERT_EQ(all.rfind(header, 0), 0u) << all;
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 7);  // header + 2 orders x 3 team counts
+  std::multiset<std::string> rows, sharded;
+  auto add_rows = [](const std::string& csv, std::multiset<std::string>& to) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) to.insert(line.substr(0, line.rfind(',')));  // minus seconds
+  };
+  add_rows(all, rows);
+  for (int i = 0; i < 2; ++i) {
+    const std::string part = temp("part" + std::to_string(i) + ".csv");
+    const CommandResult s = voxplan("sweep " + scenario + " --teams 1..3 --csv " + part +
+                                    " --jobs 1 --shard " + std::to_string(i) + "/2");
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    add_rows(slurp(part), sharded);
+  }
+  EXPECT_EQ(rows, sharded);
+  expect_bad_input("sweep " + scenario + " --teams 3..1 --csv " + whole, "--teams");
+  expect_bad_input("sweep " + scenario + " --csv " + whole + " --shard 2/2", "--shard");
+  expect_bad_input("sweep " + scenario + " --teams 1", "--csv");
 }
 
 }  // namespace

@@ -1,0 +1,221 @@
+// Whole builds by teams (paper §III.C, §IV): every plan passes the independent verifier, no build
+// stalls, results are reproducible, the sorted baseline refuses overhangs, and sweeps shard and
+// parallelise without changing a result.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "support/configurations.hpp"
+#include "voxplan/planning/construction.hpp"
+#include "voxplan/planning/plan_verifier.hpp"
+#include "voxplan/planning/sweep.hpp"
+
+namespace voxplan::planning {
+namespace {
+
+Scenario scenario_of(const std::string& name, const std::vector<Cell>& cells) {
+  return make_scenario(name, geometry::Configuration(cells));
+}
+
+ConstructionResult build(const Scenario& s, std::size_t teams, OrderKind order,
+                         std::uint64_t seed = 1) {
+  ConstructionOptions options;
+  options.teams = teams;
+  options.order = order;
+  options.seed = seed;
+  return plan_construction(s, options);
+}
+
+// Checks one build through the verifier and the bounds.
+void expect_valid(const Scenario& s, const ConstructionResult& r, const std::string& what) {
+  const PlanVerdict verdict = verify_plan(r.site, r.plan);
+  ASSERT_TRUE(verdict) << what << ": " << verdict.message;
+  std::size_t placed = 0;
+  for (const PlanEvent& e : r.plan.events) placed += e.type == PlanEvent::place;
+  EXPECT_EQ(placed, s.target.size()) << what;
+  EXPECT_GE(r.build_time, r.bounds.lower()) << what;
+  EXPECT_GE(r.plan.makespan, r.build_time) << what;
+}
+
+// Small configurations: a block, two pillars, a bridge; both orders, 1 to 4 teams.
+TEST(Construction, SmallBuildsPassTheVerifierInBothOrders) {
+  const std::vector<Scenario> scenarios = {
+      scenario_of("block", testing::box(0, 0, 1, 3, 3, 2)),
+      scenario_of("pillars", testing::join(testing::box(0, 0, 1, 1, 1, 3), testing::box(3, 0, 1, 1, 1, 3))),
+      scenario_of("bridge", testing::join(testing::join(testing::box(0, 0, 1, 1, 1, 2),
+                                                          testing::box(3, 0, 1, 1, 1, 2)),
+                                          testing::box(0, 0, 3, 4, 1, 1)))};
+  for (const Scenario& s : scenarios) {
+    for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+      for (std::size_t teams = 1; teams <= 4; ++teams) {
+        const std::string what = s.name + ", " + std::string(to_string(order)) + ", " +
+                                 std::to_string(teams) + " teams";
+        expect_valid(s, build(s, teams, order), what);
+      }
+    }
+  }
+}
+
+// Random grounded configurations (fixed seeds): the paper's order builds every one of them.
+TEST(Construction, RandomConfigurationsBuildWithoutStalling) {
+  std::mt19937_64 rng(20261213);
+  for (int k = 0; k < 12; ++k) {
+    const Scenario s = scenario_of("random" + std::to_string(k),
+                                   testing::random_grounded_cells(rng, 10 + rng() % 20, 4));
+    const std::size_t teams = 1 + k % 3;
+    expect_valid(s, build(s, teams, OrderKind::paper, k), s.name + " paper");
+    try {
+      sorted_build_order(s.target);
+    } catch (const SortedOrderCannotBuild&) {
+      continue;  // an overhang: the baseline cannot build it
+    }
+    expect_valid(s, build(s, teams, OrderKind::sorted, k), s.name + " sorted");
+  }
+}
+
+TEST(Construction, SameSeedSamePlan) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  const auto a = build(s, 3, OrderKind::paper, 7), b = build(s, 3, OrderKind::paper, 7);
+  ASSERT_EQ(a.plan.robots.size(), b.plan.robots.size());
+  EXPECT_EQ(a.build_time, b.build_time);
+  for (std::size_t r = 0; r < a.plan.robots.size(); ++r) {
+    EXPECT_EQ(a.plan.robots[r].stances, b.plan.robots[r].stances);
+    EXPECT_EQ(a.plan.robots[r].cells, b.plan.robots[r].cells);
+  }
+  ASSERT_EQ(a.plan.events.size(), b.plan.events.size());
+  for (std::size_t i = 0; i < a.plan.events.size(); ++i) {
+    EXPECT_EQ(a.plan.events[i].t, b.plan.events[i].t);
+    EXPECT_EQ(a.plan.events[i].cell, b.plan.events[i].cell);
+  }
+}
+
+TEST(Construction, TeamsAreACargoACraneAndABolterEachAtItsOwnEndpoint) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 2, 2, 1));
+  const auto r = build(s, 2, OrderKind::paper);
+  ASSERT_EQ(r.plan.robots.size(), 6u);
+  std::set<Cell> endpoint_cells;
+  for (const RobotTrajectory& robot : r.plan.robots) {
+    const Role expected = robot.id % 3 == 0 ? Role::cargo : robot.id % 3 == 1 ? Role::crane
+                                                                              : Role::bolter;
+    EXPECT_EQ(robot.role, expected);
+    EXPECT_EQ(robot.team, static_cast<int>(robot.id / 3));
+    EXPECT_EQ(robot.kind, expected == Role::bolter ? RobotKind::mmic_i : RobotKind::soll_e);
+    if (robot.kind == RobotKind::soll_e) {
+      for (const Cell& c : stance_cells(robot.stances.front()))
+        EXPECT_TRUE(endpoint_cells.insert(c).second) << "shared endpoint cell";
+    }
+  }
+}
+
+TEST(Construction, SortedOrderRefusesAnOverhangClearly) {
+  // (0, 0, 2) hangs off (1, 0, 2): nothing before it in (z, y, x) order to attach to.
+  const Scenario s = scenario_of("overhang", {{1, 0, 1}, {1, 0, 2}, {0, 0, 2}});
+  try {
+    build(s, 1, OrderKind::sorted);
+    FAIL() << "the sorted order built an overhang";
+  } catch (const SortedOrderCannotBuild& e) {
+    EXPECT_EQ(e.cell(), (Cell{0, 0, 2}));
+    EXPECT_NE(std::string(e.what()).find("overhang"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(0, 0, 2)"), std::string::npos) << e.what();
+  }
+  expect_valid(s, build(s, 1, OrderKind::paper), "overhang, paper");  // G_C builds it
+}
+
+TEST(Construction, CraneStancesReachAConvexCorner) {
+  // The last corner voxel of a layer has no empty face-neighbour next to the structure; the crane
+  // swings it in from a foothold edge-adjacent to one facing into the cell.
+  Scenario s = scenario_of("corner", testing::box(0, 0, 1, 2, 2, 2));
+  Structure structure(s);
+  for (const Cell& c : testing::box(0, 0, 1, 2, 2, 1)) structure.place(c);
+  for (const Cell& c : {Cell{0, 0, 2}, Cell{1, 0, 2}, Cell{0, 1, 2}}) structure.place(c);
+  const auto stances = crane_stances(structure, {1, 1, 2}, {});
+  EXPECT_FALSE(stances.empty());
+  for (const Stance& st : stances) {
+    for (const Cell& c : stance_cells(st)) EXPECT_NE(c, (Cell{1, 1, 2}));
+  }
+  EXPECT_TRUE(handoff_stances(structure, {1, 1, 2}, {}).empty());  // the rule alone
+}
+
+TEST(Construction, TheVerifierRejectsBrokenBuilds) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 2, 2, 1));
+  const auto r = build(s, 1, OrderKind::paper);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  auto first = [](Plan& plan, PlanEvent::Type type) {
+    return std::find_if(plan.events.begin(), plan.events.end(),
+                        [&](const PlanEvent& e) { return e.type == type; });
+  };
+  {
+    Plan broken = r.plan;  // no hand-off before the placement
+    broken.events.erase(first(broken, PlanEvent::handoff));
+    const PlanVerdict v = verify_plan(r.site, broken);
+    EXPECT_FALSE(v);
+  }
+  {
+    Plan broken = r.plan;  // placed before the bolting is done
+    first(broken, PlanEvent::place)->t -= 1;
+    const PlanVerdict v = verify_plan(r.site, broken);
+    ASSERT_FALSE(v);
+    EXPECT_NE(v.message.find("before the hand-off and the bolting are done"), std::string::npos)
+        << v.message;
+  }
+  {
+    Plan broken = r.plan;  // the bolter wanders off while bolting
+    const auto place = first(broken, PlanEvent::place);
+    RobotTrajectory& bolter = broken.robots[2];
+    ASSERT_EQ(bolter.role, Role::bolter);
+    bolter.cells[static_cast<std::size_t>(place->t - 1)] = bolter.cells.front();
+    EXPECT_FALSE(verify_plan(r.site, broken));
+  }
+}
+
+TEST(Construction, UsageFractionsAddUp) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  const auto r = build(s, 2, OrderKind::paper);
+  for (const RoleUsage& u : role_usage(r.plan, r.build_time)) {
+    EXPECT_GE(u.busy, 0.0);
+    EXPECT_GE(u.waiting, 0.0);
+    EXPECT_LE(u.busy + u.waiting, 1.0 + 1e-9);
+  }
+  EXPECT_GT(role_usage(r.plan, r.build_time)[0].busy, 0.5);  // cargo robots carry all the time
+}
+
+TEST(Sweep, ShardsPartitionTheRuns) {
+  const std::vector<OrderKind> orders{OrderKind::paper, OrderKind::sorted};
+  const auto all = sweep_runs(3, orders, 1, 16);
+  EXPECT_EQ(all.size(), 96u);
+  std::multiset<std::tuple<std::size_t, int, std::size_t>> seen;
+  for (std::size_t i = 0; i < 5; ++i) {
+    for (const SweepRun& r : sweep_runs(3, orders, 1, 16, i, 5))
+      seen.emplace(r.scenario, static_cast<int>(r.order), r.teams);
+  }
+  EXPECT_EQ(seen.size(), all.size());
+  for (const SweepRun& r : all)
+    EXPECT_EQ(seen.count({r.scenario, static_cast<int>(r.order), r.teams}), 1u);
+  EXPECT_THROW(sweep_runs(3, orders, 1, 16, 5, 5), std::invalid_argument);
+}
+
+TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
+  const std::vector<Scenario> scenarios = {
+      scenario_of("block", testing::box(0, 0, 1, 3, 3, 2)),
+      scenario_of("overhang", {{1, 0, 1}, {1, 0, 2}, {0, 0, 2}})};
+  const auto runs = sweep_runs(2, {OrderKind::paper, OrderKind::sorted}, 1, 3);
+  const auto one = run_sweep(scenarios, runs, {}, 1), two = run_sweep(scenarios, runs, {}, 2);
+  ASSERT_EQ(one.size(), runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(one[i].makespan, two[i].makespan);
+    EXPECT_EQ(one[i].baseline, two[i].baseline);
+    EXPECT_EQ(one[i].lower_bound, two[i].lower_bound);
+  }
+  // The baseline is the single-team sorted time over the teams; the overhang has none.
+  const auto& block_sorted_1 = one[3];
+  ASSERT_EQ(block_sorted_1.run.order, OrderKind::sorted);
+  ASSERT_EQ(block_sorted_1.run.teams, 1u);
+  EXPECT_DOUBLE_EQ(*one[1].baseline, static_cast<double>(*block_sorted_1.makespan) / 2);
+  EXPECT_FALSE(one[6].baseline);
+  EXPECT_FALSE(one[9].makespan);  // overhang, sorted order
+  EXPECT_NE(one[9].error.find("overhang"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace voxplan::planning
