@@ -30,3 +30,8 @@ add_executable(bench_deliveries bench_deliveries.cpp)
 target_link_libraries(bench_deliveries PRIVATE voxplan::io voxplan::planning)
 target_compile_definitions(bench_deliveries PRIVATE VOXPLAN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 voxplan_warnings(bench_deliveries)
+
+add_executable(bench_construction bench_construction.cpp)
+target_link_libraries(bench_construction PRIVATE voxplan::io voxplan::planning)
+target_compile_definitions(bench_construction PRIVATE VOXPLAN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+voxplan_warnings(bench_construction)

@@ -9,6 +9,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev # CGAL: mesh reading, validation, exact voxelisation
   libeigen3-dev                      # affine transforms of meshes
   libcgal-demo                       # CGAL's sample meshes (real data for the mesh tests)
+  python3 python3-matplotlib         # scripts/plot_sweep.py: the evaluation's figures
   libopenvdb-dev                     # OpenVDB: the comparison in bench/ (built only when found)
   libgtest-dev                       # GoogleTest (tests/)
   graphviz                           # `dot -Tsvg` renders the DOT files the CLI writes
