@@ -239,6 +239,11 @@ class Builder {
   bool place(std::size_t team_index, VoxelId voxel, const Site& site, std::int64_t now);
   bool try_claim(std::size_t team_index, std::int64_t now);
   bool send_home(std::size_t team_index, std::int64_t now);
+  // Claims the first unclaimed voxel of `order` (from `first_unclaimed` on) that is ready and can
+  // be served now.
+  template <class Ready>
+  bool claim_first_ready(std::size_t team_index, std::int64_t now, std::span<const VoxelId> order,
+                         std::size_t& first_unclaimed, Ready&& ready);
 
   // Plans `robot`'s path from `start` (see plan_construction); nullopt, touching nothing, when
   // the request cannot be served for now (reachable_eventually).
@@ -283,8 +288,7 @@ class Builder {
   // Paper order.
   graphs::BuildOrder order_;
   std::vector<NodeProgress> progress_;
-  std::vector<std::size_t> next_in_node_, placed_in_node_;
-  std::vector<std::int64_t> last_placement_in_node_;
+  std::vector<std::size_t> first_unclaimed_in_node_, placed_in_node_, rank_in_node_;
   std::vector<NodeId> node_of_voxel_;
   // Sorted order.
   std::vector<VoxelId> sorted_;
@@ -303,13 +307,17 @@ void Builder::set_up_order() {
   order_ = graphs::compute_build_order(target);
   const auto nodes = boost::num_vertices(order_.graph);
   progress_.resize(nodes);
-  next_in_node_.assign(nodes, 0);
+  first_unclaimed_in_node_.assign(nodes, 0);
   placed_in_node_.assign(nodes, 0);
-  last_placement_in_node_.assign(nodes, std::numeric_limits<std::int64_t>::min() / 4);
+  rank_in_node_.assign(cells_.size(), 0);
   node_of_voxel_.assign(cells_.size(), 0);
   for (NodeId v = 0; v < nodes; ++v) {
     progress_[v].unclaimed = order_.graph[v].voxels.size();
-    for (const VoxelId id : order_.graph[v].voxels) node_of_voxel_[id] = v;
+    const auto& voxels = order_.graph[v].voxels;
+    for (std::size_t i = 0; i < voxels.size(); ++i) {
+      node_of_voxel_[voxels[i]] = v;
+      rank_in_node_[voxels[i]] = i;
+    }
   }
 }
 
@@ -523,13 +531,8 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
         std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
         site.crane_stances.begin());
     const std::vector<Stance>& handoffs = site.handoffs[chosen];
-    // The cargo robot: the depot, then the hand-off once crane and bolter are in place (and, in
-    // the paper's order, late enough that the node's previous voxel is placed first).
+    // The cargo robot: the depot, then the hand-off once crane and bolter are in place.
     ready = std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
-    if (options_.order == OrderKind::paper) {
-      ready = std::max(ready, last_placement_in_node_[node_of_voxel_[voxel]] + 1 - time.handoff -
-                                  time.bolt);
-    }
     const Stance from = team.cargo.at(now);
     auto min_heuristic = [](const std::vector<Stance>& as, const std::vector<Stance>& bs) {
       int best = std::numeric_limits<int>::max();
@@ -568,7 +571,6 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   pending_.emplace(placed_at, voxel);
   build_time_ = std::max(build_time_, placed_at);
   claimed_[voxel] = 1;
-  if (options_.order == OrderKind::paper) last_placement_in_node_[node_of_voxel_[voxel]] = placed_at;
   return true;
 }
 
@@ -588,27 +590,33 @@ bool Builder::send_home(std::size_t k, std::int64_t now) {
   return moved;
 }
 
+template <class Ready>
+bool Builder::claim_first_ready(std::size_t k, std::int64_t now, std::span<const VoxelId> order,
+                                std::size_t& first_unclaimed, Ready&& ready) {
+  while (first_unclaimed < order.size() && claimed_[order[first_unclaimed]]) ++first_unclaimed;
+  constexpr int kAttempts = 3;  // claims undone because robots are in the way: wait for a change
+  int attempts = 0;
+  for (std::size_t i = first_unclaimed; i < order.size(); ++i) {
+    const VoxelId v = order[i];
+    if (claimed_[v] || !ready(v)) continue;
+    if (const auto site = find_site(cells_[v], teams_[k])) {
+      if (place(k, v, *site, now)) return true;
+      if (++attempts == kAttempts) return false;
+    }
+  }
+  return false;
+}
+
 bool Builder::try_claim(std::size_t k, std::int64_t now) {
   Team& team = teams_[k];
   if (options_.order == OrderKind::sorted) {
-    while (first_unclaimed_ < sorted_.size() && claimed_[sorted_[first_unclaimed_]])
-      ++first_unclaimed_;
-    constexpr int kAttempts = 3;
-    int attempts = 0;
-    for (std::size_t i = first_unclaimed_; i < sorted_.size(); ++i) {
-      const VoxelId v = sorted_[i];
-      if (claimed_[v]) continue;
-      const bool ready = std::all_of(kEarlier.begin(), kEarlier.end(), [&](Direction d) {
+    // Ready: its earlier face-neighbours in (z, y, x) order (-z, -y, -x) are placed.
+    return claim_first_ready(k, now, sorted_, first_unclaimed_, [&](VoxelId v) {
+      return std::all_of(kEarlier.begin(), kEarlier.end(), [&](Direction d) {
         const VoxelId u = site_.target.find(geometry::neighbour(cells_[v], d));
         return u == geometry::kNoVoxel || placed_[u];
       });
-      if (!ready) continue;
-      if (const auto site = find_site(cells_[v], team)) {
-        if (place(k, v, *site, now)) return true;
-        if (++attempts == kAttempts) return false;  // robots in the way: wait for a change
-      }
-    }
-    return false;
+    });
   }
   // Paper order: stay on the node while it has unclaimed voxels, else take another (§III.C).
   if (team.node && progress_[*team.node].unclaimed == 0) {
@@ -621,12 +629,21 @@ bool Builder::try_claim(std::size_t k, std::int64_t now) {
     ++progress_[*team.node].teams;
   }
   const NodeId node = *team.node;
-  const VoxelId v = order_.graph[node].voxels[next_in_node_[node]];
-  const auto site = find_site(cells_[v], team);
-  if (!site || !place(k, v, *site, now)) return false;
-  ++next_in_node_[node];
-  --progress_[node].unclaimed;
-  return true;
+  // Ready: its face-neighbours earlier in the node's order are placed (neighbours in other nodes
+  // are in complete predecessors or in successors not yet started). Every placement sequence
+  // that respects this is valid — see docs/algorithms.md, "Teams sharing a node".
+  const bool claimed = claim_first_ready(
+      k, now, order_.graph[node].voxels, first_unclaimed_in_node_[node], [&](VoxelId v) {
+        for (const Direction d : geometry::kDirections) {
+          const VoxelId u = site_.target.find(geometry::neighbour(cells_[v], d));
+          if (u != geometry::kNoVoxel && node_of_voxel_[u] == node &&
+              rank_in_node_[u] < rank_in_node_[v] && !placed_[u])
+            return false;
+        }
+        return true;
+      });
+  if (claimed) --progress_[node].unclaimed;
+  return claimed;
 }
 
 ConstructionResult Builder::run() {

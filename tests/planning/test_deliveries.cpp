@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "support/configurations.hpp"
+#include "voxplan/planning/construction.hpp"
 #include "voxplan/planning/deliveries.hpp"
 #include "voxplan/planning/plan_verifier.hpp"
 
@@ -125,9 +126,9 @@ TEST_F(BrokenPlans, VoxelPushedIntoAGap) {
   EXPECT_NE(v.message.find("unit-wide gap"), std::string::npos) << v.message;
 }
 
-TEST(PlanVerifier, APlacementNeedsItsTeamsCraneAndBolterBesideIt) {
-  // One voxel placed at (3, 3, 1) by team 0: a crane standing beside it, a bolter in the base
-  // below.
+TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
+  // One voxel placed at (3, 3, 1) by team 0: a crane standing beside it and a bolter in the base
+  // below — but no cargo robot ever handed the voxel over.
   const Scenario one = make_scenario("one", geometry::Configuration({{3, 3, 1}}));
   Plan plan;
   plan.base = one.base;
@@ -139,16 +140,38 @@ TEST(PlanVerifier, APlacementNeedsItsTeamsCraneAndBolterBesideIt) {
   RobotTrajectory bolter{1, RobotKind::mmic_i, Role::bolter, 0, {}, {{3, 3, 0}, {3, 3, 0}}};
   plan.robots = {crane, bolter};
   plan.events = {{1, PlanEvent::place, 0, 0, Cell{3, 3, 1}}};
-  EXPECT_TRUE(verify_plan(one, plan)) << verify_plan(one, plan).message;
-  Plan far = plan;
-  const Stance away = Stance::of({{0, 0, 0}, Direction::plus_z}, {{1, 0, 0}, Direction::plus_z});
-  far.robots[0].stances = {away, away};
-  const PlanVerdict v = verify_plan(one, far);
+  const PlanVerdict no_handoff = verify_plan(one, plan);
+  EXPECT_FALSE(no_handoff);
+  EXPECT_NE(no_handoff.message.find("without a hand-off by its cargo robot"), std::string::npos)
+      << no_handoff.message;
+
+  // A real build of it, then its crane steps aside (one valid move out and back) at the placement.
+  ConstructionOptions options;
+  const ConstructionResult built = plan_construction(one, options);
+  ASSERT_TRUE(verify_plan(built.site, built.plan)) << verify_plan(built.site, built.plan).message;
+  const auto place = std::find_if(built.plan.events.begin(), built.plan.events.end(),
+                                  [](const PlanEvent& e) { return e.type == PlanEvent::place; });
+  const auto t = static_cast<std::size_t>(place->t);
+  Structure structure(built.site);
+  structure.place({3, 3, 1});
+  Plan wiggle = built.plan;
+  RobotTrajectory& k = wiggle.robots[1];
+  ASSERT_EQ(k.role, Role::crane);
+  const std::vector<Cell> cargo_cells = stance_cells(wiggle.robots[0].stances[t]);
+  bool moved = false;
+  for (const Stance& aside : stance_moves(structure, k.stances[t], {})) {
+    bool clear = true;
+    for (const Cell& c : stance_cells(aside))
+      clear = clear && std::find(cargo_cells.begin(), cargo_cells.end(), c) == cargo_cells.end();
+    if (!clear) continue;
+    k.stances[t] = aside;
+    moved = true;
+    break;
+  }
+  ASSERT_TRUE(moved);
+  const PlanVerdict v = verify_plan(built.site, wiggle);
   EXPECT_FALSE(v);
-  EXPECT_NE(v.message.find("without its crane"), std::string::npos) << v.message;
-  Plan no_bolter = plan;
-  no_bolter.robots[1].cells = {{0, 0, 0}, {0, 0, 0}};
-  EXPECT_NE(verify_plan(one, no_bolter).message.find("without its bolter"), std::string::npos);
+  EXPECT_NE(v.message.find("without its crane holding still"), std::string::npos) << v.message;
 }
 
 }  // namespace
