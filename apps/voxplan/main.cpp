@@ -507,8 +507,9 @@ int run_plan(const Arguments& args) {
                 100 * usage[r].busy, 100 * usage[r].waiting,
                 100 * (1 - usage[r].busy - usage[r].waiting));
   }
-  std::printf("planning: %.3f s, %zu searches, %zu A* expansions\n", result.planning_seconds,
-              result.searches, result.expansions);
+  std::printf("planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions, %zu claims undone\n",
+              result.planning_seconds, result.searches, result.failed_searches, result.expansions,
+              result.undone_claims);
   std::fflush(stdout);
   if (const auto path = args.option("--plan")) {
     write_file(*path, [&](std::ostream& out) { io::write_plan_json(out, result.plan); });

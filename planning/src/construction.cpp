@@ -275,7 +275,7 @@ class Builder {
   std::vector<Team> teams_;
   std::vector<Stance> loading_;
   std::int64_t depot_free_from_ = 0;
-  std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0;
+  std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
 
   // The target and the progress of the build.
   std::vector<Cell> cells_;     // by VoxelId
@@ -553,6 +553,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
     if (crane) restore<SolleSpace>(soll_, team.crane, crane_before);
     if (bolter) restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
     soll_.cancel_permanent(cell, kStructureOwner);
+    ++undone_claims_;
     return false;
   }
   const std::int64_t loaded_at = cargo->goal_times[0], handed_at = cargo->goal_times[1];
@@ -728,6 +729,8 @@ ConstructionResult Builder::run() {
   result.build_time = build_time_;
   result.searches = searches_;
   result.expansions = expansions_;
+  result.failed_searches = failed_searches_;
+  result.undone_claims = undone_claims_;
   result.planning_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -105,6 +105,10 @@ struct ConstructionResult {
   BuildTimeBounds bounds;
   std::size_t searches = 0;
   std::size_t expansions = 0;
+  /// Searches that gave up (not in time, or the expansion limit), and claims undone because a
+  /// robot could not be served for now (docs/robot-model.md).
+  std::size_t failed_searches = 0;
+  std::size_t undone_claims = 0;
   double planning_seconds = 0;
 };
 
