@@ -23,6 +23,8 @@ namespace {
 
 using geometry::VoxelId;
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+/// Expansions a search may take before its request is checked for reachability.
+constexpr std::size_t kQuickSearch = 10'000;
 
 int manhattan(const Cell& a, const Cell& b) {
   return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
@@ -246,7 +248,7 @@ class Builder {
                          std::size_t& first_unclaimed, Ready&& ready);
 
   // Plans `robot`'s path from `start` (see plan_construction); nullopt, touching nothing, when
-  // the request cannot be served for now (reachable_eventually).
+  // the request cannot be served for now (unreachable, or not within the search limits).
   template <class Space, class Pose>
   std::optional<MultiLabelPath<Pose>> plan(const Space& space, ReservationTable& table,
                                            Member<Pose>& robot, std::int64_t start,
@@ -443,17 +445,26 @@ std::optional<MultiLabelPath<Pose>> Builder::plan(const Space& space, Reservatio
   request.start = robot.at(start);
   request.start_time = start;
   request.endpoint = robot.endpoint;
-  // Robots parked for ever (for now) may wall a goal off; then the request waits for later.
-  if (!reachable_eventually(space, request, table, robot.id)) return std::nullopt;
   // Keep the trajectory up to `start` (standing at its end if it ended earlier), drop the rest.
   const Saved<Pose> before{*robot.line, robot.parked, start};
   std::vector<Pose>& line = *robot.line;
   while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
   line.resize(static_cast<std::size_t>(start) + 1);
   table.release_from(robot.id, move_after(start));
-  auto path = multi_label_astar(space, request, table, robot.id, options_.limits);
+  // Most searches need few expansions. One that needs more may be hopeless — robots parked for
+  // ever (for now) can wall a goal off, and the search would wait in vain until its limit — so
+  // check that first (a search of the pose graph without time), then search on.
+  SearchLimits quick = options_.limits;
+  quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
+  auto path = multi_label_astar(space, request, table, robot.id, quick);
   ++searches_;
   expansions_ += path.expansions;
+  if (path.status.code == PlannerStatus::expansion_limit &&
+      options_.limits.max_expansions > kQuickSearch &&
+      reachable_eventually(space, request, table, robot.id)) {
+    path = multi_label_astar(space, request, table, robot.id, options_.limits);
+    expansions_ += path.expansions;
+  }
   if (!path.status) {  // not in time, or not within the limits: as if unreachable, for now
     ++failed_searches_;
     restore<Space>(table, robot, before);
