@@ -63,7 +63,7 @@ bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
     if (it != line.ticks.end() && it->first == tick) return true;  // already ours
     line.ticks.insert(it, {tick, owner});
   }
-  cells_of_[owner].push_back(cell);
+  cells_of_[owner].active.push_back(cell);
   return true;
 }
 
@@ -73,7 +73,7 @@ bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) 
   if (line.permanent_from != kForever && line.permanent_owner != owner) return false;
   line.permanent_from = std::min(line.permanent_from, from);
   line.permanent_owner = owner;
-  cells_of_[owner].push_back(cell);
+  cells_of_[owner].active.push_back(cell);
   return true;
 }
 
@@ -111,8 +111,13 @@ Tick ReservationTable::free_for_ever_from(const Cell& cell) const {
 void ReservationTable::release_from(RobotId owner, Tick from) {
   const auto it = cells_of_.find(owner);
   if (it == cells_of_.end()) return;
-  std::vector<Cell> cells = std::move(it->second);
-  cells_of_.erase(it);
+  OwnerCells& mine = it->second;
+  std::vector<Cell> cells = std::move(mine.active);
+  mine.active.clear();
+  if (from < mine.released_from) {
+    cells.insert(cells.end(), mine.settled.begin(), mine.settled.end());
+    mine.settled.clear();
+  }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (const Cell& c : cells) {
@@ -130,10 +135,12 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
                                       return e.second == owner && e.first >= from;
                                     }),
                      line.ticks.end());
-    bool still = line.permanent_owner == owner;
-    for (const auto& e : line.ticks) still = still || e.second == owner;
-    if (still) cells_of_[owner].push_back(c);
+    // Whatever of the owner's is left here lies before `from`.
+    if (std::any_of(line.ticks.begin(), line.ticks.end(),
+                    [&](const std::pair<Tick, RobotId>& e) { return e.second == owner; }))
+      mine.settled.push_back(c);
   }
+  mine.released_from = from;  // every settled cell now holds the owner's ticks < from only
 }
 
 }  // namespace voxplan::planning

@@ -75,7 +75,15 @@ class ReservationTable {
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<Timeline> dense_;
   std::unordered_map<std::uint64_t, Timeline> sparse_;
-  std::unordered_map<RobotId, std::vector<Cell>> cells_of_;
+  // Per owner: cells reserved since its last release (`active`), and cells that only hold its
+  // reservations from before that release's tick (`settled`, looked at again only if a later
+  // release goes back further). Robots replan forward in time, so releases cost what was reserved
+  // since the last one, not everything the robot ever held.
+  struct OwnerCells {
+    std::vector<Cell> active, settled;
+    Tick released_from = kForever;
+  };
+  std::unordered_map<RobotId, OwnerCells> cells_of_;
 };
 
 }  // namespace voxplan::planning
