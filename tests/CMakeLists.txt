@@ -37,7 +37,7 @@ endif()
 
 voxplan_add_test(test_io
   io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp io/test_voxel_formats.cpp
-  io/test_mesh_io.cpp
+  io/test_mesh_io.cpp io/test_robot_model_json.cpp
   LIBS voxplan::io)
 target_compile_definitions(test_io PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)

@@ -33,6 +33,7 @@
 #include "voxplan/io/graphviz.hpp"
 #include "voxplan/io/order_json.hpp"
 #include "voxplan/io/plan_json.hpp"
+#include "voxplan/io/robot_model_json.hpp"
 #include "voxplan/io/scenario_json.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
@@ -76,6 +77,7 @@ constexpr const char* kUsage =
     "OUT\n"
     "      voxelise a closed mesh (.off, .obj, .stl, .ply) exactly; OUT: .json, .txt, .binvox or "
     ".vox\n"
+    "plan, sweep, deliveries and verify-plan take --robot-model FILE (docs/robot-model.md)\n"
     "SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh with the "
     "grid\n"
     "options of voxelize, placed on the base\n";
@@ -407,6 +409,7 @@ int run_deliveries(const Arguments& args) {
   options.seed = args.number("--seed", 1);
   options.depot_lead = static_cast<std::int64_t>(args.number("--depot-lead", 8));
   if (options.robots == 0) throw UsageError("--robots must be at least 1");
+  if (const auto file = args.option("--robot-model")) options.model = io::read_robot_model(*file);
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
   planning::DeliveryStats stats;
   planning::Plan plan;
@@ -462,6 +465,7 @@ int run_plan(const Arguments& args) {
   options.order = order_kind(args);
   options.seed = args.number("--seed", 1);
   options.depot_lead = static_cast<std::int64_t>(args.number("--depot-lead", 8));
+  if (const auto file = args.option("--robot-model")) options.model = io::read_robot_model(*file);
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
   const auto result = build(args.positional[0], scenario, options);
 
@@ -580,6 +584,7 @@ int run_sweep(const Arguments& args) {
   if (jobs == 0) throw UsageError("--jobs must be at least 1");
   planning::ConstructionOptions options;
   options.seed = args.number("--seed", 1);
+  if (const auto file = args.option("--robot-model")) options.model = io::read_robot_model(*file);
 
   std::vector<planning::Scenario> scenarios;
   for (const std::string& input : args.positional)
@@ -628,7 +633,9 @@ int run_verify_plan(const Arguments& args) {
   if (args.positional.size() != 2) throw UsageError("verify-plan takes SCENARIO and PLAN_JSON");
   const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
   const planning::Plan plan = io::read_plan(args.positional[1]);
-  const planning::PlanVerdict verdict = planning::verify_plan(scenario, plan);
+  planning::RobotModel model;
+  if (const auto file = args.option("--robot-model")) model = io::read_robot_model(*file);
+  const planning::PlanVerdict verdict = planning::verify_plan(scenario, plan, model.soll_e);
   std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
             << plan.events.size() << " events\n";
   std::cout << (verdict ? "verdict: valid\n" : "verdict: INVALID, " + verdict.message + "\n");
@@ -669,22 +676,26 @@ int main(int argc, char** argv) {
     if (command == "deliveries") {
       return run_deliveries(Arguments::parse(
           argc, argv, 2,
-          with({"--robots", "--tasks", "--seed", "--plan", "--depot-lead"}, kMeshOptions),
+          with({"--robots", "--tasks", "--seed", "--plan", "--depot-lead", "--robot-model"},
+               kMeshOptions),
           kMeshFlags));
     }
     if (command == "plan") {
       return run_plan(Arguments::parse(
           argc, argv, 2,
-          with({"--teams", "--order", "--seed", "--plan", "--dot", "--depot-lead"}, kMeshOptions),
+          with({"--teams", "--order", "--seed", "--plan", "--dot", "--depot-lead", "--robot-model"},
+               kMeshOptions),
           kMeshFlags));
     }
     if (command == "sweep") {
       return run_sweep(Arguments::parse(
-          argc, argv, 2, with({"--teams", "--csv", "--jobs", "--shard", "--orders", "--seed"}, kMeshOptions),
+          argc, argv, 2, with({"--teams", "--csv", "--jobs", "--shard", "--orders", "--seed", "--robot-model"},
+               kMeshOptions),
           kMeshFlags));
     }
     if (command == "verify-plan")
-      return run_verify_plan(Arguments::parse(argc, argv, 2, kMeshOptions, kMeshFlags));
+      return run_verify_plan(
+          Arguments::parse(argc, argv, 2, with({"--robot-model"}, kMeshOptions), kMeshFlags));
     if (command == "voxelize") {
       return run_voxelize(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions),
                                            with({"--quiet", "--timings"}, kMeshFlags)));

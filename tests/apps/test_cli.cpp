@@ -353,3 +353,22 @@ TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, PlanTakesARobotModel) {
+  const std::string model = write_temp("model.json", R"({"timings": {"load": 6, "bolt": 3}})");
+  const std::string plan = temp("plan.json");
+  const std::string scenario =
+      write_temp("small.json", R"({"name": "small", "voxels": [[0,0,1],[1,0,1]]})");
+  const CommandResult r =
+      voxplan("plan " + scenario + " --teams 1 --robot-model " + model + " --plan " + plan);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(plan).find("\"load\":6"), std::string::npos);
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  expect_bad_input("plan " + scenario + " --teams 1 --robot-model " +
+                       write_temp("bad.json", R"({"timings": {"move": 3}})"),
+                   "timings.move must be 1");
+}
+
+}  // namespace
