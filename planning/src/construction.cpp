@@ -283,6 +283,10 @@ class Builder {
   std::vector<Cell> cells_;     // by VoxelId
   std::vector<char> placed_;    // by VoxelId: part of the structure
   std::vector<char> claimed_;   // by VoxelId
+  // Something changed — a placement, a claim, robots sent home — since epoch_ began; a voxel
+  // whose claim was undone in the current epoch is not tried again in it.
+  std::uint64_t epoch_ = 0;
+  std::vector<std::uint64_t> failed_in_epoch_;  // by VoxelId
   std::size_t placed_count_ = 0;
   using Pending = std::pair<std::int64_t, VoxelId>;  // placed at, voxel
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending_;
@@ -302,6 +306,7 @@ void Builder::set_up_order() {
   cells_.assign(target.cells().begin(), target.cells().end());
   placed_.assign(cells_.size(), 0);
   claimed_.assign(cells_.size(), 0);
+  failed_in_epoch_.assign(cells_.size(), std::numeric_limits<std::uint64_t>::max());
   if (options_.order == OrderKind::sorted) {
     for (const Cell& c : sorted_build_order(target)) sorted_.push_back(target.find(c));
     return;
@@ -368,6 +373,7 @@ void Builder::apply_placements_until(std::int64_t t) {
     pending_.pop();
     structure_.place(cells_[v]);
     placed_[v] = 1;
+    ++epoch_;
     ++placed_count_;
     if (options_.order == OrderKind::paper) {
       const NodeId node = node_of_voxel_[v];
@@ -581,6 +587,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   plan_.events.push_back({handed_at, PlanEvent::handoff, team.cargo.id, std::nullopt, cell});
   plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
   pending_.emplace(placed_at, voxel);
+  ++epoch_;
   build_time_ = std::max(build_time_, placed_at);
   claimed_[voxel] = 1;
   return true;
@@ -599,6 +606,7 @@ bool Builder::send_home(std::size_t k, std::int64_t now) {
     moved |= plan(crawler_space_, crawl_, team.bolter, std::max(now, team.bolter.available), {},
                   false)
                  .has_value();
+  if (moved) ++epoch_;
   return moved;
 }
 
@@ -610,9 +618,12 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, std::span<const
   int attempts = 0;
   for (std::size_t i = first_unclaimed; i < order.size(); ++i) {
     const VoxelId v = order[i];
-    if (claimed_[v] || !ready(v)) continue;
+    if (claimed_[v] || failed_in_epoch_[v] == epoch_ || !ready(v)) continue;
     if (const auto site = find_site(cells_[v], teams_[k])) {
       if (place(k, v, *site, now)) return true;
+      // Undone: no team is likely to do better until something changes (a placement, a robot
+      // leaving a park), so no one tries this voxel again before that.
+      failed_in_epoch_[v] = epoch_;
       if (++attempts == kAttempts) return false;
     }
   }

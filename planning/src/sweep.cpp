@@ -1,5 +1,6 @@
 #include "voxplan/planning/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -75,7 +76,14 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
   std::vector<SweepResult> results(builds.size());
   std::mutex progress_lock;
   std::size_t done = 0;
-  parallel_for(builds.size(), jobs, [&](std::size_t i) {
+  // Builds with more teams take longer: start those first, so no long one is left for the end.
+  std::vector<std::size_t> schedule(builds.size());
+  for (std::size_t i = 0; i < schedule.size(); ++i) schedule[i] = i;
+  std::stable_sort(schedule.begin(), schedule.end(), [&](std::size_t a, std::size_t b) {
+    return builds[a].teams > builds[b].teams;
+  });
+  parallel_for(builds.size(), jobs, [&](std::size_t k) {
+    const std::size_t i = schedule[k];
     SweepResult& r = results[i];
     r.run = builds[i];
     ConstructionOptions o = options;
