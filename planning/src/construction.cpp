@@ -692,6 +692,20 @@ ConstructionResult Builder::run() {
     }
     const auto [now, k] = free_at.top();
     free_at.pop();
+    // The single depot serves one cargo robot at a time: a team claims its next voxel only when
+    // its cargo robot could reach the depot about when it frees up — claiming earlier would only
+    // park its crane and bolter at the site, in everyone's way, for the length of the queue.
+    {
+      const Stance& cargo = teams_[k].cargo.at(now);
+      std::int64_t to_depot = std::numeric_limits<std::int64_t>::max();
+      for (const Stance& s : loading_)
+        to_depot = std::min<std::int64_t>(to_depot, SolleSpace::heuristic(cargo, s));
+      const std::int64_t when = depot_free_from_ - to_depot - options_.depot_lead;
+      if (when > now) {
+        free_at.emplace(when, k);
+        continue;
+      }
+    }
     apply_placements_until(now);
     if (try_claim(k, now)) {
       ++claimed;
