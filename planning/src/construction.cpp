@@ -460,14 +460,18 @@ std::optional<MultiLabelPath<Pose>> Builder::plan(const Space& space, Reservatio
   // Most searches need few expansions. One that needs more may be hopeless — robots parked for
   // ever (for now) can wall a goal off, and the search would wait in vain until its limit — so
   // check that first (a search of the pose graph without time), then search on.
+  // A robot going to park next to a voxel is the one most often walled in (by parked robots
+  // around the voxels being built), so its request is checked first.
+  MultiLabelPath<Pose> path;
+  const bool hopeless = park && !reachable_eventually(space, request, table, robot.id);
   SearchLimits quick = options_.limits;
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
-  auto path = multi_label_astar(space, request, table, robot.id, quick);
+  if (!hopeless) path = multi_label_astar(space, request, table, robot.id, quick);
   ++searches_;
   expansions_ += path.expansions;
-  if (path.status.code == PlannerStatus::expansion_limit &&
+  if (!hopeless && path.status.code == PlannerStatus::expansion_limit &&
       options_.limits.max_expansions > kQuickSearch &&
-      reachable_eventually(space, request, table, robot.id)) {
+      (park || reachable_eventually(space, request, table, robot.id))) {
     path = multi_label_astar(space, request, table, robot.id, options_.limits);
     expansions_ += path.expansions;
   }

@@ -289,24 +289,25 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
 
 /// True if `request` may be served: some pose of every goal and some pose to end at lie in the
 /// connected part of the start in the pose graph when every other pose with a cell that another
-/// robot holds for ever from the start time on (an endpoint, a parked robot) is removed. Moves of
-/// both robot kinds can be undone, so reachability is symmetric, and every other reservation ends,
-/// so a robot that waits long enough gets through; a cell that closes later (a voxel about to be
-/// placed) counts as open, so `true` can still mean "only in time", which the search decides.
+/// robot holds for ever (an endpoint, a parked robot, a cell about to receive a voxel) from the
+/// earliest step the robot could get there is removed. Every other reservation ends, so a robot
+/// that waits long enough gets through; a cell that closes after that earliest step counts as open,
+/// so `true` can still mean "only in time", which the search decides.
 /// A breadth-first search from the start that stops once every set is met. O(poses visited).
 template <class Space>
 bool reachable_eventually(const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
                           const ReservationTable& table, RobotId robot) {
   using Pose = typename Space::Pose;
   std::vector<Cell> cells;
-  // A pose is open while none of its cells is held for ever: a cell closing later (a voxel about
-  // to be placed) can still be passed before it closes.
-  const Tick now = instant(request.start_time);
-  auto open = [&](const Pose& p) {
+  // A pose first reached after `depth` moves is open if none of its cells is held for ever from
+  // that step on: a cell closing later (a voxel about to be placed) may still be passed in time;
+  // one closed by the earliest arrival stays closed.
+  auto open = [&](const Pose& p, std::int64_t depth) {
+    const Tick arrival = instant(request.start_time + depth);
     cells.clear();
     space.cells(p, cells);
     return std::all_of(cells.begin(), cells.end(),
-                       [&](const Cell& c) { return table.held_for_ever_from(c, robot) > now; });
+                       [&](const Cell& c) { return table.held_for_ever_from(c, robot) > arrival; });
   };
   std::vector<const std::vector<Pose>*> sets;
   for (const auto& goal : request.goals) sets.push_back(&goal.poses);
@@ -327,13 +328,13 @@ bool reachable_eventually(const Space& space, const MultiLabelRequest<typename S
   std::vector<Pose> frontier{request.start}, next, around;
   seen.emplace(request.start, 1);
   visit(request.start);
-  while (left > 0 && !frontier.empty()) {
+  for (std::int64_t depth = 1; left > 0 && !frontier.empty(); ++depth) {
     next.clear();
     for (const Pose& p : frontier) {
       around.clear();
       space.neighbours(p, around);
       for (const Pose& q : around) {
-        if (!seen.emplace(q, 1).second || !open(q)) continue;
+        if (!seen.emplace(q, 1).second || !open(q, depth)) continue;
         visit(q);
         next.push_back(q);
       }
