@@ -463,16 +463,17 @@ std::optional<MultiLabelPath<Pose>> Builder::plan(const Space& space, Reservatio
   // A robot going to park next to a voxel is the one most often walled in (by parked robots
   // around the voxels being built), so its request is checked first.
   MultiLabelPath<Pose> path;
+  const SearchLimits& limits = request.goals.empty() ? options_.limits : options_.trip_limits;
   const bool hopeless = park && !reachable_eventually(space, request, table, robot.id);
-  SearchLimits quick = options_.limits;
+  SearchLimits quick = limits;
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
   if (!hopeless) path = multi_label_astar(space, request, table, robot.id, quick);
   ++searches_;
   expansions_ += path.expansions;
   if (!hopeless && path.status.code == PlannerStatus::expansion_limit &&
-      options_.limits.max_expansions > kQuickSearch &&
+      limits.max_expansions > kQuickSearch &&
       (park || reachable_eventually(space, request, table, robot.id))) {
-    path = multi_label_astar(space, request, table, robot.id, options_.limits);
+    path = multi_label_astar(space, request, table, robot.id, limits);
     expansions_ += path.expansions;
   }
   if (!path.status) {  // not in time, or not within the limits: as if unreachable, for now

@@ -59,8 +59,11 @@ struct ConstructionOptions {
   std::uint64_t seed = 1;
   RobotModel model;
   /// A search that fails within these limits is given up and its claim tried again later, so
-  /// they are lower than a single request's default.
+  /// they are lower than a single request's default: `limits` for robots going to park or home,
+  /// `trip_limits` for a cargo robot's trip (depot, hand-off, home), which seldom needs more than a
+  /// few thousand expansions when it can be served at all (measured: docs/results.md).
   SearchLimits limits{100'000};
+  SearchLimits trip_limits{20'000};
   /// As in DeliveryOptions: how far ahead of the depot freeing up a cargo robot may set out.
   std::int64_t depot_lead = 8;
 };
