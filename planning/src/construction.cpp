@@ -1,14 +1,13 @@
 #include "voxplan/planning/construction.hpp"
 
 #include <chrono>
-#include <cstdio>
+#include <limits>
 #include <optional>
+#include <queue>
+#include <random>
 #include <tuple>
 #include <type_traits>
 #include <unordered_map>
-#include <limits>
-#include <queue>
-#include <random>
 
 #include "stage_common.hpp"
 #include "voxplan/graphs/build_order.hpp"
@@ -287,7 +286,6 @@ class Builder {
   // whose claim was undone in the current epoch is not tried again in it.
   std::uint64_t epoch_ = 0;
   std::vector<std::uint64_t> failed_in_epoch_;  // by VoxelId
-  std::size_t placed_count_ = 0;
   using Pending = std::pair<std::int64_t, VoxelId>;  // placed at, voxel
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending_;
   std::int64_t build_time_ = 0;
@@ -374,7 +372,6 @@ void Builder::apply_placements_until(std::int64_t t) {
     structure_.place(cells_[v]);
     placed_[v] = 1;
     ++epoch_;
-    ++placed_count_;
     if (options_.order == OrderKind::paper) {
       const NodeId node = node_of_voxel_[v];
       if (++placed_in_node_[node] == order_.graph[node].voxels.size())

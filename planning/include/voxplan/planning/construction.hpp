@@ -119,22 +119,23 @@ struct ConstructionResult {
 ///
 /// Team k has robots 3k (cargo), 3k + 1 (crane) and 3k + 2 (bolter); the two SOLL-Es get flat
 /// endpoints on the base rim (rim_endpoints, drawn with the seed) and the bolter the base cell under
-/// its crane's endpoint. A free team takes a voxel — paper: the next of its node's order, a new node
-/// by choose_node_for_team when its node has none left; sorted: the first unclaimed voxel in
-/// (z, y, x) order whose earlier face-neighbours are all placed — and plans, in this order, with
-/// MLA* around every reservation made so far: the bolter to a structure cell face-adjacent to the
-/// voxel, the crane to a stance with a cell face-adjacent to it (both parking there), the cargo
-/// robot to the depot (load) and to a stance with a cell face-adjacent to the crane's (hand-off,
-/// once crane and bolter are in place), and crane and bolter back towards their endpoints from
-/// the step the voxel is bolted. The voxel's cell is closed to SOLL-E bodies from the claim on and
-/// is part of the structure from the end of the bolting. Within a node, voxels are placed in the
-/// node's order; across nodes, a node starts once its predecessors are complete, so every
-/// placement sequence is one the order verifier accepts.
+/// its crane's endpoint. A free team takes a voxel — paper: from its node (a new one by
+/// choose_node_for_team when its node has none left), sorted: from the (z, y, x) order; in both the
+/// first unclaimed voxel whose face-neighbours earlier in that order are placed, which keeps every
+/// placement sequence valid — and plans, in this order, with MLA* around every reservation made so
+/// far: the bolter to a structure cell face-adjacent to the voxel and the crane to a crane stance of
+/// it (crane_stances), both parking there, then the cargo robot to the depot (load), to a stance
+/// with a cell face-adjacent to the crane's (hand-off, once crane and bolter are in place) and on
+/// towards its endpoint. The voxel's cell is closed to SOLL-E bodies from the claim on and is part
+/// of the structure from the end of the bolting; crane and bolter stay parked until their team's
+/// next placement. A claim whose robots cannot be served for now is undone and tried again after
+/// the next change (docs/robot-model.md, "Construction by teams").
 ///
 /// @throws IllFormedScenario if the site cannot hold the robots; SortedOrderCannotBuild for the
 ///         sorted order on an overhang; graphs::UnbuildableConfiguration for the paper order on a
-///         configuration with no valid order; std::runtime_error naming the team and voxel if a
-///         search fails or the build stalls (neither happens on well-formed scenarios — tested).
+///         configuration with no valid order; std::invalid_argument for no teams or moves longer
+///         than one step; std::runtime_error if the build stalls — no team can claim anything and
+///         nothing will change (it never has, in the tests and sweeps).
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
 
 }  // namespace voxplan::planning
