@@ -25,10 +25,6 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 /// Expansions a search may take before its request is checked for reachability.
 constexpr std::size_t kQuickSearch = 10'000;
 
-int manhattan(const Cell& a, const Cell& b) {
-  return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
-}
-
 bool before_in_sorted_order(const Cell& a, const Cell& b) {
   return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
 }
@@ -92,7 +88,7 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   // crane, next to v); a move keeps one cell and puts the other within 2 of it, so the nearest
   // cell to v gets at most 2 closer per move.
   auto trip = [&](const Cell& v) -> std::int64_t {
-    return std::max(0, (manhattan(depot, v) - 4 + 1) / 2);
+    return std::max(0, (geometry::manhattan_distance(depot, v) - 4 + 1) / 2);
   };
   // First arrival at a loading stance.
   std::int64_t first = kNever;
@@ -110,7 +106,7 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
     nearest = std::min(nearest, m);
     farthest = std::max(farthest, m);
     total += timings.load + timings.handoff + 2 * m;
-    closest_to_depot = std::min(closest_to_depot, manhattan(depot, v));
+    closest_to_depot = std::min(closest_to_depot, geometry::manhattan_distance(depot, v));
   }
   // A loading robot holds the depot cell from the move in to the move out: load + 2 steps between
   // consecutive loads, unless a robot could hand off without leaving the depot cell (only when a
@@ -552,18 +548,12 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
     const std::vector<Stance>& handoffs = site.handoffs[chosen];
     // The cargo robot: the depot, then the hand-off once crane and bolter are in place.
     ready = std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
+    // (The depot's own pacing is already in the claim's time: see run.)
     const Stance from = team.cargo.at(now);
-    auto min_heuristic = [](const std::vector<Stance>& as, const std::vector<Stance>& bs) {
-      int best = std::numeric_limits<int>::max();
-      for (const Stance& a : as)
-        for (const Stance& b : bs) best = std::min(best, SolleSpace::heuristic(a, b));
-      return static_cast<std::int64_t>(best);
-    };
-    const std::int64_t to_depot = min_heuristic({from}, loading_);
-    const std::int64_t to_handoff = min_heuristic(loading_, handoffs);
+    const std::int64_t to_depot = detail::fewest_moves({&from, 1}, loading_);
+    const std::int64_t to_handoff = detail::fewest_moves(loading_, handoffs);
     const std::int64_t cargo_start =
-        std::max({now, depot_free_from_ - to_depot - options_.depot_lead,
-                  ready - (to_depot + time.load + to_handoff) - options_.depot_lead});
+        std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
     MultiLabelRequest<Stance> cargo_request;
     cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
     cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
@@ -673,7 +663,6 @@ bool Builder::try_claim(std::size_t k, std::int64_t now) {
 
 ConstructionResult Builder::run() {
   const auto started = std::chrono::steady_clock::now();
-  if (options_.teams == 0) throw std::invalid_argument("a build needs at least one team");
   if (timings().move != 1)
     throw std::invalid_argument("the planner supports moves of one step only (timings.move = 1)");
   set_up_order();
@@ -699,10 +688,8 @@ ConstructionResult Builder::run() {
     // park its crane and bolter at the site, in everyone's way, for the length of the queue.
     {
       const Stance& cargo = teams_[k].cargo.at(now);
-      std::int64_t to_depot = std::numeric_limits<std::int64_t>::max();
-      for (const Stance& s : loading_)
-        to_depot = std::min<std::int64_t>(to_depot, SolleSpace::heuristic(cargo, s));
-      const std::int64_t when = depot_free_from_ - to_depot - options_.depot_lead;
+      const std::int64_t when =
+          depot_free_from_ - detail::fewest_moves({&cargo, 1}, loading_) - options_.depot_lead;
       if (when > now) {
         free_at.emplace(when, k);
         continue;

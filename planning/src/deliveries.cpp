@@ -161,13 +161,9 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
   for (RobotId r = 0; r < options.robots; ++r) free_at.emplace(0, r);
   std::size_t expansions = 0;
   std::int64_t depot_free_from = 0;  // after the last planned load, its robot has left the depot
-  std::vector<std::int64_t> depot_distance(options.robots,
-                                           std::numeric_limits<std::int64_t>::max());
-  for (RobotId r = 0; r < options.robots; ++r) {
-    for (const Stance& s : loading)
-      depot_distance[r] =
-          std::min<std::int64_t>(depot_distance[r], SolleSpace::heuristic(endpoints[r], s));
-  }
+  std::vector<std::int64_t> depot_distance(options.robots);
+  for (RobotId r = 0; r < options.robots; ++r)
+    depot_distance[r] = detail::fewest_moves({&endpoints[r], 1}, loading);
   while (!free_at.empty()) {
     const auto [free_time, r] = free_at.top();
     free_at.pop();

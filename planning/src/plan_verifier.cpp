@@ -181,18 +181,14 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       if (r.id == id) return &r;
     return nullptr;
   };
-  auto holds = [&](const RobotTrajectory& r, std::int64_t t, int duration) {
-    for (std::int64_t u = t; u <= t + duration && u < steps; ++u) {
-      if (!(r.stances[static_cast<std::size_t>(u)] == r.stances[static_cast<std::size_t>(t)]))
-        return false;
-    }
-    return t + duration < steps;
-  };
+  // True if the robot keeps one pose over steps [from, to] (both inside the plan).
   auto still = [&](const RobotTrajectory& r, std::int64_t from, std::int64_t to) {
     if (from < 0 || to >= steps) return false;
-    for (std::int64_t u = from; u <= to; ++u) {
-      if (!(r.cells[static_cast<std::size_t>(u)] == r.cells[static_cast<std::size_t>(from)]))
-        return false;
+    const auto f = static_cast<std::size_t>(from);
+    for (auto u = f; u <= static_cast<std::size_t>(to); ++u) {
+      const bool same = r.kind == RobotKind::soll_e ? r.stances[u] == r.stances[f]
+                                                    : r.cells[u] == r.cells[f];
+      if (!same) return false;
     }
     return true;
   };
@@ -222,7 +218,7 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
         for (const RobotTrajectory& r : plan.robots) {
           if (r.team != e.team) continue;
           if (r.role == Role::crane && r.kind == RobotKind::soll_e &&
-              holds(r, from, static_cast<int>(e.t - from))) {
+              still(r, from, e.t)) {
             const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
             for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
             // Or it swings the voxel in like a foot: a foot edge-adjacent to a face of an
@@ -250,13 +246,13 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
     if (e.type == PlanEvent::load) {
       if (!(s.a == depot_top || s.b == depot_top))
         return fault(e.t, {e.robot}, "loads away from the depot");
-      if (!holds(*r, e.t, plan.timings.load)) return fault(e.t, {e.robot}, "moves while loading");
+      if (!still(*r, e.t, e.t + plan.timings.load)) return fault(e.t, {e.robot}, "moves while loading");
       if (loaded[e.robot])
         return fault(e.t, {e.robot}, "loads a second voxel into a full backpack");
       loaded[e.robot] = true;
     } else {
       if (!loaded[e.robot]) return fault(e.t, {e.robot}, "hands off a voxel it never loaded");
-      if (!holds(*r, e.t, plan.timings.handoff))
+      if (!still(*r, e.t, e.t + plan.timings.handoff))
         return fault(e.t, {e.robot}, "moves while handing off");
       if (e.cell && (plan.prebuilt || !r->team)) {
         // A delivery: brought next to the cell.
@@ -272,7 +268,7 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
         bool to_crane = false;
         for (const RobotTrajectory& k : plan.robots) {
           if (k.team != r->team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
-          if (!holds(k, e.t, plan.timings.handoff)) continue;
+          if (!still(k, e.t, e.t + plan.timings.handoff)) continue;
           for (const Cell& a : body(s))
             for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
               to_crane = to_crane || beside(a, b);

@@ -40,6 +40,12 @@ struct Cell {
   }
 };
 
+/// The L1 (Manhattan) distance between two cells. O(1).
+constexpr int manhattan_distance(const Cell& a, const Cell& b) {
+  const Cell d = a - b;
+  return (d.x < 0 ? -d.x : d.x) + (d.y < 0 ? -d.y : d.y) + (d.z < 0 ? -d.z : d.z);
+}
+
 /// The three lattice axes.
 enum class Axis : std::uint8_t { x = 0, y = 1, z = 2 };
 inline constexpr std::array<Axis, 3> kAxes = {Axis::x, Axis::y, Axis::z};

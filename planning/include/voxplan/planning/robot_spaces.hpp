@@ -37,16 +37,14 @@ struct SolleSpace {
     const int straight = face_distance(s.a, g.a) + face_distance(s.b, g.b);
     const int crossed = face_distance(s.a, g.b) + face_distance(s.b, g.a);
     const Cell mid = centre(s.a) + centre(s.b), goal = centre(g.a) + centre(g.b);
-    const int midpoint =
-        std::abs(mid.x - goal.x) + std::abs(mid.y - goal.y) + std::abs(mid.z - goal.z);
+    const int midpoint = geometry::manhattan_distance(mid, goal);
     return (std::max(std::min(straight, crossed), midpoint) + 3) / 4;
   }
   /// A face centre in half cells (up to a common offset).
   static Cell centre(const Face& f) { return f.cell + f.cell + geometry::offset(f.normal); }
   /// Manhattan distance between face centres, in half cells.
   static int face_distance(const Face& f, const Face& g) {
-    const Cell a = centre(f), b = centre(g);
-    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+    return geometry::manhattan_distance(centre(f), centre(g));
   }
 };
 
@@ -65,9 +63,7 @@ struct CrawlerSpace {
     out.insert(out.end(), moves.begin(), moves.end());
   }
   static void cells(const Cell& c, std::vector<Cell>& out) { out.push_back(c); }
-  static int heuristic(const Cell& a, const Cell& b) {
-    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
-  }
+  static int heuristic(const Cell& a, const Cell& b) { return geometry::manhattan_distance(a, b); }
 };
 
 }  // namespace voxplan::planning
