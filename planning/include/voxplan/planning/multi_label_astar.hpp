@@ -9,6 +9,7 @@
 #include <queue>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "voxplan/planning/reservation_table.hpp"
@@ -324,9 +325,9 @@ bool reachable_eventually(const Space& space, const MultiLabelRequest<typename S
     }
   };
   // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
-  std::unordered_map<Pose, char, typename Space::PoseHash> seen;
+  std::unordered_set<Pose, typename Space::PoseHash> seen;
   std::vector<Pose> frontier{request.start}, next, around;
-  seen.emplace(request.start, 1);
+  seen.insert(request.start);
   visit(request.start);
   for (std::int64_t depth = 1; left > 0 && !frontier.empty(); ++depth) {
     next.clear();
@@ -334,7 +335,7 @@ bool reachable_eventually(const Space& space, const MultiLabelRequest<typename S
       around.clear();
       space.neighbours(p, around);
       for (const Pose& q : around) {
-        if (!seen.emplace(q, 1).second || !open(q, depth)) continue;
+        if (!seen.insert(q).second || !open(q, depth)) continue;
         visit(q);
         next.push_back(q);
       }
