@@ -39,6 +39,36 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
   return it == line->ticks.end() || it->first != tick || it->second == owner;
 }
 
+Tick ReservationTable::next_free_tick(const Cell& cell, Tick from, RobotId owner) const {
+  const Timeline* line = find(cell);
+  if (!line) return from;
+  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return kForever;
+  const Tick closed =
+      line->permanent_from != kForever && line->permanent_owner != owner ? line->permanent_from
+                                                                          : kForever;
+  Tick t = from;
+  for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
+                                  std::make_pair(from, RobotId{0}));
+       it != line->ticks.end() && it->first == t && it->second != owner; ++it)
+    ++t;  // one owner per tick: consecutive entries held by others push the start on
+  return t >= closed ? kForever : t;
+}
+
+Tick ReservationTable::next_held_tick(const Cell& cell, Tick from, RobotId owner) const {
+  const Timeline* line = find(cell);
+  if (!line) return kForever;
+  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return from;
+  Tick held = line->permanent_from != kForever && line->permanent_owner != owner
+                  ? std::max(from, line->permanent_from)
+                  : kForever;
+  for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
+                                  std::make_pair(from, RobotId{0}));
+       it != line->ticks.end() && it->first < held; ++it) {
+    if (it->second != owner) held = it->first;
+  }
+  return held;
+}
+
 bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) const {
   const Timeline* line = find(cell);
   if (!line) return true;

@@ -71,7 +71,13 @@ struct SearchLimits {
 /// A goal's `not_before` adds the time still to wait to h (max(h, not_before - t + what follows)),
 /// which keeps it consistent. Each move and each wait take one step. A goal with no poses gives
 /// no_path at once.
-/// Complexity: O(E log E) in the expanded states E.
+///
+/// Time is searched by safe intervals (SIPP: Phillips, Likhachev, ICRA 2011) rather than step by
+/// step: a state is (pose, safe interval of the pose, label) reached at its earliest time, so a
+/// robot waiting for a corridor to clear costs one expansion per interval, not one per step and
+/// pose. The paths are the same minimum-arrival paths a step-by-step search finds (ties aside).
+/// Complexity: O(E log E + E · d · I) for E expanded states, d moves per pose and I safe intervals
+/// looked at per move; an expansion is what `limits` counts.
 template <class Space>
 MultiLabelPath<typename Space::Pose> multi_label_astar(
     const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
@@ -131,54 +137,47 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     return std::find(poses.begin(), poses.end(), p) != poses.end();
   };
 
-  std::vector<Cell> cells_a, cells_b;
-  auto free_at = [&](const Pose& p, Tick tick) {
-    cells_a.clear();
-    space.cells(p, cells_a);
-    return std::all_of(cells_a.begin(), cells_a.end(),
-                       [&](const Cell& c) { return table.is_free(c, tick, robot); });
-  };
-  // A step from `from` (whose cells are free during the move, checked once per expansion) to `to`.
-  std::vector<Cell> from_cells;
-  auto can_step_from_free = [&](const Pose& to, std::int64_t t) {
-    cells_b.clear();
-    space.cells(to, cells_b);
-    for (const Cell& c : cells_b) {
-      if (std::find(from_cells.begin(), from_cells.end(), c) != from_cells.end()) {
-        if (!table.is_free(c, instant(t + 1), robot)) return false;
-        continue;
+  // Safe intervals (Phillips, Likhachev, ICRA 2011): maximal runs of ticks at which every cell of
+  // a pose is free for `robot`. A state is a pose, one of its safe intervals (named by its last
+  // tick, kForever if it never ends) and a label; its g is the earliest arrival in that interval,
+  // and waiting inside an interval costs no expansions.
+  std::vector<Cell> cells;
+  auto first_free = [&](const Pose& p, Tick from) -> Tick {  // first tick >= from all cells free
+    cells.clear();
+    space.cells(p, cells);
+    Tick t = from;
+    for (std::size_t agreed = 0, i = 0; agreed < cells.size(); i = (i + 1) % cells.size()) {
+      const Tick f = table.next_free_tick(cells[i], t, robot);
+      if (f == kForever) return kForever;
+      if (f == t) {
+        ++agreed;
+      } else {
+        t = f;
+        agreed = 1;
       }
-      if (!table.is_free(c, move_after(t), robot) || !table.is_free(c, instant(t + 1), robot))
-        return false;
     }
-    return true;
+    return t;
   };
-  auto can_step = [&](const Pose& from, const Pose& to, std::int64_t t) {
-    from_cells.clear();
-    space.cells(from, from_cells);
-    for (const Cell& c : from_cells) {
-      if (!table.is_free(c, move_after(t), robot)) return false;
-    }
-    return can_step_from_free(to, t);
-  };
-  auto can_park = [&](const Pose& p, std::int64_t t) {
-    cells_a.clear();
-    space.cells(p, cells_a);
-    return std::all_of(cells_a.begin(), cells_a.end(),
-                       [&](const Cell& c) { return table.is_free_from(c, instant(t), robot); });
+  auto interval_end = [&](const Pose& p, Tick free_tick) -> Tick {  // p is free at free_tick
+    cells.clear();
+    space.cells(p, cells);
+    Tick held = kForever;
+    for (const Cell& c : cells) held = std::min(held, table.next_held_tick(c, free_tick, robot));
+    return held == kForever ? kForever : held - 1;
   };
 
   struct Node {
     Pose pose;
-    std::int64_t t;
+    std::int64_t t;  // arrival instant
+    Tick end;        // last tick of the safe interval, kForever if it never ends
     std::uint32_t label;
     std::int64_t parent;  // index into nodes, -1 for the start
     std::int64_t h;
   };
   struct StateHash {
-    std::size_t operator()(const Pose& pose, std::int64_t t, std::uint32_t label) const noexcept {
+    std::size_t operator()(const Pose& pose, Tick end, std::uint32_t label) const noexcept {
       std::uint64_t h = static_cast<std::uint64_t>(typename Space::PoseHash{}(pose));
-      h ^= static_cast<std::uint64_t>(t) * 0x9E3779B97F4A7C15ULL + label * 0x85EBCA6BULL;
+      h ^= static_cast<std::uint64_t>(end) * 0x9E3779B97F4A7C15ULL + label * 0x85EBCA6BULL;
       h ^= h >> 32;
       h *= 0xD6E8FEB86659FD93ULL;
       h ^= h >> 32;
@@ -189,18 +188,20 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
   // than the search itself (about 10 us per page on our VMs).
   thread_local std::vector<Node> nodes;
   nodes.clear();
-  // Visited states: open addressing over node indices (the keys live in `nodes`), load <= 1/2.
+  // States: open addressing over node indices (the keys live in `nodes`), load <= 1/2; a slot holds
+  // the state's node with the earliest arrival found so far.
   thread_local std::vector<std::int64_t> slots;
   slots.assign(std::size_t{1} << 12, -1);
   std::size_t mask = slots.size() - 1;
-  auto slot_of = [&](const Pose& p, std::int64_t t, std::uint32_t label) -> std::int64_t& {
-    for (std::size_t i = StateHash{}(p, t, label) & mask;; i = (i + 1) & mask) {
+  auto slot_of = [&](const Pose& p, Tick end, std::uint32_t label) -> std::int64_t& {
+    for (std::size_t i = StateHash{}(p, end, label) & mask;; i = (i + 1) & mask) {
       std::int64_t& s = slots[i];
       if (s < 0) return s;
       const Node& n = nodes[static_cast<std::size_t>(s)];
-      if (n.t == t && n.label == label && n.pose == p) return s;
+      if (n.end == end && n.label == label && n.pose == p) return s;
     }
   };
+  std::size_t states = 0;
   auto grow = [&] {
     std::vector<std::int64_t> old(slots.size() * 2, -1);
     old.swap(slots);
@@ -208,81 +209,88 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     for (const std::int64_t s : old) {
       if (s >= 0) {
         const Node& n = nodes[static_cast<std::size_t>(s)];
-        slot_of(n.pose, n.t, n.label) = s;
+        slot_of(n.pose, n.end, n.label) = s;
       }
     }
   };
   using Entry = std::tuple<std::int64_t, std::int64_t, std::int64_t>;  // f, -g, node
   thread_local std::vector<Entry> open;                                // a min-heap on (f, -g)
   open.clear();
-  auto push = [&](const Pose& p, std::int64_t t, std::uint32_t label, std::int64_t parent) {
-    std::int64_t& slot = slot_of(p, t, label);
-    if (slot >= 0) return;
-    slot = static_cast<std::int64_t>(nodes.size());
+  auto push = [&](const Pose& p, std::int64_t t, Tick end, std::uint32_t label,
+                  std::int64_t parent) {
+    std::int64_t* slot = &slot_of(p, end, label);
+    if (*slot >= 0 && nodes[static_cast<std::size_t>(*slot)].t <= t) return;
+    if (*slot < 0 && 2 * (states + 1) > slots.size()) {
+      grow();
+      slot = &slot_of(p, end, label);
+    }
+    if (*slot < 0) ++states;
     const Node* from = parent >= 0 ? &nodes[static_cast<std::size_t>(parent)] : nullptr;
     const std::int64_t value =
         from && from->label == label && from->pose == p ? from->h : h(p, label);
-    nodes.push_back({p, t, label, parent, value});
+    *slot = static_cast<std::int64_t>(nodes.size());
+    nodes.push_back({p, t, end, label, parent, value});
     open.emplace_back(t - request.start_time + h_at(value, label, t), -(t - request.start_time),
                       static_cast<std::int64_t>(nodes.size()) - 1);
     std::push_heap(open.begin(), open.end(), std::greater<>{});
-    if (2 * nodes.size() > slots.size()) grow();
   };
 
-  if (!free_at(request.start, instant(request.start_time)))
+  const Tick start_tick = instant(request.start_time);
+  if (first_free(request.start, start_tick) != start_tick)
     return result;  // no_path: the start is taken
-  push(request.start, request.start_time, 0, -1);
+  push(request.start, request.start_time, interval_end(request.start, start_tick), 0, -1);
   std::vector<Pose> next;
   while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const auto index = std::get<2>(open.back());
+    open.pop_back();
+    const Node node = nodes[static_cast<std::size_t>(index)];
+    if (slot_of(node.pose, node.end, node.label) != index) continue;  // an earlier arrival won
     if (result.expansions >= limits.max_expansions) {
       result.status.code = PlannerStatus::expansion_limit;
       return result;
     }
-    std::pop_heap(open.begin(), open.end(), std::greater<>{});
-    const auto [f, minus_g, index] = open.back();
-    open.pop_back();
     ++result.expansions;
-    const Node node = nodes[static_cast<std::size_t>(index)];
-    if (node.label == goal_count && is_end_pose(node.pose) && can_park(node.pose, node.t)) {
-      // Rebuild the path; a dwell appears as repeated poses.
+    if (node.label == goal_count && node.end == kForever && is_end_pose(node.pose)) {
+      // Rebuild the path: waits and dwells appear as repeated poses.
       std::vector<const Node*> chain;
       for (std::int64_t k = index; k >= 0; k = nodes[static_cast<std::size_t>(k)].parent)
         chain.push_back(&nodes[static_cast<std::size_t>(k)]);
       std::reverse(chain.begin(), chain.end());
       result.goal_times.assign(goal_count, 0);
-      for (std::size_t k = 0; k < chain.size(); ++k) {
-        if (k > 0) {
-          for (std::int64_t t = chain[k - 1]->t + 1; t < chain[k]->t; ++t)
-            result.poses.push_back(chain[k - 1]->pose);
-          if (chain[k]->label != chain[k - 1]->label)
-            result.goal_times[chain[k - 1]->label] = chain[k - 1]->t;
-        }
-        result.poses.push_back(chain[k]->pose);
+      result.poses.push_back(chain[0]->pose);
+      for (std::size_t k = 1; k < chain.size(); ++k) {
+        const Node& from = *chain[k - 1];
+        for (std::int64_t t = from.t + 1; t < chain[k]->t; ++t) result.poses.push_back(from.pose);
+        if (chain[k]->label != from.label)
+          result.goal_times[from.label] = chain[k]->t - request.goals[from.label].dwell;
+        if (chain[k]->t > from.t) result.poses.push_back(chain[k]->pose);
       }
       result.status.code = PlannerStatus::solved;
       return result;
     }
-    // Dwell at the current goal: stay `dwell` steps, then the label advances.
-    if (node.label < goal_count && is_goal_pose(node.pose, node.label) &&
-        node.t >= request.goals[node.label].not_before) {
-      const int dwell = request.goals[node.label].dwell;
-      bool clear = true;
-      for (std::int64_t t = node.t; t < node.t + dwell && clear; ++t)
-        clear = can_step(node.pose, node.pose, t);
-      if (clear) push(node.pose, node.t + dwell, node.label + 1, index);
+    // Dwell at the current goal — from its not_before on, inside this interval — then the label
+    // advances.
+    if (node.label < goal_count && is_goal_pose(node.pose, node.label)) {
+      const auto& goal = request.goals[node.label];
+      const std::int64_t done = std::max(node.t, goal.not_before) + goal.dwell;
+      if (instant(done) <= node.end) push(node.pose, done, node.end, node.label + 1, index);
     }
-    // Wait, or move: every step needs the current cells free during the move.
-    from_cells.clear();
-    space.cells(node.pose, from_cells);
-    const bool can_leave = std::all_of(from_cells.begin(), from_cells.end(), [&](const Cell& c) {
-      return table.is_free(c, move_after(node.t), robot);
-    });
-    if (!can_leave) continue;
-    if (can_step_from_free(node.pose, node.t)) push(node.pose, node.t + 1, node.label, index);
+    // Moves: leave at the move tick m (odd, within this interval) into an interval of the
+    // neighbour that holds m and the arrival m + 1; the earliest m for each such interval.
     next.clear();
     space.neighbours(node.pose, next);
-    for (const Pose& p : next) {
-      if (can_step_from_free(p, node.t)) push(p, node.t + 1, node.label, index);
+    for (const Pose& q : next) {
+      for (Tick from = move_after(node.t); from <= node.end;) {
+        const Tick free = first_free(q, from);
+        if (free == kForever) break;
+        const Tick m = free | 1;
+        if (m > node.end) break;
+        const Tick end = interval_end(q, free);
+        if (m + 1 <= end) push(q, (m + 1) / 2, end, node.label, index);
+        if (end == kForever) break;
+        from = end + 2;  // end + 1 is held
+      }
     }
   }
   return result;  // no_path
