@@ -4,6 +4,30 @@
 
 namespace voxplan::planning {
 
+namespace {
+
+using Entries = std::vector<std::pair<Tick, RobotId>>;
+
+// The first entry at or after `tick`. Searches look at the present and the future, near the end
+// of a timeline that also holds the whole past: gallop back from the end, then bisect.
+// O(log(entries from the end)).
+Entries::const_iterator first_at_or_after(const Entries& ticks, Tick tick) {
+  std::size_t hi = ticks.size(), step = 1;
+  while (hi > 0 && ticks[hi - 1].first >= tick) {
+    const std::size_t lo = hi > step ? hi - step : 0;
+    if (ticks[lo].first < tick) {
+      return std::lower_bound(ticks.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
+                              ticks.begin() + static_cast<std::ptrdiff_t>(hi), tick,
+                              [](const auto& e, Tick t) { return e.first < t; });
+    }
+    hi = lo;
+    step *= 2;
+  }
+  return ticks.begin() + static_cast<std::ptrdiff_t>(hi);
+}
+
+}  // namespace
+
 ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi_(hi) {
   nx_ = hi.x - lo.x + 1;
   ny_ = hi.y - lo.y + 1;
@@ -35,7 +59,7 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (tick >= line->permanent_from && line->permanent_owner != owner) return false;
   const auto it =
-      std::lower_bound(line->ticks.begin(), line->ticks.end(), std::make_pair(tick, RobotId{0}));
+      first_at_or_after(line->ticks, tick);
   return it == line->ticks.end() || it->first != tick || it->second == owner;
 }
 
@@ -47,8 +71,7 @@ Tick ReservationTable::next_free_tick(const Cell& cell, Tick from, RobotId owner
       line->permanent_from != kForever && line->permanent_owner != owner ? line->permanent_from
                                                                           : kForever;
   Tick t = from;
-  for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
-                                  std::make_pair(from, RobotId{0}));
+  for (auto it = first_at_or_after(line->ticks, from);
        it != line->ticks.end() && it->first == t && it->second != owner; ++it)
     ++t;  // one owner per tick: consecutive entries held by others push the start on
   return t >= closed ? kForever : t;
@@ -61,8 +84,7 @@ Tick ReservationTable::next_held_tick(const Cell& cell, Tick from, RobotId owner
   Tick held = line->permanent_from != kForever && line->permanent_owner != owner
                   ? std::max(from, line->permanent_from)
                   : kForever;
-  for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
-                                  std::make_pair(from, RobotId{0}));
+  for (auto it = first_at_or_after(line->ticks, from);
        it != line->ticks.end() && it->first < held; ++it) {
     if (it->second != owner) held = it->first;
   }
@@ -74,8 +96,7 @@ bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) 
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (line->permanent_from != kForever && line->permanent_owner != owner) return false;
-  for (auto it = std::lower_bound(line->ticks.begin(), line->ticks.end(),
-                                  std::make_pair(from, RobotId{0}));
+  for (auto it = first_at_or_after(line->ticks, from);
        it != line->ticks.end(); ++it) {
     if (it->second != owner) return false;
   }
@@ -89,7 +110,7 @@ bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
     line.ticks.emplace_back(tick, owner);
   } else {
     const auto it =
-        std::lower_bound(line.ticks.begin(), line.ticks.end(), std::make_pair(tick, RobotId{0}));
+        first_at_or_after(line.ticks, tick);
     if (it != line.ticks.end() && it->first == tick) return true;  // already ours
     line.ticks.insert(it, {tick, owner});
   }
