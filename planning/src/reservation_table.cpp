@@ -63,32 +63,25 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
   return it == line->ticks.end() || it->first != tick || it->second == owner;
 }
 
-Tick ReservationTable::next_free_tick(const Cell& cell, Tick from, RobotId owner) const {
+ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from,
+                                                    RobotId owner) const {
   const Timeline* line = find(cell);
-  if (!line) return from;
-  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return kForever;
+  if (!line) return {from, kForever};
+  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return {};
   const Tick closed =
       line->permanent_from != kForever && line->permanent_owner != owner ? line->permanent_from
                                                                           : kForever;
-  Tick t = from;
-  for (auto it = first_at_or_after(line->ticks, from);
-       it != line->ticks.end() && it->first == t && it->second != owner; ++it)
-    ++t;  // one owner per tick: consecutive entries held by others push the start on
-  return t >= closed ? kForever : t;
-}
-
-Tick ReservationTable::next_held_tick(const Cell& cell, Tick from, RobotId owner) const {
-  const Timeline* line = find(cell);
-  if (!line) return kForever;
-  if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return from;
-  Tick held = line->permanent_from != kForever && line->permanent_owner != owner
-                  ? std::max(from, line->permanent_from)
-                  : kForever;
-  for (auto it = first_at_or_after(line->ticks, from);
-       it != line->ticks.end() && it->first < held; ++it) {
-    if (it->second != owner) held = it->first;
+  FreeRun run{from, closed};
+  auto it = first_at_or_after(line->ticks, from);
+  // One owner per tick: consecutive entries held by others push the start on...
+  for (; it != line->ticks.end() && it->first == run.first && it->second != owner; ++it)
+    ++run.first;
+  if (run.first >= closed) return {};
+  // ...and the next one held by another owner ends the run.
+  for (; it != line->ticks.end() && it->first < run.end; ++it) {
+    if (it->second != owner) run.end = it->first;
   }
-  return held;
+  return run;
 }
 
 bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) const {

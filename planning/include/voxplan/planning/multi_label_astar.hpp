@@ -142,28 +142,25 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
   // tick, kForever if it never ends) and a label; its g is the earliest arrival in that interval,
   // and waiting inside an interval costs no expansions.
   std::vector<Cell> cells;
-  auto first_free = [&](const Pose& p, Tick from) -> Tick {  // first tick >= from all cells free
-    cells.clear();
-    space.cells(p, cells);
-    Tick t = from;
-    for (std::size_t agreed = 0, i = 0; agreed < cells.size(); i = (i + 1) % cells.size()) {
-      const Tick f = table.next_free_tick(cells[i], t, robot);
-      if (f == kForever) return kForever;
-      if (f == t) {
-        ++agreed;
-      } else {
-        t = f;
-        agreed = 1;
-      }
-    }
-    return t;
+  // The first safe interval of `p` from tick `from` on: [first, last], kForever for "none" (first)
+  // and "never ends" (last).
+  struct Interval {
+    Tick first, last;
   };
-  auto interval_end = [&](const Pose& p, Tick free_tick) -> Tick {  // p is free at free_tick
+  auto safe_interval = [&](const Pose& p, Tick from) -> Interval {
     cells.clear();
     space.cells(p, cells);
-    Tick held = kForever;
-    for (const Cell& c : cells) held = std::min(held, table.next_held_tick(c, free_tick, robot));
-    return held == kForever ? kForever : held - 1;
+    for (Tick t = from;;) {
+      Tick first = t, end = kForever;
+      for (const Cell& c : cells) {
+        const auto run = table.free_run(c, t, robot);
+        if (run.first == kForever) return {kForever, kForever};
+        first = std::max(first, run.first);
+        end = std::min(end, run.end);
+      }
+      if (first == t) return {t, end == kForever ? kForever : end - 1};
+      t = first;  // some cell is held at t: look again from where they all might be free
+    }
   };
 
   struct Node {
@@ -236,9 +233,9 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
   };
 
   const Tick start_tick = instant(request.start_time);
-  if (first_free(request.start, start_tick) != start_tick)
-    return result;  // no_path: the start is taken
-  push(request.start, request.start_time, interval_end(request.start, start_tick), 0, -1);
+  const Interval at_start = safe_interval(request.start, start_tick);
+  if (at_start.first != start_tick) return result;  // no_path: the start is taken
+  push(request.start, request.start_time, at_start.last, 0, -1);
   std::vector<Pose> next;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), std::greater<>{});
@@ -282,14 +279,13 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     space.neighbours(node.pose, next);
     for (const Pose& q : next) {
       for (Tick from = move_after(node.t); from <= node.end;) {
-        const Tick free = first_free(q, from);
-        if (free == kForever) break;
-        const Tick m = free | 1;
+        const Interval there = safe_interval(q, from);
+        if (there.first == kForever) break;
+        const Tick m = there.first | 1;
         if (m > node.end) break;
-        const Tick end = interval_end(q, free);
-        if (m + 1 <= end) push(q, (m + 1) / 2, end, node.label, index);
-        if (end == kForever) break;
-        from = end + 2;  // end + 1 is held
+        if (m + 1 <= there.last) push(q, (m + 1) / 2, there.last, node.label, index);
+        if (there.last == kForever) break;
+        from = there.last + 2;  // last + 1 is held
       }
     }
   }

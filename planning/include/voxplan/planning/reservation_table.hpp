@@ -47,13 +47,14 @@ class ReservationTable {
   bool reserve_endpoint(const Cell& cell, RobotId owner);
   /// True if no owner other than `owner` holds `cell` at `tick`. O(log k).
   bool is_free(const Cell& cell, Tick tick, RobotId owner) const;
-  /// The first tick >= from at which no owner other than `owner` holds `cell`, kForever if there
-  /// is none (a safe interval's start, for a search with safe intervals). O(log k + the run of
-  /// ticks held from `from` on).
-  Tick next_free_tick(const Cell& cell, Tick from, RobotId owner) const;
-  /// The first tick >= from at which an owner other than `owner` holds `cell`, kForever if there is
-  /// none (one past a safe interval's end). O(log k + owner's own ticks from `from` on).
-  Tick next_held_tick(const Cell& cell, Tick from, RobotId owner) const;
+  /// The first run of ticks from `from` on at which no owner other than `owner` holds `cell` (a
+  /// safe interval, for a search with safe intervals): [first, end), end = kForever if the run
+  /// never ends; first = kForever if there is none. O(log k + the ticks scanned).
+  struct FreeRun {
+    Tick first = kForever;
+    Tick end = kForever;
+  };
+  FreeRun free_run(const Cell& cell, Tick from, RobotId owner) const;
   /// True if no owner other than `owner` holds `cell` at any tick >= from. O(k).
   bool is_free_from(const Cell& cell, Tick from, RobotId owner) const;
   /// The first tick from which an owner other than `owner` holds `cell` for ever: its endpoint
