@@ -251,12 +251,19 @@ class Builder {
   template <class Pose>
   void park_at(ReservationTable& table, const Member<Pose>& robot, const Pose& pose,
                std::int64_t from);
-  // What a robot had planned before a claim, to undo the claim.
+  // What a robot had planned from `start` on, to undo a claim: the poses from index `kept` on of
+  // its trajectory (the ones before never change), and whether it was parked at the end.
   template <class Pose>
   struct Saved {
-    std::vector<Pose> line;
-    bool parked = false;
     std::int64_t start = 0;
+    std::size_t kept = 0;
+    std::vector<Pose> tail;
+    bool parked = false;
+    Saved(const Member<Pose>& robot, std::int64_t from)
+        : start(from),
+          kept(std::min(robot.line->size(), static_cast<std::size_t>(from))),
+          tail(robot.line->begin() + static_cast<std::ptrdiff_t>(kept), robot.line->end()),
+          parked(robot.parked) {}
   };
   template <class Space, class Pose>
   void restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved);
@@ -445,7 +452,7 @@ std::optional<MultiLabelPath<Pose>> Builder::plan(const Space& space, Reservatio
   request.start_time = start;
   request.endpoint = robot.endpoint;
   // Keep the trajectory up to `start` (standing at its end if it ended earlier), drop the rest.
-  const Saved<Pose> before{*robot.line, robot.parked, start};
+  const Saved<Pose> before(robot, start);
   std::vector<Pose>& line = *robot.line;
   while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
   line.resize(static_cast<std::size_t>(start) + 1);
@@ -500,14 +507,16 @@ void Builder::park_at(ReservationTable& table, const Member<Pose>& robot, const 
 template <class Space, class Pose>
 void Builder::restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved) {
   table.release_from(robot.id, move_after(saved.start));
-  *robot.line = saved.line;
+  std::vector<Pose>& line = *robot.line;
+  line.resize(saved.kept);
+  line.insert(line.end(), saved.tail.begin(), saved.tail.end());
   robot.parked = saved.parked;
-  const auto last = static_cast<std::int64_t>(saved.line.size()) - 1;
+  const auto last = static_cast<std::int64_t>(line.size()) - 1;
   if (last > saved.start) {
-    const std::vector<Pose> rest(saved.line.begin() + saved.start, saved.line.end());
+    const std::vector<Pose> rest(line.begin() + saved.start, line.end());
     detail::reserve_path<Space>(table, rest, saved.start, robot.id);
   }
-  if (saved.parked) park_at(table, robot, saved.line.back(), std::max(last, saved.start));
+  if (saved.parked) park_at(table, robot, line.back(), std::max(last, saved.start));
 }
 
 bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t now) {
@@ -523,8 +532,8 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   // claim is given up and every reservation it made is undone.
   const std::int64_t bolter_start = std::max(now, team.bolter.available);
   const std::int64_t crane_start = std::max(now, team.crane.available);
-  const Saved<Cell> bolter_before{*team.bolter.line, team.bolter.parked, bolter_start};
-  const Saved<Stance> crane_before{*team.crane.line, team.crane.parked, crane_start};
+  const Saved<Cell> bolter_before(team.bolter, bolter_start);
+  const Saved<Stance> crane_before(team.crane, crane_start);
   MultiLabelRequest<Cell> bolter_request;
   bolter_request.park = site.bolter_cells;
   const auto bolter = plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true);

@@ -161,28 +161,34 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
   if (from < mine.released_from) {
     cells.insert(cells.end(), mine.settled.begin(), mine.settled.end());
     mine.settled.clear();
+    mine.settled_distinct = 0;
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (const Cell& c : cells) {
     Timeline& line = get(c);
+    Entries& ticks = line.ticks;
     if (line.permanent_owner == owner && line.permanent_from != kForever) {
+      // From its start on, only the owner holds the cell: what lay before `from` stays, as ticks.
       const Tick start = line.permanent_from;
       line.permanent_from = kForever;
       line.permanent_owner = kStructureOwner;
-      for (Tick t = start; t < from; ++t)
-        line.ticks.emplace_back(t, owner);  // what lay before `from` stays
-      std::sort(line.ticks.begin(), line.ticks.end());
+      ticks.erase(first_at_or_after(ticks, start), ticks.end());
+      for (Tick t = start; t < from; ++t) ticks.emplace_back(t, owner);
     }
-    line.ticks.erase(std::remove_if(line.ticks.begin(), line.ticks.end(),
-                                    [&](const std::pair<Tick, RobotId>& e) {
-                                      return e.second == owner && e.first >= from;
-                                    }),
-                     line.ticks.end());
-    // Whatever of the owner's is left here lies before `from`.
-    if (std::any_of(line.ticks.begin(), line.ticks.end(),
-                    [&](const std::pair<Tick, RobotId>& e) { return e.second == owner; }))
-      mine.settled.push_back(c);
+    // Only the tail from `from` on changes; the past, however long, is not looked at.
+    const auto tail = ticks.begin() + (first_at_or_after(ticks, from) - ticks.cbegin());
+    ticks.erase(std::remove_if(tail, ticks.end(),
+                               [&](const std::pair<Tick, RobotId>& e) { return e.second == owner; }),
+                ticks.end());
+    // It may still hold the owner's ticks before `from` (settled may list more cells than that:
+    // they are only looked at again by a release further back).
+    mine.settled.push_back(c);
+  }
+  if (mine.settled.size() > 2 * mine.settled_distinct + 64) {
+    std::sort(mine.settled.begin(), mine.settled.end());
+    mine.settled.erase(std::unique(mine.settled.begin(), mine.settled.end()), mine.settled.end());
+    mine.settled_distinct = mine.settled.size();
   }
   mine.released_from = from;  // every settled cell now holds the owner's ticks < from only
 }

@@ -23,17 +23,6 @@ Structure::Structure(const Scenario& scenario) {
   footholds_ = footholds_from_scratch();
 }
 
-bool Structure::inside(const Cell& c) const {
-  return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-         c.z <= hi_.z;
-}
-
-std::size_t Structure::offset(const Cell& c) const {
-  return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
-}
-
-bool Structure::is_occupied(const Cell& c) const { return inside(c) && occupied_[offset(c)] != 0; }
-
 void Structure::refresh(const Face& f) {
   if (is_foothold(f)) {
     footholds_.insert(f);

@@ -66,7 +66,7 @@ class ReservationTable {
   /// has none, kForever if it is held for ever (a permanent reservation or an endpoint). O(1).
   Tick free_for_ever_from(const Cell& cell) const;
   /// Drops every reservation of `owner` at ticks >= from (a path being replanned). O(its cells ·
-  /// k).
+  /// (log k + the entries from `from` on)).
   void release_from(RobotId owner, Tick from);
 
  private:
@@ -89,6 +89,7 @@ class ReservationTable {
   // since the last one, not everything the robot ever held.
   struct OwnerCells {
     std::vector<Cell> active, settled;
+    std::size_t settled_distinct = 0;  // settled's size when last made duplicate-free
     Tick released_from = kForever;
   };
   std::unordered_map<RobotId, OwnerCells> cells_of_;

@@ -36,7 +36,7 @@ class Structure {
   explicit Structure(const Scenario& scenario);
 
   /// True if `c` is occupied (a base cell or a placed voxel). O(1).
-  bool is_occupied(const Cell& c) const;
+  bool is_occupied(const Cell& c) const { return inside(c) && occupied_[offset(c)] != 0; }
   /// True if the face is a foothold. O(1).
   bool is_foothold(const Face& f) const {
     const Cell out = f.outside();
@@ -56,8 +56,14 @@ class Structure {
   std::unordered_set<Face, FaceHash> footholds_from_scratch() const;
 
  private:
-  std::size_t offset(const Cell& c) const;
-  bool inside(const Cell& c) const;
+  // Inline: the robot searches ask these for every neighbour they generate.
+  std::size_t offset(const Cell& c) const {
+    return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
+  }
+  bool inside(const Cell& c) const {
+    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+           c.z <= hi_.z;
+  }
   void refresh(const Face& f);
 
   Cell lo_, hi_;
