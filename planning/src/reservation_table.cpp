@@ -11,7 +11,8 @@ using Entries = std::vector<std::pair<Tick, RobotId>>;
 // The first entry at or after `tick`. Searches look at the present and the future, near the end
 // of a timeline that also holds the whole past: gallop back from the end, then bisect.
 // O(log(entries from the end)).
-Entries::const_iterator first_at_or_after(const Entries& ticks, Tick tick) {
+inline Entries::const_iterator first_at_or_after(const Entries& ticks, Tick tick) {
+  if (ticks.empty() || ticks.back().first < tick) return ticks.end();  // the common case
   std::size_t hi = ticks.size(), step = 1;
   while (hi > 0 && ticks[hi - 1].first >= tick) {
     const std::size_t lo = hi > step ? hi - step : 0;
