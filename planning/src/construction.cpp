@@ -330,9 +330,11 @@ void Builder::set_up_order() {
 }
 
 void Builder::set_up_teams() {
-  std::vector<Stance> endpoints = rim_endpoints(site_, structure_, 2 * options_.teams);
-  std::mt19937_64 rng(options_.seed);
-  std::shuffle(endpoints.begin(), endpoints.end(), rng);
+  std::vector<Stance> endpoints = robot_endpoints(site_, structure_, 2 * options_.teams);
+  if (site_.endpoints.empty()) {  // rim slots are drawn; endpoints the user lists go in order
+    std::mt19937_64 rng(options_.seed);
+    std::shuffle(endpoints.begin(), endpoints.end(), rng);
+  }
   loading_ = depot_stances(structure_, site_.depot, options_.model.soll_e);
   if (loading_.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
 

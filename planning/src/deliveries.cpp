@@ -1,6 +1,7 @@
 #include "voxplan/planning/deliveries.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <queue>
@@ -55,7 +56,60 @@ std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& str
   return endpoints;
 }
 
+std::vector<Stance> given_endpoints(const Scenario& scenario, const Structure& structure,
+                                    std::size_t count) {
+  const std::vector<BaseCell>& given = scenario.endpoints;
+  if (given.size() < count) {
+    throw IllFormedScenario("the scenario lists " + std::to_string(given.size()) +
+                            " robot endpoints, " + std::to_string(count) + " robots need one each");
+  }
+  // Cells no second foot may take: the depot, every listed endpoint, partners already chosen.
+  std::vector<BaseCell> taken(given.begin(), given.end());
+  taken.push_back(scenario.depot);
+  const auto footprint = scenario.target.bounding_box();
+  // Twice the distance of a base cell's centre from the footprint's centre (L1, in half cells).
+  auto outwards = [&](const BaseCell& c) {
+    if (scenario.target.empty()) return 0;
+    return std::abs(2 * c.x - footprint.min.x - footprint.max.x) +
+           std::abs(2 * c.y - footprint.min.y - footprint.max.y);
+  };
+  std::vector<Stance> endpoints;
+  for (std::size_t i = 0; i < count; ++i) {
+    const BaseCell e = given[i];
+    std::array<BaseCell, 4> around{{{e.x + 1, e.y}, {e.x - 1, e.y}, {e.x, e.y + 1}, {e.x, e.y - 1}}};
+    std::stable_sort(around.begin(), around.end(), [&](const BaseCell& a, const BaseCell& b) {
+      return outwards(a) > outwards(b);
+    });
+    // A base cell's top a robot may stand on for the whole build: not under a voxel to come.
+    auto standing = [&](const BaseCell& c) {
+      return structure.is_foothold({{c.x, c.y, 0}, kUp}) && !scenario.target.contains({c.x, c.y, 1});
+    };
+    const auto partner = std::find_if(around.begin(), around.end(), [&](const BaseCell& c) {
+      return standing(c) && std::find(taken.begin(), taken.end(), c) == taken.end();
+    });
+    if (!standing(e) || partner == around.end()) {
+      throw IllFormedScenario("endpoint [" + std::to_string(e.x) + ", " + std::to_string(e.y) +
+                              "] has no free base cell beside it for a SOLL-E's second foot");
+    }
+    taken.push_back(*partner);
+    endpoints.push_back(Stance::of({{e.x, e.y, 0}, kUp}, {{partner->x, partner->y, 0}, kUp}));
+  }
+  return endpoints;
+}
+
+std::vector<Stance> robot_endpoints(const Scenario& scenario, const Structure& structure,
+                                    std::size_t count) {
+  return scenario.endpoints.empty() ? rim_endpoints(scenario, structure, count)
+                                    : given_endpoints(scenario, structure, count);
+}
+
 Scenario site_for_robots(const Scenario& scenario, std::size_t robots) {
+  if (!scenario.endpoints.empty()) {  // the user placed the robots: the site stays as given
+    Structure structure(scenario);
+    for (const Cell& c : scenario.target.cells()) structure.place(c);
+    given_endpoints(scenario, structure, robots);
+    return scenario;
+  }
   for (std::int32_t margin = kDefaultBaseMargin;; ++margin) {
     Scenario site = scenario;
     if (!scenario.base_given) {
@@ -112,7 +166,7 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
   const Timings& timings = options.model.timings;
   const SolleSpace space{structure, model};
 
-  const std::vector<Stance> endpoints = rim_endpoints(scenario, structure, options.robots);
+  const std::vector<Stance> endpoints = robot_endpoints(scenario, structure, options.robots);
   const std::vector<Stance> loading = depot_stances(structure, scenario.depot, model);
   if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
   // Task cells: free cells face-adjacent to the structure with somewhere to hand off, each with

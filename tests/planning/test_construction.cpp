@@ -108,6 +108,28 @@ TEST(Construction, TeamsAreACargoACraneAndABolterEachAtItsOwnEndpoint) {
   }
 }
 
+// Endpoints the scenario lists are used in the order listed: team k's cargo robot at the 2k-th,
+// its crane at the (2k + 1)-th with the bolter in the base cell under it; too few are refused.
+TEST(Construction, UsesTheEndpointsTheScenarioLists) {
+  const std::vector<BaseCell> listed{{0, -4}, {2, -4}, {0, 6}, {2, 6}};
+  const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)),
+                                   std::nullopt, std::nullopt, listed);
+  const auto r = build(s, 2, OrderKind::paper);
+  expect_valid(s, r, "listed endpoints");
+  EXPECT_EQ(r.site.base.min.x, s.base.min.x);  // the site is not grown
+  ASSERT_EQ(r.plan.robots.size(), 6u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto standing_on = [](const Stance& stance, const BaseCell& c) {
+      const auto cells = stance_cells(stance);
+      return std::find(cells.begin(), cells.end(), Cell{c.x, c.y, 1}) != cells.end();
+    };
+    EXPECT_TRUE(standing_on(r.plan.robots[3 * k].stances.front(), listed[2 * k])) << k;
+    EXPECT_TRUE(standing_on(r.plan.robots[3 * k + 1].stances.front(), listed[2 * k + 1])) << k;
+    EXPECT_EQ(r.plan.robots[3 * k + 2].cells.front(), (Cell{listed[2 * k + 1].x, listed[2 * k + 1].y, 0}));
+  }
+  EXPECT_THROW(build(s, 3, OrderKind::paper), IllFormedScenario);  // 6 SOLL-Es, 4 endpoints
+}
+
 TEST(Construction, SortedOrderRefusesAnOverhangClearly) {
   // (0, 0, 2) hangs off (1, 0, 2): nothing before it in (z, y, x) order to attach to.
   const Scenario s = scenario_of("overhang", {{1, 0, 1}, {1, 0, 2}, {0, 0, 2}});

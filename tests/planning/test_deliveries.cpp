@@ -49,6 +49,24 @@ TEST(Deliveries, ADefaultBaseGrowsForManyRobotsAGivenOneDoesNot) {
   EXPECT_THROW(plan_deliveries(given, {200, 1, 1, {}, {}}), IllFormedScenario);
 }
 
+TEST(Deliveries, UsesTheEndpointsTheScenarioLists) {
+  const std::vector<BaseCell> listed{{-4, -4}, {9, -4}, {9, 9}};
+  const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)),
+                                   std::nullopt, std::nullopt, listed);
+  const Plan plan = plan_deliveries(s, {3, 2, 1, {}, {}});
+  ASSERT_TRUE(verify_plan(s, plan));
+  for (std::size_t r = 0; r < 3; ++r) {
+    const auto cells = stance_cells(plan.robots[r].stances.front());
+    EXPECT_NE(std::find(cells.begin(), cells.end(), Cell{listed[r].x, listed[r].y, 1}), cells.end());
+  }
+  EXPECT_THROW(plan_deliveries(s, {4, 1, 1, {}, {}}), IllFormedScenario);
+  // A listed cell boxed in by the depot and other listed cells has nowhere for a second foot.
+  const Scenario boxed = make_scenario(
+      "boxed", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)), std::nullopt, BaseCell{-4, -3},
+      {{-4, -4}, {-3, -4}});
+  EXPECT_THROW(plan_deliveries(boxed, {1, 1, 1, {}, {}}), IllFormedScenario);
+}
+
 // Each broken plan must be refused with the right fault.
 class BrokenPlans : public ::testing::Test {
  protected:

@@ -117,9 +117,10 @@ struct ConstructionResult {
 
 /// Builds `scenario`'s target with `options.teams` teams (§III.C, §IV).
 ///
-/// Team k has robots 3k (cargo), 3k + 1 (crane) and 3k + 2 (bolter); the two SOLL-Es get flat
-/// endpoints on the base rim (rim_endpoints, drawn with the seed) and the bolter the base cell under
-/// its crane's endpoint. A free team takes a voxel — paper: from its node (a new one by
+/// Team k has robots 3k (cargo), 3k + 1 (crane) and 3k + 2 (bolter); the two SOLL-Es get the
+/// scenario's listed endpoints 2k and 2k + 1 (given_endpoints) or, if it lists none, flat endpoints
+/// on the base rim (rim_endpoints, drawn with the seed), and the bolter the base cell under its
+/// crane's endpoint. A free team takes a voxel — paper: from its node (a new one by
 /// choose_node_for_team when its node has none left), sorted: from the (z, y, x) order; in both the
 /// first unclaimed voxel whose face-neighbours earlier in that order are placed, which keeps every
 /// placement sequence valid — and plans, in this order, with MLA* around every reservation made so

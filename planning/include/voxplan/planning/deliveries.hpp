@@ -42,8 +42,23 @@ struct DeliveryStats {
 std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& structure,
                                   std::size_t count);
 
+/// The endpoints the scenario lists, as SOLL-E stances, for the first `count` of them in the
+/// order listed: a flat stance with one foot on the listed base cell and the other on the
+/// face-adjacent base cell farthest from the structure's footprint (ties: +x, -x, +y, -y) that is
+/// not the depot, not listed, not taken by an earlier endpoint and not covered by a voxel. The
+/// user's placement is trusted: unlike rim endpoints, these may stand in other robots' way.
+/// @throws IllFormedScenario if fewer than `count` are listed or one has no free cell beside it.
+/// O(count · listed).
+std::vector<Stance> given_endpoints(const Scenario& scenario, const Structure& structure,
+                                    std::size_t count);
+
+/// The robots' endpoints: the scenario's own (given_endpoints) if it lists any, else rim_endpoints.
+std::vector<Stance> robot_endpoints(const Scenario& scenario, const Structure& structure,
+                                    std::size_t count);
+
 /// The scenario with room for `robots` endpoints: a defaulted base (and depot) is grown, margin by
-/// margin, until its rim holds them; a given base is kept as it is.
+/// margin, until its rim holds them; a given base, or a scenario that lists its endpoints, is kept
+/// as it is. @throws IllFormedScenario if it cannot hold them.
 Scenario site_for_robots(const Scenario& scenario, std::size_t robots);
 
 /// The loading stances: those with a foot on the depot's top face.

@@ -55,8 +55,8 @@ struct Scenario {
   BaseRectangle base;
   /// The single spot where cargo robots get a voxel loaded (a base cell).
   BaseCell depot;
-  /// Robot endpoints given by the user (base cells); empty means "choose them" (later planning
-  /// stages assign them along the rim).
+  /// Robot endpoints given by the user (base cells), used in this order (given_endpoints); empty
+  /// means "choose them" along the base's rim (rim_endpoints).
   std::vector<BaseCell> endpoints;
   /// Set when the target was imported from a voxel file or a mesh.
   std::optional<GridMapping> grid;
