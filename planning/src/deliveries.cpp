@@ -76,13 +76,15 @@ std::vector<Stance> given_endpoints(const Scenario& scenario, const Structure& s
   std::vector<Stance> endpoints;
   for (std::size_t i = 0; i < count; ++i) {
     const BaseCell e = given[i];
-    std::array<BaseCell, 4> around{{{e.x + 1, e.y}, {e.x - 1, e.y}, {e.x, e.y + 1}, {e.x, e.y - 1}}};
+    std::array<BaseCell, 4> around{
+        {{e.x + 1, e.y}, {e.x - 1, e.y}, {e.x, e.y + 1}, {e.x, e.y - 1}}};
     std::stable_sort(around.begin(), around.end(), [&](const BaseCell& a, const BaseCell& b) {
       return outwards(a) > outwards(b);
     });
     // A base cell's top a robot may stand on for the whole build: not under a voxel to come.
     auto standing = [&](const BaseCell& c) {
-      return structure.is_foothold({{c.x, c.y, 0}, kUp}) && !scenario.target.contains({c.x, c.y, 1});
+      return structure.is_foothold({{c.x, c.y, 0}, kUp}) &&
+             !scenario.target.contains({c.x, c.y, 1});
     };
     const auto partner = std::find_if(around.begin(), around.end(), [&](const BaseCell& c) {
       return standing(c) && std::find(taken.begin(), taken.end(), c) == taken.end();

@@ -59,19 +59,18 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (tick >= line->permanent_from && line->permanent_owner != owner) return false;
-  const auto it =
-      first_at_or_after(line->ticks, tick);
+  const auto it = first_at_or_after(line->ticks, tick);
   return it == line->ticks.end() || it->first != tick || it->second == owner;
 }
 
 ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from,
-                                                    RobotId owner) const {
+                                                     RobotId owner) const {
   const Timeline* line = find(cell);
   if (!line) return {from, kForever};
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return {};
-  const Tick closed =
-      line->permanent_from != kForever && line->permanent_owner != owner ? line->permanent_from
-                                                                          : kForever;
+  const Tick closed = line->permanent_from != kForever && line->permanent_owner != owner
+                          ? line->permanent_from
+                          : kForever;
   FreeRun run{from, closed};
   auto it = first_at_or_after(line->ticks, from);
   // One owner per tick: consecutive entries held by others push the start on...
@@ -90,8 +89,7 @@ bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) 
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (line->permanent_from != kForever && line->permanent_owner != owner) return false;
-  for (auto it = first_at_or_after(line->ticks, from);
-       it != line->ticks.end(); ++it) {
+  for (auto it = first_at_or_after(line->ticks, from); it != line->ticks.end(); ++it) {
     if (it->second != owner) return false;
   }
   return true;
@@ -103,8 +101,7 @@ bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
   if (line.ticks.empty() || line.ticks.back().first < tick) {
     line.ticks.emplace_back(tick, owner);
   } else {
-    const auto it =
-        first_at_or_after(line.ticks, tick);
+    const auto it = first_at_or_after(line.ticks, tick);
     if (it != line.ticks.end() && it->first == tick) return true;  // already ours
     line.ticks.insert(it, {tick, owner});
   }
@@ -179,9 +176,10 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
     }
     // Only the tail from `from` on changes; the past, however long, is not looked at.
     const auto tail = ticks.begin() + (first_at_or_after(ticks, from) - ticks.cbegin());
-    ticks.erase(std::remove_if(tail, ticks.end(),
-                               [&](const std::pair<Tick, RobotId>& e) { return e.second == owner; }),
-                ticks.end());
+    ticks.erase(
+        std::remove_if(tail, ticks.end(),
+                       [&](const std::pair<Tick, RobotId>& e) { return e.second == owner; }),
+        ticks.end());
     // It may still hold the owner's ticks before `from` (settled may list more cells than that:
     // they are only looked at again by a release further back).
     mine.settled.push_back(c);

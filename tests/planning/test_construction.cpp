@@ -125,7 +125,8 @@ TEST(Construction, UsesTheEndpointsTheScenarioLists) {
     };
     EXPECT_TRUE(standing_on(r.plan.robots[3 * k].stances.front(), listed[2 * k])) << k;
     EXPECT_TRUE(standing_on(r.plan.robots[3 * k + 1].stances.front(), listed[2 * k + 1])) << k;
-    EXPECT_EQ(r.plan.robots[3 * k + 2].cells.front(), (Cell{listed[2 * k + 1].x, listed[2 * k + 1].y, 0}));
+    EXPECT_EQ(r.plan.robots[3 * k + 2].cells.front(),
+              (Cell{listed[2 * k + 1].x, listed[2 * k + 1].y, 0}));
   }
   EXPECT_THROW(build(s, 3, OrderKind::paper), IllFormedScenario);  // 6 SOLL-Es, 4 endpoints
 }

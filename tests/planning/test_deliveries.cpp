@@ -57,13 +57,14 @@ TEST(Deliveries, UsesTheEndpointsTheScenarioLists) {
   ASSERT_TRUE(verify_plan(s, plan));
   for (std::size_t r = 0; r < 3; ++r) {
     const auto cells = stance_cells(plan.robots[r].stances.front());
-    EXPECT_NE(std::find(cells.begin(), cells.end(), Cell{listed[r].x, listed[r].y, 1}), cells.end());
+    EXPECT_NE(std::find(cells.begin(), cells.end(), Cell{listed[r].x, listed[r].y, 1}),
+              cells.end());
   }
   EXPECT_THROW(plan_deliveries(s, {4, 1, 1, {}, {}}), IllFormedScenario);
   // A listed cell boxed in by the depot and other listed cells has nowhere for a second foot.
-  const Scenario boxed = make_scenario(
-      "boxed", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)), std::nullopt, BaseCell{-4, -3},
-      {{-4, -4}, {-3, -4}});
+  const Scenario boxed =
+      make_scenario("boxed", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)), std::nullopt,
+                    BaseCell{-4, -3}, {{-4, -4}, {-3, -4}});
   EXPECT_THROW(plan_deliveries(boxed, {1, 1, 1, {}, {}}), IllFormedScenario);
 }
 

@@ -192,7 +192,8 @@ std::int64_t earliest_arrival_step_by_step(const Space& space,
     for (std::size_t i = 0; i < here.size(); ++i) {
       const auto [p, label] = here[i];
       if (label == goals && in(ends, p) && free_for_ever(p, instant(t))) return t;
-      if (label < goals && in(request.goals[label].poses, p) && t >= request.goals[label].not_before) {
+      if (label < goals && in(request.goals[label].poses, p) &&
+          t >= request.goals[label].not_before) {
         const int dwell = request.goals[label].dwell;
         bool clear = true;
         for (Tick k = instant(t); k <= instant(t + dwell); ++k) clear = clear && free_at(p, k);
@@ -244,8 +245,10 @@ void expect_respects_reservations(const Space& space,
     }
     previous = at + goal.dwell;
   }
-  const Tick arrival = instant(request.start_time + static_cast<std::int64_t>(path.poses.size()) - 1);
-  for (const Cell& c : cells_of(path.poses.back())) EXPECT_TRUE(table.is_free_from(c, arrival, robot));
+  const Tick arrival =
+      instant(request.start_time + static_cast<std::int64_t>(path.poses.size()) - 1);
+  for (const Cell& c : cells_of(path.poses.back()))
+    EXPECT_TRUE(table.is_free_from(c, arrival, robot));
 }
 
 // Random reservations of three other robots — passing ticks, permanent ones from a tick on, an
@@ -326,7 +329,9 @@ TEST(MultiLabelAStar, SafeIntervalsArriveAsEarlyAsAStepByStepSearchSolle) {
   std::vector<Stance> stances = all_stances(site.structure, {});
   // Stances on and around the block (the base is large): keep those near it.
   std::erase_if(stances, [](const Stance& s) {
-    auto far = [](const Face& f) { return f.cell.x < -1 || f.cell.y < -1 || f.cell.x > 3 || f.cell.y > 3; };
+    auto far = [](const Face& f) {
+      return f.cell.x < -1 || f.cell.y < -1 || f.cell.x > 3 || f.cell.y > 3;
+    };
     return far(s.a) || far(s.b);
   });
   check_against_step_by_step(space, stances, 22);

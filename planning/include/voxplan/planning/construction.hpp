@@ -124,8 +124,8 @@ struct ConstructionResult {
 /// choose_node_for_team when its node has none left), sorted: from the (z, y, x) order; in both the
 /// first unclaimed voxel whose face-neighbours earlier in that order are placed, which keeps every
 /// placement sequence valid — and plans, in this order, with MLA* around every reservation made so
-/// far: the bolter to a structure cell face-adjacent to the voxel and the crane to a crane stance of
-/// it (crane_stances), both parking there, then the cargo robot to the depot (load), to a stance
+/// far: the bolter to a structure cell face-adjacent to the voxel and the crane to a crane stance
+/// of it (crane_stances), both parking there, then the cargo robot to the depot (load), to a stance
 /// with a cell face-adjacent to the crane's (hand-off, once crane and bolter are in place) and on
 /// towards its endpoint. The voxel's cell is closed to SOLL-E bodies from the claim on and is part
 /// of the structure from the end of the bolting; crane and bolter stay parked until their team's
