@@ -33,6 +33,9 @@ TEST(RobotModelJson, RoundTripAndTheBundledFile) {
   const planning::RobotModel bundled =
       read_robot_model(std::string(VOXPLAN_SOURCE_DIR) + "/examples/robot_model.json");
   EXPECT_EQ(bundled.timings.load, planning::Timings{}.load);
+  const planning::RobotModel instant =
+      read_robot_model(std::string(VOXPLAN_SOURCE_DIR) + "/examples/robot_model_instant_load.json");
+  EXPECT_EQ(instant.timings.load, 0);  // docs/results.md, "A faster depot, measured"
 }
 
 TEST(RobotModelJson, BadInputIsNamed) {
