@@ -24,6 +24,8 @@ using geometry::VoxelId;
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 /// Expansions a search may take before its request is checked for reachability.
 constexpr std::size_t kQuickSearch = 10'000;
+/// Crane stances a placement tries before the claim is undone (see Builder::place).
+constexpr int kCraneAttempts = 3;
 
 bool before_in_sorted_order(const Cell& a, const Cell& b) {
   return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
@@ -539,15 +541,17 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   MultiLabelRequest<Cell> bolter_request;
   bolter_request.park = site.bolter_cells;
   const auto bolter = plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true);
-  std::optional<MultiLabelPath<Stance>> crane;
-  if (bolter) {
-    MultiLabelRequest<Stance> crane_request;
-    crane_request.park = site.crane_stances;
-    crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true);
-  }
-  std::optional<MultiLabelPath<Stance>> cargo;
+  // The crane parks at the stance it reaches first; if the cargo robot then cannot hand off to it
+  // (the crane down in a pit walls its own hand-off stances in, say), the crane tries the site
+  // without that stance, a few times.
+  std::optional<MultiLabelPath<Stance>> crane, cargo;
   std::int64_t ready = 0;
-  if (crane) {
+  std::vector<Stance> crane_choices = site.crane_stances;
+  for (int attempt = 0; bolter && attempt < kCraneAttempts && !crane_choices.empty(); ++attempt) {
+    MultiLabelRequest<Stance> crane_request;
+    crane_request.park = crane_choices;
+    crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true);
+    if (!crane) break;
     const std::int64_t bolter_arrival =
         bolter_start + static_cast<std::int64_t>(bolter->poses.size()) - 1;
     const std::int64_t crane_arrival =
@@ -568,6 +572,10 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
     MultiLabelRequest<Stance> cargo_request;
     cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
     cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
+    if (cargo) break;
+    restore<SolleSpace>(soll_, team.crane, crane_before);
+    crane.reset();
+    std::erase(crane_choices, crane_stance);
   }
   if (!cargo) {
     if (crane) restore<SolleSpace>(soll_, team.crane, crane_before);

@@ -74,6 +74,22 @@ TEST(Construction, RandomConfigurationsBuildWithoutStalling) {
   }
 }
 
+// A terrain-like heightmap (found by a stress run): with one or two teams the crane, parking at
+// the first crane stance it reached, stood in a pit beside the last voxels of the first node and
+// walled its own hand-off stances in; the claim was undone again and again and the build stalled.
+// The crane now tries other stances of the site first.
+TEST(Construction, ACraneInAPitDoesNotStallTheBuild) {
+  const int heights[6][6] = {{4, 2, 5, 0, 4, 0}, {4, 3, 6, 1, 6, 2}, {5, 2, 6, 1, 2, 4},
+                             {4, 5, 6, 3, 2, 0}, {6, 1, 5, 0, 5, 0}, {6, 0, 5, 2, 6, 3}};
+  std::vector<Cell> cells;
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 6; ++x)
+      for (int z = 1; z <= heights[y][x]; ++z) cells.push_back({x, y, z});
+  const Scenario s = scenario_of("terrain", cells);
+  for (std::size_t teams = 1; teams <= 2; ++teams)
+    expect_valid(s, build(s, teams, OrderKind::paper), std::to_string(teams) + " teams");
+}
+
 TEST(Construction, SameSeedSamePlan) {
   const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
   const auto a = build(s, 3, OrderKind::paper, 7), b = build(s, 3, OrderKind::paper, 7);
