@@ -541,8 +541,8 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   MultiLabelRequest<Cell> bolter_request;
   bolter_request.park = site.bolter_cells;
   const auto bolter = plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true);
-  // The crane parks at the stance it reaches first; if the cargo robot then cannot hand off to it
-  // (the crane down in a pit walls its own hand-off stances in, say), the crane tries the site
+  // The crane parks at the stance it reaches first; if the cargo robot then can never hand off to
+  // it (the crane down in a pit walls its own hand-off stances in, say), the crane tries the site
   // without that stance, a few times.
   std::optional<MultiLabelPath<Stance>> crane, cargo;
   std::int64_t ready = 0;
@@ -573,6 +573,12 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
     cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
     cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
     if (cargo) break;
+    // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that is
+    // merely too late or held up in traffic will not do better with the crane elsewhere.
+    cargo_request.start = team.cargo.at(cargo_start);
+    cargo_request.start_time = cargo_start;
+    cargo_request.endpoint = team.cargo.endpoint;
+    if (reachable_eventually(solle_space_, cargo_request, soll_, team.cargo.id)) break;
     restore<SolleSpace>(soll_, team.crane, crane_before);
     crane.reset();
     std::erase(crane_choices, crane_stance);
