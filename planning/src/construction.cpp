@@ -24,7 +24,8 @@ using geometry::VoxelId;
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 /// Expansions a search may take before its request is checked for reachability.
 constexpr std::size_t kQuickSearch = 10'000;
-/// Crane stances a placement tries before the claim is undone (see Builder::place).
+/// Crane stances of each group (preferred, fallback) a placement tries before the claim is undone
+/// (see Builder::place).
 constexpr int kCraneAttempts = 3;
 
 bool before_in_sorted_order(const Cell& a, const Cell& b) {
@@ -212,8 +213,10 @@ struct Team {
 // A site for one placement, as found on the current structure.
 struct Site {
   std::vector<Cell> bolter_cells;
+  /// The first `preferred` stand outside cells still to be built; the rest are the fallback.
   std::vector<Stance> crane_stances;
   std::vector<std::vector<Stance>> handoffs;  // per crane stance
+  std::size_t preferred = 0;
 };
 
 class Builder {
@@ -282,6 +285,9 @@ class Builder {
   std::vector<Stance> loading_;
   std::int64_t depot_free_from_ = 0;
   std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
+  // The last failed search of `plan` failed for good with the current reservations (no path at
+  // any time, or walled in), not only for lack of expansions.
+  bool last_search_walled_in_ = false;
 
   // The target and the progress of the build.
   std::vector<Cell> cells_;     // by VoxelId
@@ -423,8 +429,6 @@ std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const
   std::stable_partition(candidates.begin(), candidates.end(),
                         [&](const Stance& s) { return !in_the_way(s); });
   for (const Stance& crane : candidates) {
-    if (!site.crane_stances.empty() && in_the_way(crane) && !in_the_way(site.crane_stances[0]))
-      break;  // only stances in the way are left, and better ones were found
     if (!usable(crane, team.crane.id, {})) continue;
     const std::vector<Cell> crane_cells = stance_cells(crane);
     std::vector<Stance> handoffs;
@@ -445,6 +449,10 @@ std::optional<Site> Builder::find_site(const Cell& cell, const Team& team) const
     site.handoffs.push_back(std::move(handoffs));
   }
   if (site.crane_stances.empty()) return std::nullopt;
+  site.preferred = static_cast<std::size_t>(
+      std::find_if(site.crane_stances.begin(), site.crane_stances.end(), in_the_way) -
+      site.crane_stances.begin());
+  if (site.preferred == 0) site.preferred = site.crane_stances.size();
   return site;
 }
 
@@ -474,12 +482,18 @@ std::optional<MultiLabelPath<Pose>> Builder::plan(const Space& space, Reservatio
   if (!hopeless) path = multi_label_astar(space, request, table, robot.id, quick);
   ++searches_;
   expansions_ += path.expansions;
+  bool walled_in = hopeless;
   if (!hopeless && path.status.code == PlannerStatus::expansion_limit &&
-      limits.max_expansions > kQuickSearch &&
-      (park || reachable_eventually(space, request, table, robot.id))) {
-    path = multi_label_astar(space, request, table, robot.id, limits);
-    expansions_ += path.expansions;
+      limits.max_expansions > kQuickSearch) {
+    if (park || reachable_eventually(space, request, table, robot.id)) {
+      path = multi_label_astar(space, request, table, robot.id, limits);
+      expansions_ += path.expansions;
+    } else {
+      walled_in = true;
+    }
   }
+  // No path through space and time (the search covers all of time): not with these reservations.
+  last_search_walled_in_ = walled_in || path.status.code == PlannerStatus::no_path;
   if (!path.status) {  // not in time, or not within the limits: as if unreachable, for now
     ++failed_searches_;
     restore<Space>(table, robot, before);
@@ -541,17 +555,32 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   MultiLabelRequest<Cell> bolter_request;
   bolter_request.park = site.bolter_cells;
   const auto bolter = plan(crawler_space_, crawl_, team.bolter, bolter_start, bolter_request, true);
-  // The crane parks at the stance it reaches first; if the cargo robot then can never hand off to
-  // it (the crane down in a pit walls its own hand-off stances in, say), the crane tries the site
-  // without that stance, a few times.
+  // The crane parks at the preferred stance it reaches first; if the cargo robot then can never
+  // hand off to it (the crane down in a pit walls its own hand-off stances in, say), the crane
+  // tries the site without that stance, a few times, and then the fallback stances (in cells still
+  // to be built) the same way.
   std::optional<MultiLabelPath<Stance>> crane, cargo;
   std::int64_t ready = 0;
-  std::vector<Stance> crane_choices = site.crane_stances;
-  for (int attempt = 0; bolter && attempt < kCraneAttempts && !crane_choices.empty(); ++attempt) {
+  const auto fallback_begin = site.crane_stances.begin() + static_cast<std::ptrdiff_t>(site.preferred);
+  std::vector<Stance> crane_choices(site.crane_stances.begin(), fallback_begin);
+  bool on_fallback = false;
+  auto to_fallback = [&] {
+    if (on_fallback || fallback_begin == site.crane_stances.end()) return false;
+    crane_choices.assign(fallback_begin, site.crane_stances.end());
+    on_fallback = true;
+    return true;
+  };
+  for (int attempt = 0; bolter && !crane_choices.empty();) {
     MultiLabelRequest<Stance> crane_request;
     crane_request.park = crane_choices;
     crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true);
-    if (!crane) break;
+    if (!crane) {
+      if (last_search_walled_in_ && to_fallback()) {
+        attempt = 0;
+        continue;
+      }
+      break;
+    }
     const std::int64_t bolter_arrival =
         bolter_start + static_cast<std::int64_t>(bolter->poses.size()) - 1;
     const std::int64_t crane_arrival =
@@ -573,15 +602,16 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
     cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
     cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
     if (cargo) break;
-    // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that is
-    // merely too late or held up in traffic will not do better with the crane elsewhere.
-    cargo_request.start = team.cargo.at(cargo_start);
-    cargo_request.start_time = cargo_start;
-    cargo_request.endpoint = team.cargo.endpoint;
-    if (reachable_eventually(solle_space_, cargo_request, soll_, team.cargo.id)) break;
+    // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that only
+    // ran out of search (late, or held up in traffic) will not do better with the crane elsewhere.
+    if (!last_search_walled_in_) break;
     restore<SolleSpace>(soll_, team.crane, crane_before);
     crane.reset();
     std::erase(crane_choices, crane_stance);
+    if (++attempt == kCraneAttempts || crane_choices.empty()) {
+      if (!to_fallback()) break;
+      attempt = 0;
+    }
   }
   if (!cargo) {
     if (crane) restore<SolleSpace>(soll_, team.crane, crane_before);
