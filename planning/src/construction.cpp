@@ -561,7 +561,8 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   // to be built) the same way.
   std::optional<MultiLabelPath<Stance>> crane, cargo;
   std::int64_t ready = 0;
-  const auto fallback_begin = site.crane_stances.begin() + static_cast<std::ptrdiff_t>(site.preferred);
+  const auto fallback_begin =
+      site.crane_stances.begin() + static_cast<std::ptrdiff_t>(site.preferred);
   std::vector<Stance> crane_choices(site.crane_stances.begin(), fallback_begin);
   bool on_fallback = false;
   auto to_fallback = [&] {

@@ -87,8 +87,12 @@ Scenario heightmap(const int (&heights)[6][6]) {
 // beside the last voxels of the first node and walled its own hand-off stances in; the claim was
 // undone again and again and the build stalled. The crane now tries other stances of the site.
 TEST(Construction, ACraneInAPitDoesNotStallTheBuild) {
-  const Scenario s = heightmap({{4, 2, 5, 0, 4, 0}, {4, 3, 6, 1, 6, 2}, {5, 2, 6, 1, 2, 4},
-                                {4, 5, 6, 3, 2, 0}, {6, 1, 5, 0, 5, 0}, {6, 0, 5, 2, 6, 3}});
+  const Scenario s = heightmap({{4, 2, 5, 0, 4, 0},
+                                {4, 3, 6, 1, 6, 2},
+                                {5, 2, 6, 1, 2, 4},
+                                {4, 5, 6, 3, 2, 0},
+                                {6, 1, 5, 0, 5, 0},
+                                {6, 0, 5, 2, 6, 3}});
   for (std::size_t teams = 1; teams <= 2; ++teams)
     expect_valid(s, build(s, teams, OrderKind::paper), std::to_string(teams) + " teams");
 }
@@ -97,8 +101,12 @@ TEST(Construction, ACraneInAPitDoesNotStallTheBuild) {
 // (which ignores that the cargo robot goes by the depot first) said "reachable", and the crane
 // was not moved: six teams stalled. The search's own verdict now counts.
 TEST(Construction, ACargoRobotWithNoPathMovesTheCrane) {
-  const Scenario s = heightmap({{1, 5, 0, 0, 0, 3}, {6, 3, 1, 5, 4, 1}, {3, 4, 1, 5, 6, 1},
-                                {3, 5, 3, 0, 3, 3}, {1, 0, 2, 6, 6, 4}, {2, 0, 1, 1, 3, 6}});
+  const Scenario s = heightmap({{1, 5, 0, 0, 0, 3},
+                                {6, 3, 1, 5, 4, 1},
+                                {3, 4, 1, 5, 6, 1},
+                                {3, 5, 3, 0, 3, 3},
+                                {1, 0, 2, 6, 6, 4},
+                                {2, 0, 1, 1, 3, 6}});
   expect_valid(s, build(s, 6, OrderKind::paper), "6 teams");
 }
 
@@ -106,8 +114,12 @@ TEST(Construction, ACargoRobotWithNoPathMovesTheCrane) {
 // built) is in or over the pit, walling the hand-off in: the build stalled with one team or more
 // (paper order) until the crane tried its fallback stances, in cells still to be built.
 TEST(Construction, ACraneFallsBackToStancesInCellsStillToBeBuilt) {
-  const Scenario s = heightmap({{0, 3, 3, 2, 1, 6}, {3, 3, 5, 4, 3, 5}, {2, 5, 6, 6, 4, 3},
-                                {2, 0, 6, 0, 2, 6}, {4, 0, 5, 5, 2, 4}, {2, 2, 5, 6, 4, 0}});
+  const Scenario s = heightmap({{0, 3, 3, 2, 1, 6},
+                                {3, 3, 5, 4, 3, 5},
+                                {2, 5, 6, 6, 4, 3},
+                                {2, 0, 6, 0, 2, 6},
+                                {4, 0, 5, 5, 2, 4},
+                                {2, 2, 5, 6, 4, 0}});
   for (const OrderKind order : {OrderKind::paper, OrderKind::sorted})
     for (std::size_t teams = 1; teams <= 2; ++teams)
       expect_valid(s, build(s, teams, order), std::to_string(teams) + " teams");
