@@ -616,17 +616,20 @@ int run_sweep(const Arguments& args) {
       ++written;
     }
   });
+  std::size_t stalled = 0;
   for (const planning::SweepResult& r : results) {
     if (!r.makespan) {
-      std::fprintf(stderr, "voxplan: skipped %s, %s order, %zu teams: %s\n",
-                   scenarios[r.run.scenario].name.c_str(),
+      std::fprintf(stderr, "voxplan: %s %s, %s order, %zu teams: %s\n",
+                   r.stalled ? "failed" : "skipped", scenarios[r.run.scenario].name.c_str(),
                    std::string(planning::to_string(r.run.order)).c_str(), r.run.teams,
                    r.error.c_str());
+      stalled += r.stalled;
     }
   }
   std::printf("sweep: %zu builds (shard %zu/%zu) on %zu threads in %.2f s; wrote %zu rows to %s\n",
               runs.size(), shard, shards, jobs, seconds_since(started), written, csv->c_str());
-  return 0;
+  // A stalled build is the planner's fault: the other rows are written, the exit code says so.
+  return stalled ? kExitFault : 0;
 }
 
 int run_verify_plan(const Arguments& args) {

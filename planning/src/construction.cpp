@@ -733,9 +733,9 @@ ConstructionResult Builder::run() {
   std::size_t claimed = 0;
   while (claimed < cells_.size()) {
     if (free_at.empty()) {
-      throw std::runtime_error("the build stalled with " +
-                               std::to_string(cells_.size() - claimed) +
-                               " voxels unclaimed: no team can place any of them");
+      throw BuildStalled("the build stalled with " + std::to_string(cells_.size() - claimed) +
+                             " voxels unclaimed: no team can place any of them",
+                         cells_.size() - claimed);
     }
     const auto [now, k] = free_at.top();
     free_at.pop();

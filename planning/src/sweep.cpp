@@ -100,6 +100,9 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
       r.error = e.what();
     } catch (const IllFormedScenario& e) {
       r.error = e.what();
+    } catch (const BuildStalled& e) {
+      r.error = e.what();
+      r.stalled = true;
     }
     r.planning_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

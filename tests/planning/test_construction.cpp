@@ -291,5 +291,22 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
   EXPECT_NE(one[9].error.find("overhang"), std::string::npos);
 }
 
+// A planner that can search almost nothing stalls: the build says so with its own exception, and
+// a sweep records the stalled runs (and goes on) instead of losing the rest.
+TEST(Sweep, AStalledBuildIsRecordedNotThrown) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 2, 2, 2));
+  ConstructionOptions starved;
+  starved.limits.max_expansions = starved.trip_limits.max_expansions = 1;
+  EXPECT_THROW(plan_construction(s, starved), BuildStalled);
+  const auto results =
+      run_sweep({s}, sweep_runs(1, {OrderKind::paper, OrderKind::sorted}, 1, 2), starved, 2);
+  ASSERT_EQ(results.size(), 4u);
+  for (const SweepResult& r : results) {
+    EXPECT_FALSE(r.makespan);
+    EXPECT_TRUE(r.stalled);
+    EXPECT_NE(r.error.find("stalled"), std::string::npos) << r.error;
+  }
+}
+
 }  // namespace
 }  // namespace voxplan::planning

@@ -37,6 +37,20 @@ class SortedOrderCannotBuild : public std::invalid_argument {
   Cell cell_;
 };
 
+/// Thrown when a build stalls: no team can claim any voxel still to be built, and nothing will
+/// change (every robot is parked or home). A limitation of the planner, not of the input; the
+/// stress runs of docs/results.md found three such cases, each fixed with a regression test.
+class BuildStalled : public std::runtime_error {
+ public:
+  BuildStalled(const std::string& message, std::size_t unclaimed)
+      : std::runtime_error(message), unclaimed_(unclaimed) {}
+  /// Voxels not yet claimed when the build stalled.
+  std::size_t unclaimed() const { return unclaimed_; }
+
+ private:
+  std::size_t unclaimed_;
+};
+
 /// The voxels of `target` in (z, y, x) order.
 /// @throws SortedOrderCannotBuild naming the first voxel that order could not attach. O(n log n).
 std::vector<Cell> sorted_build_order(const geometry::Configuration& target);
@@ -135,8 +149,7 @@ struct ConstructionResult {
 /// @throws IllFormedScenario if the site cannot hold the robots; SortedOrderCannotBuild for the
 ///         sorted order on an overhang; graphs::UnbuildableConfiguration for the paper order on a
 ///         configuration with no valid order; std::invalid_argument for no teams or moves longer
-///         than one step; std::runtime_error if the build stalls — no team can claim anything and
-///         nothing will change (it never has, in the tests and sweeps).
+///         than one step; BuildStalled if no team can claim anything and nothing will change.
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
 
 }  // namespace voxplan::planning

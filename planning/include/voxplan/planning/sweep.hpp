@@ -38,6 +38,9 @@ struct SweepResult {
   std::int64_t lower_bound = 0;
   double planning_seconds = 0;
   std::string error;
+  /// The run could not be built because the planner stalled (BuildStalled), not because of the
+  /// scenario; the sweep goes on with the other runs.
+  bool stalled = false;
 };
 
 /// Runs `runs` on `jobs` worker threads. Each run depends only on its scenario, order, team count
