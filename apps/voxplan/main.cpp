@@ -711,6 +711,9 @@ int main(int argc, char** argv) {
     std::cerr << "voxplan: " << e.what() << "\n";
   } catch (const graphs::UnbuildableConfiguration& e) {
     std::cerr << "voxplan: " << e.what() << "\n";
+  } catch (const planning::BuildStalled& e) {
+    std::cerr << "voxplan: error: " << e.what() << "\n";
+    return kExitFault;  // the planner's limitation, not bad input
   } catch (const std::bad_alloc&) {
     std::cerr << "voxplan: out of memory\n";
   } catch (const std::exception& e) {
