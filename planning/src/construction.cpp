@@ -213,7 +213,8 @@ struct Team {
 // A site for one placement, as found on the current structure.
 struct Site {
   std::vector<Cell> bolter_cells;
-  /// The first `preferred` stand outside cells still to be built; the rest are the fallback.
+  /// The first `preferred` stand outside cells still to be built (all of them if none does); the
+  /// rest are the fallback.
   std::vector<Stance> crane_stances;
   std::vector<std::vector<Stance>> handoffs;  // per crane stance
   std::size_t preferred = 0;
