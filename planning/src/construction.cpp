@@ -1,10 +1,12 @@
 #include "voxplan/planning/construction.hpp"
 
+#include <array>
 #include <chrono>
 #include <limits>
 #include <optional>
 #include <queue>
 #include <random>
+#include <span>
 #include <tuple>
 #include <type_traits>
 #include <unordered_map>
@@ -559,60 +561,53 @@ bool Builder::place(std::size_t k, VoxelId voxel, const Site& site, std::int64_t
   // The crane parks at the preferred stance it reaches first; if the cargo robot then can never
   // hand off to it (the crane down in a pit walls its own hand-off stances in, say), the crane
   // tries the site without that stance, a few times, and then the fallback stances (in cells still
-  // to be built) the same way.
+  // to be built) the same way. A search that only ran out of expansions ends the claim.
   std::optional<MultiLabelPath<Stance>> crane, cargo;
-  std::int64_t ready = 0;
-  const auto fallback_begin =
-      site.crane_stances.begin() + static_cast<std::ptrdiff_t>(site.preferred);
-  std::vector<Stance> crane_choices(site.crane_stances.begin(), fallback_begin);
-  bool on_fallback = false;
-  auto to_fallback = [&] {
-    if (on_fallback || fallback_begin == site.crane_stances.end()) return false;
-    crane_choices.assign(fallback_begin, site.crane_stances.end());
-    on_fallback = true;
-    return true;
-  };
-  for (int attempt = 0; bolter && !crane_choices.empty();) {
-    MultiLabelRequest<Stance> crane_request;
-    crane_request.park = crane_choices;
-    crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true);
-    if (!crane) {
-      if (last_search_walled_in_ && to_fallback()) {
-        attempt = 0;
-        continue;
+  const std::span<const Stance> stances(site.crane_stances);
+  const std::array groups{stances.first(site.preferred), stances.subspan(site.preferred)};
+  bool give_up = !bolter;
+  for (std::size_t g = 0; g < groups.size() && !cargo && !give_up; ++g) {
+    std::vector<Stance> crane_choices(groups[g].begin(), groups[g].end());
+    for (int attempt = 0; attempt < kCraneAttempts && !crane_choices.empty(); ++attempt) {
+      MultiLabelRequest<Stance> crane_request;
+      crane_request.park = crane_choices;
+      crane = plan(solle_space_, soll_, team.crane, crane_start, crane_request, true);
+      if (!crane) {
+        give_up = !last_search_walled_in_;  // walled off from this group: try the next
+        break;
       }
-      break;
-    }
-    const std::int64_t bolter_arrival =
-        bolter_start + static_cast<std::int64_t>(bolter->poses.size()) - 1;
-    const std::int64_t crane_arrival =
-        crane_start + static_cast<std::int64_t>(crane->poses.size()) - 1;
-    const Stance crane_stance = crane->poses.back();
-    const auto chosen = static_cast<std::size_t>(
-        std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
-        site.crane_stances.begin());
-    const std::vector<Stance>& handoffs = site.handoffs[chosen];
-    // The cargo robot: the depot, then the hand-off once crane and bolter are in place.
-    ready = std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
-    // (The depot's own pacing is already in the claim's time: see run.)
-    const Stance from = team.cargo.at(now);
-    const std::int64_t to_depot = detail::fewest_moves({&from, 1}, loading_);
-    const std::int64_t to_handoff = detail::fewest_moves(loading_, handoffs);
-    const std::int64_t cargo_start =
-        std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
-    MultiLabelRequest<Stance> cargo_request;
-    cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
-    cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
-    if (cargo) break;
-    // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that only
-    // ran out of search (late, or held up in traffic) will not do better with the crane elsewhere.
-    if (!last_search_walled_in_) break;
-    restore<SolleSpace>(soll_, team.crane, crane_before);
-    crane.reset();
-    std::erase(crane_choices, crane_stance);
-    if (++attempt == kCraneAttempts || crane_choices.empty()) {
-      if (!to_fallback()) break;
-      attempt = 0;
+      const std::int64_t bolter_arrival =
+          bolter_start + static_cast<std::int64_t>(bolter->poses.size()) - 1;
+      const std::int64_t crane_arrival =
+          crane_start + static_cast<std::int64_t>(crane->poses.size()) - 1;
+      const Stance crane_stance = crane->poses.back();
+      const auto chosen = static_cast<std::size_t>(
+          std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
+          site.crane_stances.begin());
+      const std::vector<Stance>& handoffs = site.handoffs[chosen];
+      // The cargo robot: the depot, then the hand-off once crane and bolter are in place.
+      const std::int64_t ready =
+          std::max({crane_arrival, bolter_arrival - time.handoff, cell_ready});
+      // (The depot's own pacing is already in the claim's time: see run.)
+      const Stance from = team.cargo.at(now);
+      const std::int64_t to_depot = detail::fewest_moves({&from, 1}, loading_);
+      const std::int64_t to_handoff = detail::fewest_moves(loading_, handoffs);
+      const std::int64_t cargo_start =
+          std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
+      MultiLabelRequest<Stance> cargo_request;
+      cargo_request.goals = {{loading_, time.load}, {handoffs, time.handoff, ready}};
+      cargo = plan(solle_space_, soll_, team.cargo, cargo_start, cargo_request, false);
+      if (cargo) break;
+      // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that only
+      // ran out of search (late, or held up in traffic) will not do better with the crane
+      // elsewhere.
+      if (!last_search_walled_in_) {
+        give_up = true;
+        break;
+      }
+      restore<SolleSpace>(soll_, team.crane, crane_before);
+      crane.reset();
+      std::erase(crane_choices, crane_stance);
     }
   }
   if (!cargo) {
@@ -784,7 +779,7 @@ ConstructionResult Builder::run() {
   }
   for (std::size_t k = 0; k < teams_.size(); ++k) {
     if (parked(teams_[k]))
-      throw std::runtime_error("team " + std::to_string(k) + " cannot get back to its endpoints");
+      throw BuildStalled("team " + std::to_string(k) + " cannot get back to its endpoints", 0);
   }
   apply_placements_until(kNever);
 

@@ -37,14 +37,16 @@ class SortedOrderCannotBuild : public std::invalid_argument {
   Cell cell_;
 };
 
-/// Thrown when a build stalls: no team can claim any voxel still to be built, and nothing will
-/// change (every robot is parked or home). A limitation of the planner, not of the input; the
-/// stress runs of docs/results.md found three such cases, each fixed with a regression test.
+/// Thrown when a build cannot be finished: no team can claim any voxel still to be built and
+/// nothing will change (no placement is pending, no team's robots can be sent home), or, with every
+/// voxel placed, some team's robots cannot get back to their endpoints. A limitation of the
+/// planner, not of the input; the stress runs of docs/results.md found three stalls, each fixed
+/// with a regression test.
 class BuildStalled : public std::runtime_error {
  public:
   BuildStalled(const std::string& message, std::size_t unclaimed)
       : std::runtime_error(message), unclaimed_(unclaimed) {}
-  /// Voxels not yet claimed when the build stalled.
+  /// Voxels not yet claimed when the build stalled (0 if robots could not get home).
   std::size_t unclaimed() const { return unclaimed_; }
 
  private:
@@ -149,7 +151,7 @@ struct ConstructionResult {
 /// @throws IllFormedScenario if the site cannot hold the robots; SortedOrderCannotBuild for the
 ///         sorted order on an overhang; graphs::UnbuildableConfiguration for the paper order on a
 ///         configuration with no valid order; std::invalid_argument for no teams or moves longer
-///         than one step; BuildStalled if no team can claim anything and nothing will change.
+///         than one step; BuildStalled if the build cannot be finished.
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
 
 }  // namespace voxplan::planning
