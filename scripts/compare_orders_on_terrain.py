@@ -13,28 +13,16 @@ Writes the scenarios to a temporary directory, runs `voxplan sweep` on them (bot
 """
 import argparse
 import csv
-import json
+import os
 import random
 import re
 import statistics
 import subprocess
 import sys
 import tempfile
-from pathlib import Path
 
-
-def heightmap(rng, index):
-    """A square footprint of 5..8 cells a side, each column 0..6 voxels high."""
-    side = rng.randint(5, 8)
-    voxels = []
-    for y in range(side):
-        for x in range(side):
-            voxels += [[x, y, z] for z in range(1, rng.randint(0, 6) + 1)]
-    if not voxels:
-        voxels = [[0, 0, 1]]
-    return {"name": f"terrain{index}",
-            "description": f"random heightmap {side}x{side}, columns 0-6 high",
-            "voxels": voxels}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from random_targets import heightmap, plan_and_verify, write_targets  # noqa: E402
 
 
 def run(command):
@@ -58,34 +46,26 @@ def main():
     args = parser.parse_args()
 
     rng = random.Random(args.seed)
+    terrains = [heightmap(rng, i) for i in range(args.terrains)]
     with tempfile.TemporaryDirectory() as directory:
-        files = []
-        for i in range(args.terrains):
-            path = Path(directory) / f"terrain{i}.json"
-            path.write_text(json.dumps(heightmap(rng, i)))
-            files.append(str(path))
+        files = write_targets(directory, terrains)
         run([args.voxplan, "sweep", *files, "--teams", f"1..{args.teams}", "--jobs", str(args.jobs),
              "--csv", args.csv])
         verified = 0
         idle = {"paper": [], "sorted": []}  # cargo robots' share of the build parked at home
         for path in files:
             for order in ("paper", "sorted"):
-                plan = path + f".{order}.plan.json"
-                out = run([args.voxplan, "plan", path, "--teams", str(args.verify_teams),
-                           "--order", order, "--plan", plan])
+                out, problem = plan_and_verify(args.voxplan, path, order, args.verify_teams)
+                if out is None:
+                    sys.exit(problem or f"{path}: the sorted order refused a heightmap")
                 at_home = re.search(r"^cargo .*at endpoint\s+([0-9.]+)%", out, re.MULTILINE)
                 if at_home:
                     idle[order].append(float(at_home.group(1)))
-                if "verdict: valid" not in run([args.voxplan, "verify-plan", path, plan]):
-                    sys.exit(f"{plan}: the verifier refused the plan")
                 verified += 1
 
     rows = list(csv.DictReader(open(args.csv)))
     build = {(r["scenario"], r["order"], int(r["teams"])): int(r["makespan"]) for r in rows}
-    voxels = {}
-    rng = random.Random(args.seed)
-    for i in range(args.terrains):
-        voxels[f"terrain{i}"] = len(heightmap(rng, i)["voxels"])
+    voxels = {t["name"]: len(t["voxels"]) for t in terrains}
     print(f"{verified} plans ({args.verify_teams} teams, both orders) verified valid; cargo robots "
           f"parked at home, median share of the build: paper "
           f"{statistics.median(idle['paper']):.1f} %, sorted {statistics.median(idle['sorted']):.1f} %\n")
