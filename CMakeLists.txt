@@ -6,6 +6,11 @@ option(VOXPLAN_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VOXPLAN_BUILD_SHARED "Build the libraries as shared objects" OFF)
+set(BUILD_SHARED_LIBS ${VOXPLAN_BUILD_SHARED})
+# Static or shared, the libraries are position-independent, so they can be linked into a shared
+# object (a Python module, a C API).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -28,6 +33,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Before the libraries: their install interface names CMAKE_INSTALL_INCLUDEDIR.
 include(GNUInstallDirs)
 include(cmake/VoxplanHelpers.cmake)
+# An installed CLI finds the installed shared libraries (VOXPLAN_BUILD_SHARED).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Libraries, in dependency order: geometry <- graphs <- planning, io on top, apps last.
 add_subdirectory(geometry)
@@ -53,10 +60,12 @@ include(CMakePackageConfigHelpers)
 install(TARGETS voxplan_geometry voxplan_graphs voxplan_planning voxplan_io
         EXPORT voxplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS voxplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Headers, but not geometry's CGAL kernel header: it is for the .cpp files of geometry/ and io/ only.
 foreach(part geometry graphs planning io)
-  install(DIRECTORY ${part}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${part}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN cgal EXCLUDE)
 endforeach()
 install(EXPORT voxplanTargets NAMESPACE voxplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/voxplan)
 configure_package_config_file(cmake/voxplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/voxplanConfig.cmake

@@ -96,8 +96,8 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
       static_cast<std::size_t>(std::count_if(polygons.begin(), polygons.end(), is_degenerate));
   if (degenerate > 0) {
     if (!options.repair)
-      throw FormatError(path, count_of(degenerate, "degenerate face") +
-                                  " (a repeated vertex; --repair removes them)");
+      throw MeshDefect(path, count_of(degenerate, "degenerate face") + " (a repeated vertex)",
+                       true);
     polygons.erase(std::remove_if(polygons.begin(), polygons.end(), is_degenerate), polygons.end());
     report.repairs.push_back("removed " + count_of(degenerate, "degenerate face"));
   }
@@ -107,11 +107,10 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     std::vector<Polygon> oriented = polygons;
     const bool manifold = PMP::orient_polygon_soup(oriented_points, oriented);
     if (!options.repair) {
-      throw FormatError(
-          path,
-          manifold
-              ? "inconsistently oriented (neighbouring faces disagree; --repair orients them)"
-              : "non-manifold (an edge or vertex joins more than one sheet; --repair splits it)");
+      throw MeshDefect(path,
+                       manifold ? "inconsistently oriented (neighbouring faces disagree)"
+                                : "non-manifold (an edge or vertex joins more than one sheet)",
+                       true);
     }
     std::size_t flipped = 0;
     for (std::size_t f = 0; f < polygons.size(); ++f) flipped += polygons[f] != oriented[f];
@@ -137,8 +136,7 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
 
   if (const std::size_t border = count_border_edges(mesh); border > 0) {
     if (!options.repair)
-      throw FormatError(path, "not closed: " + count_of(border, "border edge") +
-                                  " (--repair stitches borders where it can)");
+      throw MeshDefect(path, "not closed: " + count_of(border, "border edge"), true);
     const std::size_t stitched = PMP::stitch_borders(mesh);
     if (const std::size_t left = count_border_edges(mesh); left > 0) {
       throw FormatError(path, "not closed: " + count_of(left, "border edge") +
@@ -159,7 +157,7 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     }
   }
   if (PMP::does_self_intersect(mesh))
-    throw FormatError(path, "self-intersecting (--repair cannot fix this)");
+    throw MeshDefect(path, "self-intersecting", false);
   if (options.repair && !PMP::is_outward_oriented(mesh)) {
     PMP::orient_to_bound_a_volume(mesh);
     report.repairs.push_back("oriented the mesh to bound a volume");

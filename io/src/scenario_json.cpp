@@ -75,7 +75,7 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
                                 depot, std::move(endpoints));
     scenario.grid = grid;
     return scenario;
-  } catch (const std::invalid_argument& e) {  // InvalidConfiguration, InvalidScenario
+  } catch (const Error& e) {  // InvalidConfiguration, InvalidScenario
     throw FormatError(source, e.what());
   }
 }

@@ -17,11 +17,12 @@ std::string stem(const std::string& path) { return std::filesystem::path(path).s
 
 MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& options) {
   if (options.resolution.has_value() == options.pitch.has_value()) {
-    throw FormatError(path, "a mesh needs exactly one of --resolution R or --pitch P");
+    throw FormatError(path, "a mesh needs exactly one of a grid resolution or a pitch");
   }
   if (options.resolution && !(*options.resolution > 0))
-    throw FormatError(path, "--resolution must be positive");
-  if (options.pitch && !(*options.pitch > 0)) throw FormatError(path, "--pitch must be positive");
+    throw FormatError(path, "the grid resolution must be positive");
+  if (options.pitch && !(*options.pitch > 0))
+    throw FormatError(path, "the grid pitch must be positive");
 
   MeshTarget result;
   LoadedMesh loaded = read_mesh(path, options.read);
@@ -69,7 +70,7 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
           planning::make_scenario(stem(path), geometry::Configuration(std::move(kept)));
       result.scenario.grid = shifted;  // the lowest layer (grounded) did not move
     }
-  } catch (const std::invalid_argument& e) {
+  } catch (const Error& e) {  // InvalidConfiguration, InvalidScenario
     throw FormatError(path, e.what());
   }
   return result;
@@ -81,7 +82,7 @@ planning::Scenario read_target(const std::string& path, const MeshTargetOptions&
   std::vector<geometry::Cell> cells = read_voxel_file(path);
   try {
     return planning::scenario_from_grid_cells(stem(path), std::move(cells));
-  } catch (const std::invalid_argument& e) {  // InvalidConfiguration, InvalidScenario
+  } catch (const Error& e) {  // InvalidConfiguration, InvalidScenario
     throw FormatError(path, e.what());
   }
 }

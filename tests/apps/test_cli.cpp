@@ -214,9 +214,9 @@ TEST(Cli, OrderTakesAMeshWithGridOptions) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": 192 voxels"), std::string::npos)
       << r.out;  // pitch 4/8: 6 x 8 x 4 cells once rotated
-  expect_bad_input("order " + mesh, "needs exactly one of --resolution R or --pitch P");
+  expect_bad_input("order " + mesh, "needs exactly one of a grid resolution or a pitch");
   expect_bad_input("order " + mesh + " --pitch 1 --resolution 3", "needs exactly one of");
-  expect_bad_input("order " + mesh + " --pitch -1", "--pitch must be positive");
+  expect_bad_input("order " + mesh + " --pitch -1", "the grid pitch must be positive");
   expect_bad_input("order " + mesh + " --pitch 1 --rotate 1,2", "three numbers");
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "voxplan/error.hpp"
 #include "voxplan/geometry/detail/cell_index.hpp"
 #include "voxplan/geometry/lattice.hpp"
 
@@ -19,9 +20,9 @@ inline constexpr VoxelId kNoVoxel = detail::CellIndex::kAbsent;
 
 /// Thrown when a voxel set is not a valid configuration (duplicate cell, z < 1, out of limits).
 /// The message names the offending cell.
-class InvalidConfiguration : public std::invalid_argument {
+class InvalidConfiguration : public Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using Error::Error;
 };
 
 /// Axis-aligned integer bounding box, inclusive on both ends.

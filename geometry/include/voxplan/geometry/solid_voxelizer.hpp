@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "voxplan/error.hpp"
 #include "voxplan/geometry/lattice.hpp"
 #include "voxplan/geometry/triangle_mesh.hpp"
 
@@ -26,9 +27,9 @@ VoxelGrid grid_for_resolution(const TriangleMesh& mesh, double resolution);
 
 /// Thrown when the mesh cannot be voxelised as a solid (a column crosses it an odd number of times:
 /// it is not closed).
-class NotASolid : public std::runtime_error {
+class NotASolid : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 /// Options of `voxelize_solid`.

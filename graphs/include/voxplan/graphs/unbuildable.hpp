@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "voxplan/error.hpp"
 #include "voxplan/geometry/lattice.hpp"
 
 namespace voxplan::graphs {
@@ -12,10 +13,10 @@ namespace voxplan::graphs {
 /// Thrown when no valid build order can be given: voxels not connected to the base, or a voxel that
 /// could only be placed into a unit-wide gap. `offending()` lists the voxels at fault; the message
 /// names the first few.
-class UnbuildableConfiguration : public std::runtime_error {
+class UnbuildableConfiguration : public Error {
  public:
   UnbuildableConfiguration(const std::string& problem, std::vector<geometry::Cell> offending)
-      : std::runtime_error(describe(problem, offending)), offending_(std::move(offending)) {}
+      : Error(describe(problem, offending)), offending_(std::move(offending)) {}
   const std::vector<geometry::Cell>& offending() const { return offending_; }
 
  private:

@@ -4,14 +4,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "voxplan/error.hpp"
+
 namespace voxplan::io {
 
 /// Thrown by readers for unreadable files and malformed or invalid content. `what()` is one line:
 /// "<source>: <problem>".
-class FormatError : public std::runtime_error {
+class FormatError : public Error {
  public:
   FormatError(const std::string& source, const std::string& problem)
-      : std::runtime_error(source + ": " + problem) {}
+      : Error(source + ": " + problem) {}
 };
 
 /// The whole content of a file. @throws FormatError if it cannot be opened or read.

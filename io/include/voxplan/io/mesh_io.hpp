@@ -42,11 +42,24 @@ struct LoadedMesh {
   MeshReport report;
 };
 
+/// A mesh that is not a valid solid. `repairable()`: reading it with MeshReadOptions::repair may
+/// fix it (degenerate faces, orientation, non-manifold sheets, borders that stitch).
+class MeshDefect : public FormatError {
+ public:
+  MeshDefect(const std::string& source, const std::string& problem, bool repairable)
+      : FormatError(source, problem), repairable_(repairable) {}
+  bool repairable() const { return repairable_; }
+
+ private:
+  bool repairable_;
+};
+
 /// Reads and validates a mesh file.
 /// @throws FormatError with one line naming the file and the problem: missing or unreadable file,
 ///         garbled content, an empty mesh, degenerate polygons, a non-manifold or inconsistently
 ///         oriented mesh, a mesh that is not closed (with its number of border edges), or a
-///         self-intersecting one — with repair, only what repair could not fix.
+///         self-intersecting one (MeshDefect for the last five) — with repair, only what repair
+///         could not fix.
 LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options = {});
 
 }  // namespace voxplan::io

@@ -26,10 +26,10 @@ std::string_view to_string(OrderKind kind);
 
 /// Thrown when the sorted order cannot build a configuration: some voxel above the first layer
 /// has no face-neighbour before it in (z, y, x) order, so it could never be attached (an overhang).
-class SortedOrderCannotBuild : public std::invalid_argument {
+class SortedOrderCannotBuild : public Error {
  public:
   SortedOrderCannotBuild(const std::string& message, Cell cell)
-      : std::invalid_argument(message), cell_(cell) {}
+      : Error(message), cell_(cell) {}
   /// The first such voxel in (z, y, x) order.
   const Cell& cell() const { return cell_; }
 
@@ -42,10 +42,10 @@ class SortedOrderCannotBuild : public std::invalid_argument {
 /// voxel placed, some team's robots cannot get back to their endpoints. A limitation of the
 /// planner, not of the input; the stress runs of docs/results.md found three stalls, each fixed
 /// with a regression test.
-class BuildStalled : public std::runtime_error {
+class BuildStalled : public Error {
  public:
   BuildStalled(const std::string& message, std::size_t unclaimed)
-      : std::runtime_error(message), unclaimed_(unclaimed) {}
+      : Error(message), unclaimed_(unclaimed) {}
   /// Voxels not yet claimed when the build stalled (0 if robots could not get home).
   std::size_t unclaimed() const { return unclaimed_; }
 

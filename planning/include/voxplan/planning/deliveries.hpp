@@ -12,9 +12,9 @@
 namespace voxplan::planning {
 
 /// Thrown when a scenario is not well-formed for the robots asked for (docs/robot-model.md).
-class IllFormedScenario : public std::invalid_argument {
+class IllFormedScenario : public Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using Error::Error;
 };
 
 /// Options of `plan_deliveries`.

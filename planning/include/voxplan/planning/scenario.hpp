@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "voxplan/error.hpp"
 #include "voxplan/geometry/configuration.hpp"
 
 namespace voxplan::planning {
@@ -34,9 +35,9 @@ struct BaseRectangle {
 inline constexpr std::int32_t kDefaultBaseMargin = 4;
 
 /// Thrown when a scenario's site is inconsistent; the message names the problem.
-class InvalidScenario : public std::invalid_argument {
+class InvalidScenario : public Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using Error::Error;
 };
 
 /// Where the target's cells came from, so they map back to the source's coordinates: target cell
