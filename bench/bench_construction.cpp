@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "voxplan/io/target.hpp"
-#include "voxplan/planning/construction.hpp"
-#include "voxplan/planning/plan_verifier.hpp"
-#include "voxplan/planning/sweep.hpp"
+#include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
+#include "voxplan/planning/construction/sweep.hpp"
 
 int main(int argc, char** argv) {
   using namespace voxplan;

@@ -9,8 +9,8 @@
 
 #include "voxplan/io/format_error.hpp"
 #include "voxplan/io/target.hpp"
-#include "voxplan/planning/deliveries.hpp"
-#include "voxplan/planning/plan_verifier.hpp"
+#include "voxplan/planning/deliveries/deliveries.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
 
 int main(int argc, char** argv) {
   using namespace voxplan;

@@ -22,8 +22,11 @@ voxplan_add_test(test_graphs
   graphs/test_build_order_properties.cpp
   LIBS voxplan::graphs)
 voxplan_add_test(test_planning
-  planning/test_scenario.cpp planning/test_team_assignment.cpp planning/test_pose_graph.cpp
-  planning/test_multi_label_astar.cpp planning/test_deliveries.cpp planning/test_construction.cpp
+  planning/model/test_pose_graph.cpp planning/site/test_scenario.cpp
+  planning/search/test_reservation_table.cpp planning/search/test_multi_label_astar.cpp
+  planning/construction/test_team_assignment.cpp planning/construction/test_construction.cpp
+  planning/construction/test_sweep.cpp planning/deliveries/test_deliveries.cpp
+  planning/verify/test_plan_verifier.cpp
   LIBS voxplan::planning)
 # Real meshes: a few of CGAL's sample meshes from Debian's libcgal-demo, extracted at configure time.
 set(VOXPLAN_CGAL_DATA ${CMAKE_CURRENT_BINARY_DIR}/data/cgal)
@@ -37,7 +40,7 @@ endif()
 
 voxplan_add_test(test_io
   io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp io/test_voxel_formats.cpp
-  io/test_mesh_io.cpp io/test_robot_model_json.cpp
+  io/test_mesh_io.cpp io/test_robot_model_json.cpp io/test_plan_json.cpp
   LIBS voxplan::io)
 target_compile_definitions(test_io PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)

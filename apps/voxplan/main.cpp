@@ -37,10 +37,10 @@
 #include "voxplan/io/scenario_json.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
-#include "voxplan/planning/construction.hpp"
-#include "voxplan/planning/deliveries.hpp"
-#include "voxplan/planning/plan_verifier.hpp"
-#include "voxplan/planning/sweep.hpp"
+#include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/deliveries/deliveries.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
+#include "voxplan/planning/construction/sweep.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
-// Plan JSON (docs/plan-format.md): every robot's pose at every step and the events.
+// Plan JSON (docs/robot-model.md, "Plan JSON"): every robot's pose at every step and the events.
 #pragma once
 
 #include <ostream>
 #include <string>
 
 #include "voxplan/io/format_error.hpp"
-#include "voxplan/planning/plan.hpp"
+#include "voxplan/planning/model/plan.hpp"
 
 namespace voxplan::io {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "voxplan/io/format_error.hpp"
-#include "voxplan/planning/robot_model.hpp"
+#include "voxplan/planning/model/robot_model.hpp"
 
 namespace voxplan::io {
 

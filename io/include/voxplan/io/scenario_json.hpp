@@ -5,7 +5,7 @@
 #include <string>
 
 #include "voxplan/io/format_error.hpp"
-#include "voxplan/planning/scenario.hpp"
+#include "voxplan/planning/site/scenario.hpp"
 
 namespace voxplan::io {
 

@@ -10,7 +10,7 @@
 #include "voxplan/geometry/mesh_transform.hpp"
 #include "voxplan/geometry/solid_voxelizer.hpp"
 #include "voxplan/io/mesh_io.hpp"
-#include "voxplan/planning/scenario.hpp"
+#include "voxplan/planning/site/scenario.hpp"
 
 namespace voxplan::io {
 

@@ -1,0 +1,113 @@
+// Pose graphs of the two robot kinds over the current structure (paper §II). Both are implicit:
+// neighbours are computed from the structure's occupancy, so a placement updates them in O(1) by
+// updating the structure (see Structure::place), with no graph to rebuild.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "voxplan/planning/model/robot_model.hpp"
+#include "voxplan/planning/model/structure.hpp"
+
+namespace voxplan::planning {
+
+/// A SOLL-E stance: two distinct, edge-adjacent footholds, stored in a canonical order.
+struct Stance {
+  Face a;
+  Face b;
+  friend bool operator==(const Stance&, const Stance&) = default;
+  /// The stance of two feet in canonical order (the smaller face first).
+  static Stance of(const Face& f, const Face& g);
+};
+
+/// Hash of a stance.
+struct StanceHash {
+  std::size_t operator()(const Stance& s) const noexcept {
+    return FaceHash{}(s.a) * 31 + FaceHash{}(s.b);
+  }
+};
+
+/// How two footholds are edge-adjacent: in one plane (flat), around a convex edge of one cell, or
+/// across a concave corner.
+enum class Adjacency : std::uint8_t { flat, convex, concave };
+
+/// Calls visit(face, adjacency) for every foothold edge-adjacent to foothold `f` (see
+/// adjacent_footholds), without allocating. O(1).
+template <class Visit>
+void for_each_adjacent_foothold(const Structure& s, const Face& f, const SolleModel& model,
+                                Visit&& visit) {
+  const geometry::Axis normal_axis = geometry::axis_of(f.normal);
+  for (const Direction d : geometry::kDirections) {
+    if (geometry::axis_of(d) == normal_axis) continue;
+    if (model.flat) {
+      const Face flat{geometry::neighbour(f.cell, d), f.normal};
+      if (s.is_foothold(flat)) visit(flat, Adjacency::flat);
+    }
+    if (model.convex) {
+      const Face convex{f.cell, d};
+      if (s.is_foothold(convex)) visit(convex, Adjacency::convex);
+    }
+    if (model.concave) {
+      const Face concave{geometry::neighbour(f.outside(), d), geometry::opposite(d)};
+      if (s.is_foothold(concave)) visit(concave, Adjacency::concave);
+    }
+  }
+}
+
+/// The footholds edge-adjacent to foothold `f`, with how, for the stance kinds `model` allows:
+/// for each d perpendicular to the normal n of f = (c, n): flat (c + d, n), convex (c, d), concave
+/// (c + n + d, -d), whichever are footholds. @pre f is a foothold. O(1) (at most 12 candidates).
+std::vector<std::pair<Face, Adjacency>> adjacent_footholds(const Structure& s, const Face& f,
+                                                           const SolleModel& model);
+
+/// True if the two faces form a stance on `s`: both footholds, distinct, edge-adjacent. O(1).
+bool is_stance(const Structure& s, const Face& f, const Face& g, const SolleModel& model);
+
+/// The cells a stance occupies: the outside cells of its two feet (one or two cells).
+std::vector<Cell> stance_cells(const Stance& stance);
+
+/// The stances one SOLL-E move away: one foot stays, the other swings to another foothold
+/// edge-adjacent to the fixed one. O(1).
+std::vector<Stance> stance_moves(const Structure& s, const Stance& stance, const SolleModel& model);
+
+/// Every stance on `s`. O(footholds).
+std::vector<Stance> all_stances(const Structure& s, const SolleModel& model);
+
+/// The cells one MMIC-I move away from `cell`: face-adjacent occupied cells. O(1).
+std::vector<Cell> crawler_moves(const Structure& s, const Cell& cell);
+
+/// A face centre in half cells (up to a common offset).
+inline geometry::Cell face_centre(const Face& f) { return f.cell + f.cell + geometry::offset(f.normal); }
+
+/// Manhattan distance between face centres, in half cells.
+inline int face_distance(const Face& f, const Face& g) {
+  return geometry::manhattan_distance(face_centre(f), face_centre(g));
+}
+
+/// A lower bound on the SOLL-E moves from stance s to stance g: the paper's Manhattan distance from
+/// the feet to the target's (§II). A move keeps one foot and swings the other to a foothold
+/// edge-adjacent to the kept one, so the swung face centre travels at most 2 cells (4 half cells):
+/// the sum of both feet's centres, and each foot's distance to its match, change by at most 4 half
+/// cells per move. The larger of the two bounds, divided by 4 and rounded up, never overestimates
+/// and changes by at most one per move (consistent). O(1).
+inline int fewest_moves(const Stance& s, const Stance& g) {
+  const int straight = face_distance(s.a, g.a) + face_distance(s.b, g.b);
+  const int crossed = face_distance(s.a, g.b) + face_distance(s.b, g.a);
+  const geometry::Cell mid = face_centre(s.a) + face_centre(s.b);
+  const geometry::Cell goal = face_centre(g.a) + face_centre(g.b);
+  const int midpoint = geometry::manhattan_distance(mid, goal);
+  return (std::max(std::min(straight, crossed), midpoint) + 3) / 4;
+}
+
+/// fewest_moves from any stance of `from` to any of `to`. O(|from| · |to|).
+inline std::int64_t fewest_moves(std::span<const Stance> from, std::span<const Stance> to) {
+  int best = std::numeric_limits<int>::max();
+  for (const Stance& a : from)
+    for (const Stance& b : to) best = std::min(best, fewest_moves(a, b));
+  return best;
+}
+
+}  // namespace voxplan::planning

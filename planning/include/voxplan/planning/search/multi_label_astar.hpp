@@ -1,0 +1,382 @@
+// Multi-Label A* in space and time (Grenouilleau, van Hoeve, Hooker, ICAPS 2019; paper §II): one
+// robot's path through an ordered list of goals and on to its dedicated endpoint (Ma, Li, Kumar,
+// Koenig 2017), around the reservations of the robots planned before it.
+#pragma once
+
+#include <algorithm>
+#include <concepts>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "voxplan/planning/search/pose_space.hpp"
+#include "voxplan/planning/search/reservation_table.hpp"
+
+namespace voxplan::planning {
+
+/// The outcome of a search, OMPL-style: an enum with operator bool and to_string. Every code but
+/// `solved` and `expansion_limit` means there is no path at any time with these reservations.
+struct PlannerStatus {
+  enum Code : std::uint8_t {
+    solved,
+    no_goal_pose,     ///< some goal lists no pose: nobody can reach it
+    start_taken,      ///< another robot holds the start at the start time
+    exhausted,        ///< the search covered all of space and time: no path
+    expansion_limit,  ///< the search gave up (SearchLimits); a path may exist
+  };
+  Code code = exhausted;
+  explicit operator bool() const { return code == solved; }
+  /// True when no path exists at any time (rather than none found within the limits).
+  bool is_no_path() const { return code != solved && code != expansion_limit; }
+  std::string to_string() const {
+    switch (code) {
+      case solved:
+        return "solved";
+      case no_goal_pose:
+        return "no path (a goal has no pose)";
+      case start_taken:
+        return "no path (the start is taken)";
+      case exhausted:
+        return "no path";
+      case expansion_limit:
+        return "expansion limit reached";
+    }
+    return "no path";
+  }
+};
+
+/// One robot's request. `Pose` comes from the space (a SOLL-E stance, an MMIC-I cell).
+template <class Pose>
+struct MultiLabelRequest {
+  struct Goal {
+    std::vector<Pose> poses;  ///< reach any of them...
+    int dwell = 0;            ///< ...then stay there this many steps (loading, handing off)
+    /// The dwell starts no earlier than this step (a partner must be in place first).
+    std::int64_t not_before = std::numeric_limits<std::int64_t>::min();
+  };
+  Pose start;
+  std::int64_t start_time = 0;
+  std::vector<Goal> goals;  ///< in this order
+  Pose endpoint;            ///< where the path ends; the robot may wait there for ever
+  /// If not empty, the path ends instead at any of these poses, parked: free of other robots'
+  /// reservations for ever from the arrival on (a crane waiting at a site until it is released).
+  std::vector<Pose> park{};
+};
+
+/// A path: the pose at start_time, start_time + 1, ..., arrival at the endpoint.
+template <class Pose>
+struct MultiLabelPath {
+  PlannerStatus status;
+  std::vector<Pose> poses;
+  /// For each goal, the step at which its dwell starts (the robot is at the goal pose from then on
+  /// for `dwell` steps).
+  std::vector<std::int64_t> goal_times;
+  std::size_t expansions = 0;
+};
+
+/// Limits of one search.
+struct SearchLimits {
+  std::size_t max_expansions = 2'000'000;
+};
+
+namespace detail {
+
+/// A search state: a pose, one of its safe intervals (named by its last tick, kForever if it never
+/// ends) and a label (goals done), reached at its earliest arrival `t`.
+template <class Pose>
+struct SearchNode {
+  Pose pose;
+  std::int64_t t;  // arrival instant
+  Tick end;        // last tick of the safe interval, kForever if it never ends
+  std::uint32_t label;
+  std::int64_t parent;  // index into the nodes, -1 for the start
+  std::int64_t h;       // the static part of the heuristic
+};
+
+}  // namespace detail
+
+/// The memory of a search, kept between searches: on fresh pages, first touches would cost more
+/// than the search itself (about 10 us per page on our VMs).
+template <class Pose>
+struct SearchMemory {
+  std::vector<detail::SearchNode<Pose>> nodes;
+  /// Open addressing over node indices (the keys live in `nodes`), load <= 1/2; a slot holds the
+  /// state's node with the earliest arrival found so far.
+  std::vector<std::int64_t> slots;
+  /// A min-heap on (f, -g), then the node index.
+  std::vector<std::tuple<std::int64_t, std::int64_t, std::int64_t>> open;
+};
+
+/// Multi-Label A* by safe intervals: one search of one robot's request around a reservation table.
+///
+/// Cells of a pose at an instant, and of a move or wait between two instants, must be free of other
+/// robots' reservations; the endpoint must be free for ever from the arrival on. The label of a
+/// state counts the goals done; h(pose, label) adds the space's heuristic to the current goal, the
+/// dwells, and the heuristic distances between the remaining goals and the endpoint, so it stays
+/// admissible and consistent and A* returns a path of minimum arrival time. A goal's `not_before`
+/// adds the time still to wait to h (max(h, not_before - t + what follows)), which keeps it
+/// consistent. Each move and each wait take one step.
+///
+/// Time is searched by safe intervals (SIPP: Phillips, Likhachev, ICRA 2011) rather than step by
+/// step: a state is (pose, safe interval of the pose, label) reached at its earliest time, so a
+/// robot waiting for a corridor to clear costs one expansion per interval, not one per step and
+/// pose. The paths are the same minimum-arrival paths a step-by-step search finds (ties aside).
+/// Complexity: O(E log E + E · d · I) for E expanded states, d moves per pose and I safe intervals
+/// looked at per move; an expansion is what `limits` counts.
+template <PoseSpace Space>
+class MultiLabelAStar {
+ public:
+  using Pose = typename Space::Pose;
+  using Request = MultiLabelRequest<Pose>;
+  using Path = MultiLabelPath<Pose>;
+
+  /// A search for `robot` in `space` around `table`, using (and reusing) `memory`.
+  MultiLabelAStar(const Space& space, const ReservationTable& table, RobotId robot,
+                  SearchMemory<Pose>& memory)
+      : space_(space), table_(table), robot_(robot), memory_(memory) {}
+
+  /// Plans `request`: a path of minimum arrival time through its goals to its end, or the reason
+  /// there is none (`status`).
+  Path solve(const Request& request, const SearchLimits& limits = {}) {
+    Path result;
+    for (const auto& goal : request.goals) {
+      if (goal.poses.empty()) {
+        result.status.code = PlannerStatus::no_goal_pose;
+        return result;
+      }
+    }
+    request_ = &request;
+    prepare_heuristic();
+    memory_.nodes.clear();
+    memory_.slots.assign(std::size_t{1} << 12, -1);
+    memory_.open.clear();
+    mask_ = memory_.slots.size() - 1;
+    states_ = 0;
+
+    const Tick start_tick = instant(request.start_time);
+    const Interval at_start = safe_interval(request.start, start_tick);
+    if (at_start.first != start_tick) {
+      result.status.code = PlannerStatus::start_taken;
+      return result;
+    }
+    push(request.start, request.start_time, at_start.last, 0, -1);
+    while (!memory_.open.empty()) {
+      std::pop_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
+      const auto index = std::get<2>(memory_.open.back());
+      memory_.open.pop_back();
+      const Node node = memory_.nodes[static_cast<std::size_t>(index)];
+      if (slot_of(node.pose, node.end, node.label) != index) continue;  // an earlier arrival won
+      if (result.expansions >= limits.max_expansions) {
+        result.status.code = PlannerStatus::expansion_limit;
+        return result;
+      }
+      ++result.expansions;
+      if (node.label == goal_count() && node.end == kForever && is_end_pose(node.pose)) {
+        rebuild_path(index, result);
+        result.status.code = PlannerStatus::solved;
+        return result;
+      }
+      dwell(node, index);
+      move(node, index);
+    }
+    result.status.code = PlannerStatus::exhausted;
+    return result;
+  }
+
+ private:
+  using Node = detail::SearchNode<Pose>;
+  static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
+
+  /// A safe interval [first, last] of a pose: maximal ticks at which all its cells are free for the
+  /// robot; kForever for "none" (first) and "never ends" (last).
+  struct Interval {
+    Tick first, last;
+  };
+
+  std::size_t goal_count() const { return request_->goals.size(); }
+  const std::vector<Pose>& ends() const {
+    return request_->park.empty() ? single_end_ : request_->park;
+  }
+
+  /// The heuristic tables of the request: `rest_[l]`, the heuristic from reaching goal l's pose to
+  /// the end; `ready_[l]`, the earliest arrival at the end the not_before of goals l, l + 1, ...
+  /// imply.
+  void prepare_heuristic() {
+    const Request& request = *request_;
+    const std::size_t goals = goal_count();
+    single_end_.clear();
+    if (request.park.empty()) single_end_.push_back(request.endpoint);
+    rest_.assign(goals + 1, 0);
+    for (std::size_t l = goals; l-- > 0;) {
+      const std::vector<Pose>& here = request.goals[l].poses;
+      std::int64_t next = std::numeric_limits<int>::max();
+      const std::vector<Pose>& after = l + 1 < goals ? request.goals[l + 1].poses : ends();
+      for (const Pose& p : here) next = std::min<std::int64_t>(next, to_set(p, after));
+      rest_[l] = request.goals[l].dwell + next + (l + 1 < goals ? rest_[l + 1] : 0);
+    }
+    ready_.assign(goals + 1, kNoTime);
+    for (std::size_t l = goals; l-- > 0;) {
+      const auto& goal = request.goals[l];
+      ready_[l] = ready_[l + 1];
+      if (goal.not_before != kNoTime) ready_[l] = std::max(ready_[l], goal.not_before + rest_[l]);
+    }
+  }
+
+  int to_set(const Pose& p, const std::vector<Pose>& set) const {
+    int best = std::numeric_limits<int>::max();
+    for (const Pose& q : set) best = std::min(best, space_.heuristic(p, q));
+    return best;
+  }
+  /// The static part of h: it depends on (pose, label) only (a wait inherits its parent's value).
+  std::int64_t h(const Pose& p, std::size_t label) const {
+    return label == goal_count() ? to_set(p, ends())
+                                 : to_set(p, request_->goals[label].poses) + rest_[label];
+  }
+  /// h at time t: no less than the wait the not_before of the goals still to come imposes.
+  std::int64_t h_at(std::int64_t static_h, std::size_t label, std::int64_t t) const {
+    return ready_[label] == kNoTime ? static_h : std::max(static_h, ready_[label] - t);
+  }
+  bool is_end_pose(const Pose& p) const {
+    return std::find(ends().begin(), ends().end(), p) != ends().end();
+  }
+  bool is_goal_pose(const Pose& p, std::size_t label) const {
+    const auto& poses = request_->goals[label].poses;
+    return std::find(poses.begin(), poses.end(), p) != poses.end();
+  }
+
+  /// The first safe interval of `p` from tick `from` on.
+  Interval safe_interval(const Pose& p, Tick from) {
+    cells_.clear();
+    space_.cells(p, cells_);
+    for (Tick t = from;;) {
+      Tick first = t, end = kForever;
+      for (const geometry::Cell& c : cells_) {
+        const auto run = table_.free_run(c, t, robot_);
+        if (run.first == kForever) return {kForever, kForever};
+        first = std::max(first, run.first);
+        end = std::min(end, run.end);
+      }
+      if (first == t) return {t, end == kForever ? kForever : end - 1};
+      t = first;  // some cell is held at t: look again from where they all might be free
+    }
+  }
+
+  static std::size_t state_hash(const Pose& pose, Tick end, std::uint32_t label) {
+    std::uint64_t h = static_cast<std::uint64_t>(typename Space::PoseHash{}(pose));
+    h ^= static_cast<std::uint64_t>(end) * 0x9E3779B97F4A7C15ULL + label * 0x85EBCA6BULL;
+    h ^= h >> 32;
+    h *= 0xD6E8FEB86659FD93ULL;
+    h ^= h >> 32;
+    return static_cast<std::size_t>(h);
+  }
+  std::int64_t& slot_of(const Pose& p, Tick end, std::uint32_t label) {
+    for (std::size_t i = state_hash(p, end, label) & mask_;; i = (i + 1) & mask_) {
+      std::int64_t& s = memory_.slots[i];
+      if (s < 0) return s;
+      const Node& n = memory_.nodes[static_cast<std::size_t>(s)];
+      if (n.end == end && n.label == label && n.pose == p) return s;
+    }
+  }
+  void grow() {
+    std::vector<std::int64_t> old(memory_.slots.size() * 2, -1);
+    old.swap(memory_.slots);
+    mask_ = memory_.slots.size() - 1;
+    for (const std::int64_t s : old) {
+      if (s >= 0) {
+        const Node& n = memory_.nodes[static_cast<std::size_t>(s)];
+        slot_of(n.pose, n.end, n.label) = s;
+      }
+    }
+  }
+  /// Records an arrival at (p, interval ending at `end`, label) at t, unless it is no earlier than
+  /// the one known, and opens it.
+  void push(const Pose& p, std::int64_t t, Tick end, std::uint32_t label, std::int64_t parent) {
+    std::int64_t* slot = &slot_of(p, end, label);
+    if (*slot >= 0 && memory_.nodes[static_cast<std::size_t>(*slot)].t <= t) return;
+    if (*slot < 0 && 2 * (states_ + 1) > memory_.slots.size()) {
+      grow();
+      slot = &slot_of(p, end, label);
+    }
+    if (*slot < 0) ++states_;
+    const Node* from = parent >= 0 ? &memory_.nodes[static_cast<std::size_t>(parent)] : nullptr;
+    const std::int64_t value =
+        from && from->label == label && from->pose == p ? from->h : h(p, label);
+    *slot = static_cast<std::int64_t>(memory_.nodes.size());
+    memory_.nodes.push_back({p, t, end, label, parent, value});
+    const std::int64_t g = t - request_->start_time;
+    memory_.open.emplace_back(g + h_at(value, label, t), -g,
+                              static_cast<std::int64_t>(memory_.nodes.size()) - 1);
+    std::push_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
+  }
+
+  /// At the current goal: dwell — from its not_before on, inside this interval — then the label
+  /// advances.
+  void dwell(const Node& node, std::int64_t index) {
+    if (node.label >= goal_count() || !is_goal_pose(node.pose, node.label)) return;
+    const auto& goal = request_->goals[node.label];
+    const std::int64_t done = std::max(node.t, goal.not_before) + goal.dwell;
+    if (instant(done) <= node.end) push(node.pose, done, node.end, node.label + 1, index);
+  }
+
+  /// Moves: leave at the move tick m (odd, within this interval) into an interval of the neighbour
+  /// that holds m and the arrival m + 1; the earliest m for each such interval.
+  void move(const Node& node, std::int64_t index) {
+    next_.clear();
+    space_.neighbours(node.pose, next_);
+    for (const Pose& q : next_) {
+      for (Tick from = move_after(node.t); from <= node.end;) {
+        const Interval there = safe_interval(q, from);
+        if (there.first == kForever) break;
+        const Tick m = there.first | 1;
+        if (m > node.end) break;
+        if (m + 1 <= there.last) push(q, (m + 1) / 2, there.last, node.label, index);
+        if (there.last == kForever) break;
+        from = there.last + 2;  // last + 1 is held
+      }
+    }
+  }
+
+  /// The path to node `index`: waits and dwells appear as repeated poses.
+  void rebuild_path(std::int64_t index, Path& result) const {
+    std::vector<const Node*> chain;
+    for (std::int64_t k = index; k >= 0; k = memory_.nodes[static_cast<std::size_t>(k)].parent)
+      chain.push_back(&memory_.nodes[static_cast<std::size_t>(k)]);
+    std::reverse(chain.begin(), chain.end());
+    result.goal_times.assign(goal_count(), 0);
+    result.poses.push_back(chain[0]->pose);
+    for (std::size_t k = 1; k < chain.size(); ++k) {
+      const Node& from = *chain[k - 1];
+      for (std::int64_t t = from.t + 1; t < chain[k]->t; ++t) result.poses.push_back(from.pose);
+      if (chain[k]->label != from.label)
+        result.goal_times[from.label] = chain[k]->t - request_->goals[from.label].dwell;
+      if (chain[k]->t > from.t) result.poses.push_back(chain[k]->pose);
+    }
+  }
+
+  const Space& space_;
+  const ReservationTable& table_;
+  RobotId robot_;
+  SearchMemory<Pose>& memory_;
+  const Request* request_ = nullptr;
+  std::vector<Pose> single_end_;
+  std::vector<std::int64_t> rest_, ready_;
+  std::vector<geometry::Cell> cells_;
+  std::vector<Pose> next_;
+  std::size_t mask_ = 0;
+  std::size_t states_ = 0;
+};
+
+/// Plans `request` for `robot` with MultiLabelAStar, with this thread's search memory for the
+/// pose type (so calls on one thread must not nest). See MultiLabelAStar for the contract and
+/// the complexity.
+template <PoseSpace Space>
+MultiLabelPath<typename Space::Pose> multi_label_astar(
+    const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
+    const ReservationTable& table, RobotId robot, const SearchLimits& limits = {}) {
+  thread_local SearchMemory<typename Space::Pose> memory;
+  return MultiLabelAStar<Space>(space, table, robot, memory).solve(request, limits);
+}
+
+}  // namespace voxplan::planning

@@ -1,0 +1,31 @@
+// What a robot's pose space must provide to be searched (multi_label_astar, reachable_eventually,
+// reserve_path): the C++20 concept the compiler checks.
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <vector>
+
+#include "voxplan/geometry/lattice.hpp"
+
+namespace voxplan::planning {
+
+/// A pose space (OMPL's "state space"): the poses of one robot kind on the current structure.
+///  - `Pose`: a value type with ==, and `PoseHash`, a hash of it;
+///  - `neighbours(pose, out)`: appends the poses one move away (the pose graph's edges, paper §II);
+///  - `cells(pose, out)` (static): appends the cells the pose occupies, which reservations are
+///    about;
+///  - `heuristic(a, b)`: a lower bound on the moves from a to b, consistent (it changes by at most
+///    one per move).
+template <class S>
+concept PoseSpace =
+    std::equality_comparable<typename S::Pose> && std::copyable<typename S::Pose> &&
+    requires(const S& space, const typename S::Pose& pose, std::vector<typename S::Pose>& poses,
+             std::vector<geometry::Cell>& cells) {
+      { typename S::PoseHash{}(pose) } -> std::convertible_to<std::size_t>;
+      space.neighbours(pose, poses);
+      S::cells(pose, cells);
+      { space.heuristic(pose, pose) } -> std::convertible_to<int>;
+    };
+
+}  // namespace voxplan::planning

@@ -1,0 +1,72 @@
+// Whether a request can ever be served with the reservations that last for ever: the check the
+// construction planner makes before a search could wait in vain (docs/robot-model.md, "Never
+// blocked for good").
+#pragma once
+
+#include <algorithm>
+#include <unordered_set>
+#include <vector>
+
+#include "voxplan/planning/search/multi_label_astar.hpp"
+
+namespace voxplan::planning {
+
+/// True if `request` may be served: some pose of every goal and some pose to end at lie in the
+/// connected part of the start in the pose graph when every other pose with a cell that another
+/// robot holds for ever (an endpoint, a parked robot, a cell about to receive a voxel) from the
+/// earliest step the robot could get there is removed. Every other reservation ends, so a robot
+/// that waits long enough gets through; a cell that closes after that earliest step counts as open,
+/// so `true` can still mean "only in time", which the search decides.
+/// A breadth-first search from the start that stops once every set is met. O(poses visited).
+template <PoseSpace Space>
+bool reachable_eventually(const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
+                          const ReservationTable& table, RobotId robot) {
+  using Pose = typename Space::Pose;
+  std::vector<geometry::Cell> cells;
+  // A pose first reached after `depth` moves is open if none of its cells is held for ever from
+  // that step on: a cell closing later (a voxel about to be placed) may still be passed in time;
+  // one closed by the earliest arrival stays closed.
+  auto open = [&](const Pose& p, std::int64_t depth) {
+    const Tick arrival = instant(request.start_time + depth);
+    cells.clear();
+    space.cells(p, cells);
+    return std::all_of(cells.begin(), cells.end(), [&](const geometry::Cell& c) {
+      return table.held_for_ever_from(c, robot) > arrival;
+    });
+  };
+  std::vector<const std::vector<Pose>*> sets;
+  for (const auto& goal : request.goals) sets.push_back(&goal.poses);
+  const std::vector<Pose> end{request.endpoint};
+  sets.push_back(request.park.empty() ? &end : &request.park);
+  std::vector<char> met(sets.size(), 0);
+  std::size_t left = sets.size();
+  auto visit = [&](const Pose& p) {
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      if (!met[i] && std::find(sets[i]->begin(), sets[i]->end(), p) != sets[i]->end()) {
+        met[i] = 1;
+        --left;
+      }
+    }
+  };
+  // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
+  std::unordered_set<Pose, typename Space::PoseHash> seen;
+  std::vector<Pose> frontier{request.start}, next, around;
+  seen.insert(request.start);
+  visit(request.start);
+  for (std::int64_t depth = 1; left > 0 && !frontier.empty(); ++depth) {
+    next.clear();
+    for (const Pose& p : frontier) {
+      around.clear();
+      space.neighbours(p, around);
+      for (const Pose& q : around) {
+        if (!seen.insert(q).second || !open(q, depth)) continue;
+        visit(q);
+        next.push_back(q);
+      }
+    }
+    frontier.swap(next);
+  }
+  return left == 0;
+}
+
+}  // namespace voxplan::planning

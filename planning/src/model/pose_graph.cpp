@@ -1,0 +1,73 @@
+#include "voxplan/planning/model/pose_graph.hpp"
+
+#include <tuple>
+
+namespace voxplan::planning {
+
+namespace {
+
+bool face_less(const Face& f, const Face& g) {
+  if (f.cell != g.cell) return f.cell < g.cell;
+  return geometry::index(f.normal) < geometry::index(g.normal);
+}
+
+}  // namespace
+
+Stance Stance::of(const Face& f, const Face& g) {
+  return face_less(f, g) ? Stance{f, g} : Stance{g, f};
+}
+
+std::vector<std::pair<Face, Adjacency>> adjacent_footholds(const Structure& s, const Face& f,
+                                                           const SolleModel& model) {
+  std::vector<std::pair<Face, Adjacency>> result;
+  for_each_adjacent_foothold(s, f, model,
+                             [&](const Face& g, Adjacency kind) { result.emplace_back(g, kind); });
+  return result;
+}
+
+bool is_stance(const Structure& s, const Face& f, const Face& g, const SolleModel& model) {
+  if (f == g || !s.is_foothold(f) || !s.is_foothold(g)) return false;
+  for (const auto& [h, kind] : adjacent_footholds(s, f, model)) {
+    if (h == g) return true;
+  }
+  return false;
+}
+
+std::vector<Cell> stance_cells(const Stance& stance) {
+  const Cell a = stance.a.outside(), b = stance.b.outside();
+  if (a == b) return {a};
+  return {a, b};
+}
+
+std::vector<Stance> stance_moves(const Structure& s, const Stance& stance,
+                                 const SolleModel& model) {
+  std::vector<Stance> result;
+  for (const auto& [fixed, swinging] :
+       {std::pair{stance.a, stance.b}, std::pair{stance.b, stance.a}}) {
+    for (const auto& [to, kind] : adjacent_footholds(s, fixed, model)) {
+      if (to != swinging) result.push_back(Stance::of(fixed, to));
+    }
+  }
+  return result;
+}
+
+std::vector<Stance> all_stances(const Structure& s, const SolleModel& model) {
+  std::vector<Stance> result;
+  for (const Face& f : s.footholds()) {
+    for (const auto& [g, kind] : adjacent_footholds(s, f, model)) {
+      if (face_less(f, g)) result.push_back({f, g});
+    }
+  }
+  return result;
+}
+
+std::vector<Cell> crawler_moves(const Structure& s, const Cell& cell) {
+  std::vector<Cell> result;
+  for (const Direction d : geometry::kDirections) {
+    const Cell next = geometry::neighbour(cell, d);
+    if (s.is_occupied(next)) result.push_back(next);
+  }
+  return result;
+}
+
+}  // namespace voxplan::planning

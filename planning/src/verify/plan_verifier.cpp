@@ -1,0 +1,293 @@
+#include "voxplan/planning/verify/plan_verifier.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "voxplan/graphs/order_verifier.hpp"
+
+namespace voxplan::planning {
+
+namespace {
+
+struct CellHasher {
+  std::size_t operator()(const Cell& c) const noexcept {
+    return static_cast<std::size_t>(geometry::pack(c) * 0x9E3779B97F4A7C15ULL);
+  }
+};
+using CellSet = std::unordered_set<Cell, CellHasher>;
+
+// The structure as the verifier sees it: base cells, voxels with the step they appear at.
+class Occupancy {
+ public:
+  Occupancy(const Scenario& scenario, const Plan& plan) : base_(plan.base) {
+    if (plan.prebuilt) {
+      for (const Cell& c : scenario.target.cells()) since_[c] = 0;
+    }
+    for (const PlanEvent& e : plan.events) {
+      if (e.type == PlanEvent::place && e.cell) since_.emplace(*e.cell, e.t);
+    }
+  }
+  bool occupied(const Cell& c, std::int64_t t) const {
+    if (c.z == 0) return base_.contains(c.x, c.y);
+    const auto it = since_.find(c);
+    return it != since_.end() && it->second <= t;
+  }
+  bool foothold(const Face& f, std::int64_t t) const {
+    const Cell out = f.outside();
+    return out.z >= 1 && occupied(f.cell, t) && !occupied(out, t);
+  }
+
+ private:
+  BaseRectangle base_;
+  std::unordered_map<Cell, std::int64_t, CellHasher> since_;
+};
+
+// Edge-adjacency of two faces, written out from the definitions.
+bool edge_adjacent(const Face& f, const Face& g, const SolleModel& model) {
+  for (const Direction d : geometry::kDirections) {
+    if (geometry::axis_of(d) == geometry::axis_of(f.normal)) continue;
+    if (model.flat && g == Face{geometry::neighbour(f.cell, d), f.normal}) return true;
+    if (model.convex && g == Face{f.cell, d}) return true;
+    if (model.concave && g == Face{geometry::neighbour(f.outside(), d), geometry::opposite(d)})
+      return true;
+  }
+  return false;
+}
+
+std::vector<Cell> body(const Stance& s) {
+  const Cell a = s.a.outside(), b = s.b.outside();
+  return a == b ? std::vector<Cell>{a} : std::vector<Cell>{a, b};
+}
+
+bool beside(const Cell& a, const Cell& b) {
+  const Cell d = a - b;
+  return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) == 1;
+}
+
+std::string where(std::int64_t t, std::initializer_list<RobotId> robots) {
+  std::string text = "step " + std::to_string(t) + ", robot";
+  if (robots.size() > 1) text += "s";
+  bool first = true;
+  for (const RobotId r : robots) {
+    text += (first ? " " : " and ") + std::to_string(r);
+    first = false;
+  }
+  return text + ": ";
+}
+
+PlanVerdict fault(std::int64_t t, std::initializer_list<RobotId> robots, const std::string& what) {
+  return {false, t, std::vector<RobotId>(robots), where(t, robots) + what};
+}
+
+}  // namespace
+
+PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleModel& model) {
+  const Occupancy structure(scenario, plan);
+  const std::int64_t steps = plan.makespan + 1;
+  for (const RobotTrajectory& robot : plan.robots) {
+    if (static_cast<std::int64_t>(robot.steps()) != steps) {
+      return fault(0, {robot.id},
+                   "has " + std::to_string(robot.steps()) + " poses for " + std::to_string(steps) +
+                       " steps");
+    }
+  }
+
+  // Poses and moves.
+  for (const RobotTrajectory& robot : plan.robots) {
+    for (std::int64_t t = 0; t < steps; ++t) {
+      const auto k = static_cast<std::size_t>(t);
+      if (robot.kind == RobotKind::soll_e) {
+        const Stance& s = robot.stances[k];
+        if (s.a == s.b) return fault(t, {robot.id}, "both feet on one face");
+        if (!structure.foothold(s.a, t) || !structure.foothold(s.b, t))
+          return fault(t, {robot.id}, "a foot is not on a foothold");
+        if (!edge_adjacent(s.a, s.b, model))
+          return fault(t, {robot.id}, "the feet are not edge-adjacent");
+        if (t > 0) {
+          const Stance& p = robot.stances[k - 1];
+          const bool kept_a = s.a == p.a || s.a == p.b, kept_b = s.b == p.a || s.b == p.b;
+          if (!(p == s) && !(kept_a || kept_b))
+            return fault(t, {robot.id}, "both feet moved at once (a teleport)");
+        }
+      } else {
+        const Cell& c = robot.cells[k];
+        if (!structure.occupied(c, t))
+          return fault(t, {robot.id},
+                       "an MMIC-I outside the structure at " + geometry::to_string(c));
+        if (t > 0) {
+          const Cell& p = robot.cells[k - 1];
+          const Cell d = c - p;
+          if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1)
+            return fault(t, {robot.id}, "an MMIC-I jumped (a teleport)");
+        }
+      }
+    }
+    if (robot.steps() > 0) {
+      const bool home = robot.kind == RobotKind::soll_e
+                            ? robot.stances.front() == robot.stances.back()
+                            : robot.cells.front() == robot.cells.back();
+      if (!home) return fault(plan.makespan, {robot.id}, "does not end at its endpoint");
+    }
+  }
+
+  // Conflicts, instant by instant and move by move.
+  for (std::int64_t t = 0; t < steps; ++t) {
+    std::unordered_map<Cell, RobotId, CellHasher> at, during, crawler_at;
+    std::map<std::pair<std::uint64_t, std::uint64_t>, RobotId> crawler_moves;
+    for (const RobotTrajectory& robot : plan.robots) {
+      const auto k = static_cast<std::size_t>(t);
+      if (robot.kind == RobotKind::soll_e) {
+        for (const Cell& c : body(robot.stances[k])) {
+          if (const auto [it, fresh] = at.emplace(c, robot.id); !fresh && it->second != robot.id) {
+            return fault(t, {it->second, robot.id},
+                         "SOLL-E bodies collide in " + geometry::to_string(c));
+          }
+        }
+        if (t + 1 < steps) {
+          CellSet sweep;
+          for (const Cell& c : body(robot.stances[k])) sweep.insert(c);
+          for (const Cell& c : body(robot.stances[k + 1])) sweep.insert(c);
+          for (const Cell& c : sweep) {
+            if (const auto [it, fresh] = during.emplace(c, robot.id);
+                !fresh && it->second != robot.id) {
+              return fault(t, {it->second, robot.id},
+                           "SOLL-E bodies collide in " + geometry::to_string(c) + " during a move");
+            }
+          }
+        }
+      } else {
+        const Cell& c = robot.cells[k];
+        if (const auto [it, fresh] = crawler_at.emplace(c, robot.id); !fresh) {
+          return fault(t, {it->second, robot.id}, "MMIC-Is share " + geometry::to_string(c));
+        }
+        if (t + 1 < steps && !(robot.cells[k + 1] == c)) {
+          const auto edge = std::make_pair(geometry::pack(c), geometry::pack(robot.cells[k + 1]));
+          const auto reverse = std::make_pair(edge.second, edge.first);
+          if (const auto it = crawler_moves.find(reverse); it != crawler_moves.end()) {
+            return fault(t, {it->second, robot.id}, "MMIC-Is swap cells");
+          }
+          crawler_moves.emplace(edge, robot.id);
+        }
+      }
+    }
+  }
+
+  // Events.
+  auto robot_of = [&](RobotId id) -> const RobotTrajectory* {
+    for (const RobotTrajectory& r : plan.robots)
+      if (r.id == id) return &r;
+    return nullptr;
+  };
+  // True if the robot keeps one pose over steps [from, to] (both inside the plan).
+  auto still = [&](const RobotTrajectory& r, std::int64_t from, std::int64_t to) {
+    if (from < 0 || to >= steps) return false;
+    const auto f = static_cast<std::size_t>(from);
+    for (auto u = f; u <= static_cast<std::size_t>(to); ++u) {
+      const bool same = r.kind == RobotKind::soll_e ? r.stances[u] == r.stances[f]
+                                                    : r.cells[u] == r.cells[f];
+      if (!same) return false;
+    }
+    return true;
+  };
+  const Face depot_top{{plan.depot.x, plan.depot.y, 0}, Direction::plus_z};
+  // Construction: hand-offs not yet placed, by (team, packed cell), with their step.
+  std::map<std::pair<int, std::uint64_t>, std::int64_t> handed_to_team;
+  std::map<RobotId, bool> loaded;
+  std::vector<Cell> placements;
+  for (const PlanEvent& e : plan.events) {
+    if (e.t < 0 || e.t >= steps) return fault(e.t, {}, "an event outside the plan's steps");
+    if (e.type == PlanEvent::place) {
+      if (!e.cell) return fault(e.t, {}, "a place event without a cell");
+      placements.push_back(*e.cell);
+      if (e.team) {
+        // The team's cargo robot handed this voxel to the team's crane at least hand-off + bolt
+        // steps before; the crane held still beside the cell (a body cell face-adjacent to it)
+        // from the hand-off on and the bolter still in an occupied cell beside it while bolting.
+        const std::string what =
+            "team " + std::to_string(*e.team) + " places " + geometry::to_string(*e.cell);
+        const auto handed = handed_to_team.find({*e.team, geometry::pack(*e.cell)});
+        if (handed == handed_to_team.end())
+          return fault(e.t, {}, what + " without a hand-off by its cargo robot");
+        const std::int64_t from = handed->second;
+        if (from + plan.timings.handoff + plan.timings.bolt > e.t)
+          return fault(e.t, {}, what + " before the hand-off and the bolting are done");
+        bool crane = false, bolter = false;
+        for (const RobotTrajectory& r : plan.robots) {
+          if (r.team != e.team) continue;
+          if (r.role == Role::crane && r.kind == RobotKind::soll_e &&
+              still(r, from, e.t)) {
+            const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
+            for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
+            // Or it swings the voxel in like a foot: a foot edge-adjacent to a face of an
+            // occupied neighbour of the cell that faces into the cell.
+            for (const Direction d : geometry::kDirections) {
+              const Face into{geometry::neighbour(*e.cell, geometry::opposite(d)), d};
+              if (!structure.occupied(into.cell, e.t)) continue;
+              crane = crane || edge_adjacent(s.a, into, model) || edge_adjacent(s.b, into, model);
+            }
+          }
+          if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
+              still(r, e.t - plan.timings.bolt, e.t))
+            bolter = bolter || beside(r.cells[static_cast<std::size_t>(e.t)], *e.cell);
+        }
+        if (!crane) return fault(e.t, {}, what + " without its crane holding still beside it");
+        if (!bolter) return fault(e.t, {}, what + " without its bolter still beside it");
+        handed_to_team.erase(handed);
+      }
+      continue;
+    }
+    const RobotTrajectory* r = robot_of(e.robot);
+    if (!r || r->kind != RobotKind::soll_e)
+      return fault(e.t, {e.robot}, "a load or handoff by a robot that is no SOLL-E");
+    const Stance& s = r->stances[static_cast<std::size_t>(e.t)];
+    if (e.type == PlanEvent::load) {
+      if (!(s.a == depot_top || s.b == depot_top))
+        return fault(e.t, {e.robot}, "loads away from the depot");
+      if (!still(*r, e.t, e.t + plan.timings.load)) return fault(e.t, {e.robot}, "moves while loading");
+      if (loaded[e.robot])
+        return fault(e.t, {e.robot}, "loads a second voxel into a full backpack");
+      loaded[e.robot] = true;
+    } else {
+      if (!loaded[e.robot]) return fault(e.t, {e.robot}, "hands off a voxel it never loaded");
+      if (!still(*r, e.t, e.t + plan.timings.handoff))
+        return fault(e.t, {e.robot}, "moves while handing off");
+      if (e.cell && (plan.prebuilt || !r->team)) {
+        // A delivery: brought next to the cell.
+        bool next_to = false;
+        for (const Cell& c : body(s)) {
+          next_to = next_to || beside(c, *e.cell);
+          if (c == *e.cell) return fault(e.t, {e.robot}, "stands in the cell it delivers to");
+        }
+        if (!next_to)
+          return fault(e.t, {e.robot}, "hands off away from " + geometry::to_string(*e.cell));
+      } else if (e.cell) {
+        // Construction: handed to the team's crane, which stands still next to the cargo robot.
+        bool to_crane = false;
+        for (const RobotTrajectory& k : plan.robots) {
+          if (k.team != r->team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
+          if (!still(k, e.t, e.t + plan.timings.handoff)) continue;
+          for (const Cell& a : body(s))
+            for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
+              to_crane = to_crane || beside(a, b);
+        }
+        if (!to_crane)
+          return fault(e.t, {e.robot},
+                       "hands off " + geometry::to_string(*e.cell) +
+                           " with no crane of its team holding still beside it");
+        handed_to_team[{*r->team, geometry::pack(*e.cell)}] = e.t;
+      }
+      loaded[e.robot] = false;
+    }
+  }
+  if (!plan.prebuilt) {
+    if (const auto verdict = graphs::verify_order(scenario.target, placements); !verdict) {
+      return {false, 0, {}, "placements: " + verdict.message};
+    }
+  }
+  return {};
+}
+
+}  // namespace voxplan::planning

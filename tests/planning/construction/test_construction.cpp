@@ -1,0 +1,226 @@
+// Whole builds by teams (paper §III.C, §IV): every plan passes the independent verifier, no build
+// stalls, results are reproducible, the sorted baseline refuses overhangs, and sweeps shard and
+// parallelise without changing a result.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "support/configurations.hpp"
+#include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
+#include "voxplan/planning/construction/sweep.hpp"
+
+namespace voxplan::planning {
+namespace {
+
+Scenario scenario_of(const std::string& name, const std::vector<Cell>& cells) {
+  return make_scenario(name, geometry::Configuration(cells));
+}
+
+ConstructionResult build(const Scenario& s, std::size_t teams, OrderKind order,
+                         std::uint64_t seed = 1) {
+  ConstructionOptions options;
+  options.teams = teams;
+  options.order = order;
+  options.seed = seed;
+  return plan_construction(s, options);
+}
+
+// Checks one build through the verifier and the bounds.
+void expect_valid(const Scenario& s, const ConstructionResult& r, const std::string& what) {
+  const PlanVerdict verdict = verify_plan(r.site, r.plan);
+  ASSERT_TRUE(verdict) << what << ": " << verdict.message;
+  std::size_t placed = 0;
+  for (const PlanEvent& e : r.plan.events) placed += e.type == PlanEvent::place;
+  EXPECT_EQ(placed, s.target.size()) << what;
+  EXPECT_GE(r.build_time, r.bounds.lower()) << what;
+  EXPECT_GE(r.plan.makespan, r.build_time) << what;
+}
+
+// Small configurations: a block, two pillars, a bridge; both orders, 1 to 4 teams.
+TEST(Construction, SmallBuildsPassTheVerifierInBothOrders) {
+  const std::vector<Scenario> scenarios = {
+      scenario_of("block", testing::box(0, 0, 1, 3, 3, 2)),
+      scenario_of("pillars", testing::join(testing::box(0, 0, 1, 1, 1, 3), testing::box(3, 0, 1, 1, 1, 3))),
+      scenario_of("bridge", testing::join(testing::join(testing::box(0, 0, 1, 1, 1, 2),
+                                                          testing::box(3, 0, 1, 1, 1, 2)),
+                                          testing::box(0, 0, 3, 4, 1, 1)))};
+  for (const Scenario& s : scenarios) {
+    for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+      for (std::size_t teams = 1; teams <= 4; ++teams) {
+        const std::string what = s.name + ", " + std::string(to_string(order)) + ", " +
+                                 std::to_string(teams) + " teams";
+        expect_valid(s, build(s, teams, order), what);
+      }
+    }
+  }
+}
+
+// Random grounded configurations (fixed seeds): the paper's order builds every one of them.
+TEST(Construction, RandomConfigurationsBuildWithoutStalling) {
+  std::mt19937_64 rng(20261213);
+  for (int k = 0; k < 12; ++k) {
+    const Scenario s = scenario_of("random" + std::to_string(k),
+                                   testing::random_grounded_cells(rng, 10 + rng() % 20, 4));
+    const std::size_t teams = 1 + k % 3;
+    expect_valid(s, build(s, teams, OrderKind::paper, k), s.name + " paper");
+    try {
+      sorted_build_order(s.target);
+    } catch (const SortedOrderCannotBuild&) {
+      continue;  // an overhang: the baseline cannot build it
+    }
+    expect_valid(s, build(s, teams, OrderKind::sorted, k), s.name + " sorted");
+  }
+}
+
+// Columns of voxels on a 6x6 footprint, heights[y][x] high: terrain, found to stall by stress runs.
+Scenario heightmap(const int (&heights)[6][6]) {
+  std::vector<Cell> cells;
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 6; ++x)
+      for (int z = 1; z <= heights[y][x]; ++z) cells.push_back({x, y, z});
+  return scenario_of("terrain", cells);
+}
+
+// With one or two teams the crane, parking at the first crane stance it reached, stood in a pit
+// beside the last voxels of the first node and walled its own hand-off stances in; the claim was
+// undone again and again and the build stalled. The crane now tries other stances of the site.
+TEST(Construction, ACraneInAPitDoesNotStallTheBuild) {
+  const Scenario s = heightmap({{4, 2, 5, 0, 4, 0},
+                                {4, 3, 6, 1, 6, 2},
+                                {5, 2, 6, 1, 2, 4},
+                                {4, 5, 6, 3, 2, 0},
+                                {6, 1, 5, 0, 5, 0},
+                                {6, 0, 5, 2, 6, 3}});
+  for (std::size_t teams = 1; teams <= 2; ++teams)
+    expect_valid(s, build(s, teams, OrderKind::paper), std::to_string(teams) + " teams");
+}
+
+// Here the search said "no path at any time" to the hand-off while the quick reachability check
+// (which ignores that the cargo robot goes by the depot first) said "reachable", and the crane
+// was not moved: six teams stalled. The search's own verdict now counts.
+TEST(Construction, ACargoRobotWithNoPathMovesTheCrane) {
+  const Scenario s = heightmap({{1, 5, 0, 0, 0, 3},
+                                {6, 3, 1, 5, 4, 1},
+                                {3, 4, 1, 5, 6, 1},
+                                {3, 5, 3, 0, 3, 3},
+                                {1, 0, 2, 6, 6, 4},
+                                {2, 0, 1, 1, 3, 6}});
+  expect_valid(s, build(s, 6, OrderKind::paper), "6 teams");
+}
+
+// A voxel beside a one-wide pit whose every preferred crane stance (outside cells still to be
+// built) is in or over the pit, walling the hand-off in: the build stalled with one team or more
+// (paper order) until the crane tried its fallback stances, in cells still to be built.
+TEST(Construction, ACraneFallsBackToStancesInCellsStillToBeBuilt) {
+  const Scenario s = heightmap({{0, 3, 3, 2, 1, 6},
+                                {3, 3, 5, 4, 3, 5},
+                                {2, 5, 6, 6, 4, 3},
+                                {2, 0, 6, 0, 2, 6},
+                                {4, 0, 5, 5, 2, 4},
+                                {2, 2, 5, 6, 4, 0}});
+  for (const OrderKind order : {OrderKind::paper, OrderKind::sorted})
+    for (std::size_t teams = 1; teams <= 2; ++teams)
+      expect_valid(s, build(s, teams, order), std::to_string(teams) + " teams");
+}
+
+TEST(Construction, SameSeedSamePlan) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  const auto a = build(s, 3, OrderKind::paper, 7), b = build(s, 3, OrderKind::paper, 7);
+  ASSERT_EQ(a.plan.robots.size(), b.plan.robots.size());
+  EXPECT_EQ(a.build_time, b.build_time);
+  for (std::size_t r = 0; r < a.plan.robots.size(); ++r) {
+    EXPECT_EQ(a.plan.robots[r].stances, b.plan.robots[r].stances);
+    EXPECT_EQ(a.plan.robots[r].cells, b.plan.robots[r].cells);
+  }
+  ASSERT_EQ(a.plan.events.size(), b.plan.events.size());
+  for (std::size_t i = 0; i < a.plan.events.size(); ++i) {
+    EXPECT_EQ(a.plan.events[i].t, b.plan.events[i].t);
+    EXPECT_EQ(a.plan.events[i].cell, b.plan.events[i].cell);
+  }
+}
+
+TEST(Construction, TeamsAreACargoACraneAndABolterEachAtItsOwnEndpoint) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 2, 2, 1));
+  const auto r = build(s, 2, OrderKind::paper);
+  ASSERT_EQ(r.plan.robots.size(), 6u);
+  std::set<Cell> endpoint_cells;
+  for (const RobotTrajectory& robot : r.plan.robots) {
+    const Role expected = robot.id % 3 == 0 ? Role::cargo : robot.id % 3 == 1 ? Role::crane
+                                                                              : Role::bolter;
+    EXPECT_EQ(robot.role, expected);
+    EXPECT_EQ(robot.team, static_cast<int>(robot.id / 3));
+    EXPECT_EQ(robot.kind, expected == Role::bolter ? RobotKind::mmic_i : RobotKind::soll_e);
+    if (robot.kind == RobotKind::soll_e) {
+      for (const Cell& c : stance_cells(robot.stances.front()))
+        EXPECT_TRUE(endpoint_cells.insert(c).second) << "shared endpoint cell";
+    }
+  }
+}
+
+// Endpoints the scenario lists are used in the order listed: team k's cargo robot at the 2k-th,
+// its crane at the (2k + 1)-th with the bolter in the base cell under it; too few are refused.
+TEST(Construction, UsesTheEndpointsTheScenarioLists) {
+  const std::vector<BaseCell> listed{{0, -4}, {2, -4}, {0, 6}, {2, 6}};
+  const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)),
+                                   std::nullopt, std::nullopt, listed);
+  const auto r = build(s, 2, OrderKind::paper);
+  expect_valid(s, r, "listed endpoints");
+  EXPECT_EQ(r.site.base.min.x, s.base.min.x);  // the site is not grown
+  ASSERT_EQ(r.plan.robots.size(), 6u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto standing_on = [](const Stance& stance, const BaseCell& c) {
+      const auto cells = stance_cells(stance);
+      return std::find(cells.begin(), cells.end(), Cell{c.x, c.y, 1}) != cells.end();
+    };
+    EXPECT_TRUE(standing_on(r.plan.robots[3 * k].stances.front(), listed[2 * k])) << k;
+    EXPECT_TRUE(standing_on(r.plan.robots[3 * k + 1].stances.front(), listed[2 * k + 1])) << k;
+    EXPECT_EQ(r.plan.robots[3 * k + 2].cells.front(),
+              (Cell{listed[2 * k + 1].x, listed[2 * k + 1].y, 0}));
+  }
+  EXPECT_THROW(build(s, 3, OrderKind::paper), IllFormedScenario);  // 6 SOLL-Es, 4 endpoints
+}
+
+TEST(Construction, SortedOrderRefusesAnOverhangClearly) {
+  // (0, 0, 2) hangs off (1, 0, 2): nothing before it in (z, y, x) order to attach to.
+  const Scenario s = scenario_of("overhang", {{1, 0, 1}, {1, 0, 2}, {0, 0, 2}});
+  try {
+    build(s, 1, OrderKind::sorted);
+    FAIL() << "the sorted order built an overhang";
+  } catch (const SortedOrderCannotBuild& e) {
+    EXPECT_EQ(e.cell(), (Cell{0, 0, 2}));
+    EXPECT_NE(std::string(e.what()).find("overhang"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(0, 0, 2)"), std::string::npos) << e.what();
+  }
+  expect_valid(s, build(s, 1, OrderKind::paper), "overhang, paper");  // G_C builds it
+}
+
+TEST(Construction, CraneStancesReachAConvexCorner) {
+  // The last corner voxel of a layer has no empty face-neighbour next to the structure; the crane
+  // swings it in from a foothold edge-adjacent to one facing into the cell.
+  Scenario s = scenario_of("corner", testing::box(0, 0, 1, 2, 2, 2));
+  Structure structure(s);
+  for (const Cell& c : testing::box(0, 0, 1, 2, 2, 1)) structure.place(c);
+  for (const Cell& c : {Cell{0, 0, 2}, Cell{1, 0, 2}, Cell{0, 1, 2}}) structure.place(c);
+  const auto stances = crane_stances(structure, {1, 1, 2}, {});
+  EXPECT_FALSE(stances.empty());
+  for (const Stance& st : stances) {
+    for (const Cell& c : stance_cells(st)) EXPECT_NE(c, (Cell{1, 1, 2}));
+  }
+  EXPECT_TRUE(handoff_stances(structure, {1, 1, 2}, {}).empty());  // the rule alone
+}
+
+TEST(Construction, UsageFractionsAddUp) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  const auto r = build(s, 2, OrderKind::paper);
+  for (const RoleUsage& u : role_usage(r.plan, r.build_time)) {
+    EXPECT_GE(u.busy, 0.0);
+    EXPECT_GE(u.waiting, 0.0);
+    EXPECT_LE(u.busy + u.waiting, 1.0 + 1e-9);
+  }
+  EXPECT_GT(role_usage(r.plan, r.build_time)[0].busy, 0.5);  // cargo robots carry all the time
+}
+
+}  // namespace
+}  // namespace voxplan::planning

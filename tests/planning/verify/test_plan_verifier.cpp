@@ -1,0 +1,181 @@
+// The plan verifier fed broken plans: delivery plans and construction plans with one fault each.
+#include <gtest/gtest.h>
+
+#include "support/configurations.hpp"
+#include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/deliveries/deliveries.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
+
+namespace voxplan::planning {
+namespace {
+
+Scenario block() {
+  return make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)));
+}
+
+Plan small_plan(std::uint64_t seed) { return plan_deliveries(block(), {4, 3, seed, {}, {}}); }
+
+ConstructionResult build_block(const std::vector<Cell>& cells, std::size_t teams) {
+  ConstructionOptions options;
+  options.teams = teams;
+  return plan_construction(make_scenario("block", geometry::Configuration(cells)), options);
+}
+
+// Each broken plan must be refused with the right fault.
+class BrokenPlans : public ::testing::Test {
+ protected:
+  Scenario scenario = block();
+  Plan plan = small_plan(3);
+  void expect_refused(const Plan& broken, const std::string& fault) {
+    const PlanVerdict v = verify_plan(scenario, broken);
+    EXPECT_FALSE(v);
+    EXPECT_NE(v.message.find(fault), std::string::npos) << v.message;
+  }
+};
+
+TEST_F(BrokenPlans, ValidAsPlanned) { EXPECT_TRUE(verify_plan(scenario, plan)); }
+
+TEST_F(BrokenPlans, Collision) {
+  Plan broken = plan;
+  broken.robots[1].stances = broken.robots[0].stances;  // legal moves, but in robot 0's body
+  expect_refused(broken, "SOLL-E bodies collide");
+}
+
+TEST_F(BrokenPlans, Teleport) {
+  Plan broken = plan;
+  auto& stances = broken.robots[0].stances;
+  std::size_t t = 1;
+  while (t < stances.size() && stances[t] == stances[0]) ++t;  // the first step it moves
+  ASSERT_LT(t, stances.size());
+  stances[t] = Stance::of({{-4, 5, 0}, Direction::plus_z}, {{-4, 6, 0}, Direction::plus_z});
+  expect_refused(broken, "teleport");
+}
+
+TEST_F(BrokenPlans, FootOnACoveredFace) {
+  Plan broken = plan;
+  broken.robots[0].stances[0] = Stance::of({{0, 0, 0}, Direction::plus_z},
+                                           {{1, 0, 0}, Direction::plus_z});  // under the block
+  expect_refused(broken, "not on a foothold");
+}
+
+TEST_F(BrokenPlans, MissingLoad) {
+  Plan broken = plan;
+  for (auto it = broken.events.begin(); it != broken.events.end(); ++it) {
+    if (it->type == PlanEvent::load) {
+      broken.events.erase(it);
+      break;
+    }
+  }
+  expect_refused(broken, "never loaded");
+}
+
+TEST_F(BrokenPlans, RobotThatNeverReturns) {
+  Plan broken = plan;
+  // Cut the plan short in the middle of robot 0's first trip.
+  std::int64_t t = 1;
+  while (broken.robots[0].stances[static_cast<std::size_t>(t)] == broken.robots[0].stances[0]) ++t;
+  broken.makespan = t;
+  for (auto& r : broken.robots) r.stances.resize(static_cast<std::size_t>(t) + 1);
+  broken.events.erase(std::remove_if(broken.events.begin(), broken.events.end(),
+                                     [&](const PlanEvent& e) { return e.t > t; }),
+                      broken.events.end());
+  expect_refused(broken, "does not end at its endpoint");
+}
+
+TEST_F(BrokenPlans, VoxelPushedIntoAGap) {
+  // A construction plan without robots whose placements close a unit-wide gap.
+  const Scenario row =
+      make_scenario("row", geometry::Configuration({{0, 0, 1}, {1, 0, 1}, {2, 0, 1}}));
+  Plan broken;
+  broken.base = row.base;
+  broken.depot = row.depot;
+  broken.makespan = 3;
+  broken.events = {{0, PlanEvent::place, 0, std::nullopt, Cell{0, 0, 1}},
+                   {1, PlanEvent::place, 0, std::nullopt, Cell{2, 0, 1}},
+                   {2, PlanEvent::place, 0, std::nullopt, Cell{1, 0, 1}}};
+  const PlanVerdict v = verify_plan(row, broken);
+  EXPECT_FALSE(v);
+  EXPECT_NE(v.message.find("unit-wide gap"), std::string::npos) << v.message;
+}
+
+TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
+  // One voxel placed at (3, 3, 1) by team 0: a crane standing beside it and a bolter in the base
+  // below — but no cargo robot ever handed the voxel over.
+  const Scenario one = make_scenario("one", geometry::Configuration({{3, 3, 1}}));
+  Plan plan;
+  plan.base = one.base;
+  plan.depot = one.depot;
+  plan.makespan = 1;
+  RobotTrajectory crane{0, RobotKind::soll_e, Role::crane, 0, {}, {}};
+  const Stance beside = Stance::of({{4, 3, 0}, Direction::plus_z}, {{5, 3, 0}, Direction::plus_z});
+  crane.stances = {beside, beside};
+  RobotTrajectory bolter{1, RobotKind::mmic_i, Role::bolter, 0, {}, {{3, 3, 0}, {3, 3, 0}}};
+  plan.robots = {crane, bolter};
+  plan.events = {{1, PlanEvent::place, 0, 0, Cell{3, 3, 1}}};
+  const PlanVerdict no_handoff = verify_plan(one, plan);
+  EXPECT_FALSE(no_handoff);
+  EXPECT_NE(no_handoff.message.find("without a hand-off by its cargo robot"), std::string::npos)
+      << no_handoff.message;
+
+  // A real build of it, then its crane steps aside (one valid move out and back) at the placement.
+  ConstructionOptions options;
+  const ConstructionResult built = plan_construction(one, options);
+  ASSERT_TRUE(verify_plan(built.site, built.plan)) << verify_plan(built.site, built.plan).message;
+  const auto place = std::find_if(built.plan.events.begin(), built.plan.events.end(),
+                                  [](const PlanEvent& e) { return e.type == PlanEvent::place; });
+  const auto t = static_cast<std::size_t>(place->t);
+  Structure structure(built.site);
+  structure.place({3, 3, 1});
+  Plan wiggle = built.plan;
+  RobotTrajectory& k = wiggle.robots[1];
+  ASSERT_EQ(k.role, Role::crane);
+  const std::vector<Cell> cargo_cells = stance_cells(wiggle.robots[0].stances[t]);
+  bool moved = false;
+  for (const Stance& aside : stance_moves(structure, k.stances[t], {})) {
+    bool clear = true;
+    for (const Cell& c : stance_cells(aside))
+      clear = clear && std::find(cargo_cells.begin(), cargo_cells.end(), c) == cargo_cells.end();
+    if (!clear) continue;
+    k.stances[t] = aside;
+    moved = true;
+    break;
+  }
+  ASSERT_TRUE(moved);
+  const PlanVerdict v = verify_plan(built.site, wiggle);
+  EXPECT_FALSE(v);
+  EXPECT_NE(v.message.find("without its crane holding still"), std::string::npos) << v.message;
+}
+
+TEST(PlanVerifier, RejectsBrokenBuilds) {
+  const auto r = build_block(testing::box(0, 0, 1, 2, 2, 1), 1);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  auto first = [](Plan& plan, PlanEvent::Type type) {
+    return std::find_if(plan.events.begin(), plan.events.end(),
+                        [&](const PlanEvent& e) { return e.type == type; });
+  };
+  {
+    Plan broken = r.plan;  // no hand-off before the placement
+    broken.events.erase(first(broken, PlanEvent::handoff));
+    const PlanVerdict v = verify_plan(r.site, broken);
+    EXPECT_FALSE(v);
+  }
+  {
+    Plan broken = r.plan;  // placed before the bolting is done
+    first(broken, PlanEvent::place)->t -= 1;
+    const PlanVerdict v = verify_plan(r.site, broken);
+    ASSERT_FALSE(v);
+    EXPECT_NE(v.message.find("before the hand-off and the bolting are done"), std::string::npos)
+        << v.message;
+  }
+  {
+    Plan broken = r.plan;  // the bolter wanders off while bolting
+    const auto place = first(broken, PlanEvent::place);
+    RobotTrajectory& bolter = broken.robots[2];
+    ASSERT_EQ(bolter.role, Role::bolter);
+    bolter.cells[static_cast<std::size_t>(place->t - 1)] = bolter.cells.front();
+    EXPECT_FALSE(verify_plan(r.site, broken));
+  }
+}
+
+}  // namespace
+}  // namespace voxplan::planning
