@@ -17,24 +17,6 @@ Json face_json(const geometry::Face& f) {
   return {{"cell", cell_json(f.cell)}, {"normal", cell_json(n)}};
 }
 
-const char* kind_name(RobotKind k) { return k == RobotKind::soll_e ? "soll-e" : "mmic-i"; }
-const char* role_name(Role r) {
-  switch (r) {
-    case Role::cargo:
-      return "cargo";
-    case Role::crane:
-      return "crane";
-    case Role::bolter:
-      return "bolter";
-    case Role::free:
-      return "free";
-  }
-  return "free";
-}
-const char* event_name(PlanEvent::Type t) {
-  return t == PlanEvent::load ? "load" : t == PlanEvent::handoff ? "handoff" : "place";
-}
-
 geometry::Face face_of(const Json& j, const std::string& path, const std::string& source) {
   const geometry::Cell cell =
       detail::cell(detail::member(j, "cell", path, source), path + ".cell", source);
@@ -75,15 +57,15 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
       for (const geometry::Cell& c : r.cells) poses.push_back({{"cell", cell_json(c)}});
     }
     robots.push_back({{"id", r.id},
-                      {"kind", kind_name(r.kind)},
-                      {"role", role_name(r.role)},
+                      {"kind", std::string(planning::to_string(r.kind))},
+                      {"role", std::string(planning::to_string(r.role))},
                       {"team", r.team ? Json(*r.team) : Json(nullptr)},
                       {"poses", std::move(poses)}});
   }
   doc["robots"] = std::move(robots);
   Json events = Json::array();
   for (const PlanEvent& e : plan.events) {
-    Json j = {{"t", e.t}, {"type", event_name(e.type)}};
+    Json j = {{"t", e.t}, {"type", std::string(planning::to_string(e.type))}};
     if (e.type == PlanEvent::place) {
       j["team"] = e.team ? Json(*e.team) : Json(nullptr);
     } else {
@@ -132,20 +114,13 @@ planning::Plan parse_plan(const std::string& text, const std::string& source) {
     r.id = static_cast<planning::RobotId>(
         integer(detail::member(robots[i], "id", path, source), path + ".id", source));
     const Json& kind = detail::member(robots[i], "kind", path, source);
-    if (kind == "soll-e") {
-      r.kind = RobotKind::soll_e;
-    } else if (kind == "mmic-i") {
-      r.kind = RobotKind::mmic_i;
-    } else {
+    const auto kind_value =
+        kind.is_string() ? planning::robot_kind_named(kind.get<std::string>()) : std::nullopt;
+    if (!kind_value)
       throw FormatError(source, path + ".kind is neither \"soll-e\" nor \"mmic-i\"");
-    }
-    if (const auto it = robots[i].find("role"); it != robots[i].end() && it->is_string()) {
-      const std::string role = it->get<std::string>();
-      r.role = role == "cargo"    ? Role::cargo
-               : role == "crane"  ? Role::crane
-               : role == "bolter" ? Role::bolter
-                                  : Role::free;
-    }
+    r.kind = *kind_value;
+    if (const auto it = robots[i].find("role"); it != robots[i].end() && it->is_string())
+      r.role = planning::role_named(it->get<std::string>()).value_or(Role::free);
     if (const auto it = robots[i].find("team"); it != robots[i].end() && it->is_number_integer())
       r.team = it->get<int>();
     const Json& poses =
@@ -172,15 +147,10 @@ planning::Plan parse_plan(const std::string& text, const std::string& source) {
     PlanEvent e;
     e.t = integer(detail::member(events[i], "t", path, source), path + ".t", source);
     const Json& type = detail::member(events[i], "type", path, source);
-    if (type == "load") {
-      e.type = PlanEvent::load;
-    } else if (type == "handoff") {
-      e.type = PlanEvent::handoff;
-    } else if (type == "place") {
-      e.type = PlanEvent::place;
-    } else {
-      throw FormatError(source, path + ".type is not load, handoff or place");
-    }
+    const auto type_value =
+        type.is_string() ? planning::event_type_named(type.get<std::string>()) : std::nullopt;
+    if (!type_value) throw FormatError(source, path + ".type is not load, handoff or place");
+    e.type = *type_value;
     if (e.type != PlanEvent::place) {
       e.robot = static_cast<planning::RobotId>(
           integer(detail::member(events[i], "robot", path, source), path + ".robot", source));

@@ -113,10 +113,7 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
   });
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SweepResult& single = results[*single_sorted[runs[i].scenario]];
-    if (single.makespan) {
-      results[i].baseline =
-          static_cast<double>(*single.makespan) / static_cast<double>(runs[i].teams);
-    }
+    if (single.makespan) results[i].baseline = paper_baseline_steps(*single.makespan, runs[i].teams);
   }
   results.resize(runs.size());
   return results;

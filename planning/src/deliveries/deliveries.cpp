@@ -108,15 +108,7 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
     ++done[r];
     free_at.emplace(t + static_cast<std::int64_t>(path.poses.size()) - 1, r);
   }
-  for (const RobotTrajectory& robot : plan.robots) {
-    plan.makespan =
-        std::max<std::int64_t>(plan.makespan, static_cast<std::int64_t>(robot.stances.size()) - 1);
-  }
-  for (RobotTrajectory& robot : plan.robots)
-    robot.stances.resize(static_cast<std::size_t>(plan.makespan) + 1, endpoints[robot.id]);
-  std::sort(plan.events.begin(), plan.events.end(), [](const PlanEvent& a, const PlanEvent& b) {
-    return std::tie(a.t, a.robot, a.type) < std::tie(b.t, b.robot, b.type);
-  });
+  finish_plan(plan);
   if (stats) {
     stats->expansions = expansions;
     stats->planning_seconds =

@@ -3,41 +3,19 @@
 // order) or the lexicographic (z, y, x) order, with every path planned by Multi-Label A*.
 #pragma once
 
-#include <algorithm>
-#include <array>
 #include <cstdint>
-#include <span>
-#include <stdexcept>
+#include <optional>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "voxplan/error.hpp"
+#include "voxplan/graphs/build_order.hpp"
+#include "voxplan/planning/construction/figures.hpp"
+#include "voxplan/planning/construction/orders.hpp"
 #include "voxplan/planning/model/plan.hpp"
 #include "voxplan/planning/search/multi_label_astar.hpp"
 #include "voxplan/planning/site/site.hpp"
 
 namespace voxplan::planning {
-
-/// Which order the teams follow.
-enum class OrderKind : std::uint8_t {
-  paper,  ///< G_C: a team takes a node and builds it in its order (§III.C)
-  sorted  ///< the lexicographic baseline: voxels sorted by z, then y, then x (§IV)
-};
-std::string_view to_string(OrderKind kind);
-
-/// Thrown when the sorted order cannot build a configuration: some voxel above the first layer
-/// has no face-neighbour before it in (z, y, x) order, so it could never be attached (an overhang).
-class SortedOrderCannotBuild : public Error {
- public:
-  SortedOrderCannotBuild(const std::string& message, Cell cell)
-      : Error(message), cell_(cell) {}
-  /// The first such voxel in (z, y, x) order.
-  const Cell& cell() const { return cell_; }
-
- private:
-  Cell cell_;
-};
 
 /// Thrown when a build cannot be finished: no team can claim any voxel still to be built and
 /// nothing will change (no placement is pending, no team's robots can be sent home), or, with every
@@ -54,10 +32,6 @@ class BuildStalled : public Error {
  private:
   std::size_t unclaimed_;
 };
-
-/// The voxels of `target` in (z, y, x) order.
-/// @throws SortedOrderCannotBuild naming the first voxel that order could not attach. O(n log n).
-std::vector<Cell> sorted_build_order(const geometry::Configuration& target);
 
 /// Options of `plan_construction`.
 struct ConstructionOptions {
@@ -77,35 +51,6 @@ struct ConstructionOptions {
   std::int64_t depot_lead = 8;
 };
 
-/// Lower bounds on the build time (the step the last voxel is placed) that hold for every plan
-/// under the robot model on the site, whatever the order (docs/algorithms.md, "Bounds"):
-///  - depot: the single depot loads one voxel at a time, and each load holds the depot's cell for
-///    load + 2 steps (moving in and out); then the last voxel is still to be handed off and bolted;
-///  - work: each team's cargo robot carries its voxels one by one, each trip at least the load,
-///    the hand-off and the moves between the depot and the voxel there and back, shared evenly.
-struct BuildTimeBounds {
-  std::int64_t depot = 0;
-  std::int64_t work = 0;
-  std::int64_t lower() const { return std::max(depot, work); }
-};
-
-/// The bounds for `teams` teams whose cargo robots start at `cargo_endpoints` on `site`.
-/// O(n + endpoints).
-BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> cargo_endpoints,
-                                  std::size_t teams, const Timings& timings);
-
-/// How one role's robots spent the build time, as fractions of it, averaged over the role's robots:
-/// busy (moving or working: loading, handing off, holding, bolting), and waiting (standing still
-/// away from the endpoint, not working). The rest of the time they are parked at their endpoints.
-struct RoleUsage {
-  double busy = 0;
-  double waiting = 0;
-};
-
-/// Usage of each role (index: Role::cargo, crane, bolter) over steps [0, build_time), from the
-/// plan's trajectories and events alone. O(robots · build_time).
-std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time);
-
 /// The outcome of a build.
 struct ConstructionResult {
   Plan plan;
@@ -122,6 +67,8 @@ struct ConstructionResult {
   std::size_t failed_searches = 0;
   std::size_t undone_claims = 0;
   double planning_seconds = 0;
+  /// The paper's order: G_C and the order inside its nodes that the teams followed.
+  std::optional<graphs::BuildOrder> build_order;
 };
 
 /// Builds `scenario`'s target with `options.teams` teams (§III.C, §IV).
@@ -146,5 +93,23 @@ struct ConstructionResult {
 ///         configuration with no valid order; std::invalid_argument for no teams or moves longer
 ///         than one step; BuildStalled if the build cannot be finished.
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
+
+/// The paper's baseline of a build (§IV.A): the build time of one team on the sorted order,
+/// divided by the teams — "an estimated lower bound if none of the teams would interfere", not a
+/// true one (build_time_bounds is). `steps` is unset, and `unavailable` says why, when the sorted
+/// order cannot build the target.
+struct PaperBaseline {
+  std::optional<double> steps;
+  std::string unavailable;
+};
+
+/// The baseline for `single_team_sorted` steps shared by `teams` teams. @pre teams >= 1. O(1).
+double paper_baseline_steps(std::int64_t single_team_sorted, std::size_t teams);
+
+/// The baseline of `built`, a build of `scenario` with `options`: `built` itself when it is one
+/// team on the sorted order, else a single-team sorted build with the same seed and model.
+/// @throws what plan_construction throws, but SortedOrderCannotBuild (reported in the result).
+PaperBaseline paper_baseline(const Scenario& scenario, const ConstructionOptions& options,
+                             const ConstructionResult& built);
 
 }  // namespace voxplan::planning

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "voxplan/planning/model/pose_graph.hpp"
@@ -12,6 +13,14 @@ namespace voxplan::planning {
 
 enum class RobotKind : std::uint8_t { soll_e, mmic_i };
 enum class Role : std::uint8_t { cargo, crane, bolter, free };
+
+/// The names of robot kinds, roles and event types in plan files and summaries: "soll-e",
+/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place".
+std::string_view to_string(RobotKind kind);
+std::string_view to_string(Role role);
+/// The value named `name`, or nullopt.
+std::optional<RobotKind> robot_kind_named(std::string_view name);
+std::optional<Role> role_named(std::string_view name);
 
 /// One robot's trajectory: its pose at t = 0, 1, ..., makespan (stances for a SOLL-E, cells for an
 /// MMIC-I). It starts and ends at its dedicated endpoint.
@@ -49,5 +58,14 @@ struct Plan {
   std::vector<RobotTrajectory> robots;
   std::vector<PlanEvent> events;
 };
+
+std::string_view to_string(PlanEvent::Type type);
+std::optional<PlanEvent::Type> event_type_named(std::string_view name);
+
+/// Ends a plan every planner builds the same way: the makespan is the longest trajectory, every
+/// trajectory is padded to it with its last pose (the robot waits at its endpoint), and the events
+/// are sorted by step (stable: events of one step keep the order they were recorded in).
+/// O(robots · makespan + events log events).
+void finish_plan(Plan& plan);
 
 }  // namespace voxplan::planning

@@ -1,0 +1,696 @@
+#include "builder.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <random>
+#include <span>
+#include <type_traits>
+
+#include "order_policy.hpp"
+#include "voxplan/planning/search/reachability.hpp"
+#include "voxplan/planning/search/reserve_path.hpp"
+#include "voxplan/planning/search/robot_spaces.hpp"
+#include "voxplan/planning/site/depot.hpp"
+
+namespace voxplan::planning::detail {
+
+namespace {
+
+using geometry::Cell;
+using geometry::Direction;
+using geometry::VoxelId;
+
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+/// Expansions a search may take before its request is checked for reachability.
+constexpr std::size_t kQuickSearch = 10'000;
+/// Crane stances of each group (preferred, fallback) a placement tries before the claim is undone
+/// (see Builder::send_crane_and_cargo).
+constexpr int kCraneAttempts = 3;
+/// Claims a free team tries and sees undone before it waits for a change (see claim_first_ready).
+constexpr int kClaimAttempts = 3;
+
+/// How a search for one robot ended (docs/robot-model.md, "Never blocked for good").
+enum class SearchOutcome : std::uint8_t {
+  solved,
+  out_of_budget,  ///< not within the search limits: it may succeed later
+  walled_in,      ///< the goals lie outside the start's part of the pose graph, for now
+  no_path,        ///< no path at any time with the current reservations
+};
+
+/// A path, or why there is none for now.
+template <class Pose>
+struct Leg {
+  SearchOutcome outcome = SearchOutcome::no_path;
+  MultiLabelPath<Pose> path;
+  explicit operator bool() const { return outcome == SearchOutcome::solved; }
+  /// Failed for good with the current reservations, not only for lack of expansions.
+  bool is_blocked() const {
+    return outcome == SearchOutcome::walled_in || outcome == SearchOutcome::no_path;
+  }
+  std::int64_t arrival(std::int64_t start) const {
+    return start + static_cast<std::int64_t>(path.poses.size()) - 1;
+  }
+};
+
+/// One robot of a team: its trajectory so far and when it is next free.
+template <class Pose>
+struct Member {
+  RobotId id = 0;
+  Pose endpoint;
+  std::vector<Pose>* line = nullptr;  // the plan's trajectory of this robot
+  std::int64_t available = 0;         // first step it may be given a new path from
+  bool parked = false;                // its last path ends parked away from its endpoint
+  const Pose& at(std::int64_t t) const {
+    return (*line)[static_cast<std::size_t>(
+        std::min<std::int64_t>(t, static_cast<std::int64_t>(line->size()) - 1))];
+  }
+};
+
+/// What a robot had planned from `start` on, to undo a claim: the poses from index `kept` on of
+/// its trajectory (the ones before never change), and whether it was parked at the end.
+template <class Pose>
+struct Saved {
+  std::int64_t start = 0;
+  std::size_t kept = 0;
+  std::vector<Pose> tail;
+  bool parked = false;
+  Saved(const Member<Pose>& robot, std::int64_t from)
+      : start(from),
+        kept(std::min(robot.line->size(), static_cast<std::size_t>(from))),
+        tail(robot.line->begin() + static_cast<std::ptrdiff_t>(kept), robot.line->end()),
+        parked(robot.parked) {}
+};
+
+struct Team {
+  Member<Stance> cargo, crane;
+  Member<Cell> bolter;
+  bool is_parked() const { return cargo.parked || crane.parked || bolter.parked; }
+};
+
+/// Where one placement can happen, as found on the current structure.
+struct PlacementSite {
+  std::vector<Cell> bolter_cells;
+  /// The first `preferred` stand outside cells still to be built (all of them if none does); the
+  /// rest are the fallback.
+  std::vector<Stance> crane_stances;
+  std::vector<std::vector<Stance>> handoffs;  // per crane stance
+  std::size_t preferred = 0;
+};
+
+/// The bolter's and the crane's paths to the site and the cargo robot's trip: one placement.
+struct Delivery {
+  std::int64_t loaded_at = 0;
+  std::int64_t handed_at = 0;
+};
+
+/// Builds a target with teams, one placement at a time (docs/robot-model.md, "Construction by
+/// teams"): each step of the algorithm is a method with the step's name; the state of the build
+/// lives in the object, the searches return their outcome.
+class Builder {
+ public:
+  Builder(const Scenario& scenario, const ConstructionOptions& options)
+      : options_(options),
+        site_(site_for_robots(scenario, 2 * options.teams)),
+        structure_(site_),
+        soll_(structure_.bounds().first, structure_.bounds().second),
+        crawl_(structure_.bounds().first, structure_.bounds().second),
+        solle_space_{structure_, options.model.soll_e},
+        crawler_space_{structure_},
+        depot_({}, options.depot_lead) {}
+
+  ConstructionResult run();
+
+ private:
+  const Timings& timings() const { return options_.model.timings; }
+
+  // Setting up.
+  void set_up_order();
+  void set_up_teams();
+
+  // The build: teams claim voxels until every voxel is claimed, then everyone goes home.
+  void claim_every_voxel();
+  void send_everyone_home();
+  ConstructionResult result(std::chrono::steady_clock::time_point started);
+
+  // One claim: choose a voxel (try_claim, claim_first_ready), find its site, place it.
+  bool try_claim(std::size_t team, std::int64_t now);
+  bool claim_first_ready(std::size_t team, std::int64_t now, const ClaimList& list);
+  std::optional<PlacementSite> find_site(const Cell& cell, const Team& team) const;
+
+  // One placement, step by step (the steps of docs/robot-model.md).
+  bool place(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now);
+  std::int64_t close_cell(const Cell& cell);
+  Leg<Cell> send_bolter(Team& team, const PlacementSite& site, std::int64_t start);
+  std::optional<Delivery> send_crane_and_cargo(Team& team, const PlacementSite& site,
+                                               std::int64_t bolter_arrival,
+                                               std::int64_t cell_ready, std::int64_t now,
+                                               const Saved<Stance>& crane_before);
+  Leg<Stance> send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
+                         std::int64_t now);
+  void record_bolting(std::size_t team, VoxelId voxel, const Delivery& delivery);
+  void undo_claim(const Cell& cell);
+  bool send_home(std::size_t team, std::int64_t now);
+  void apply_placements_until(std::int64_t t);
+
+  // Searches and reservations.
+  template <class Space, class Pose>
+  Leg<Pose> plan(const Space& space, ReservationTable& table, Member<Pose>& robot,
+                 std::int64_t start, MultiLabelRequest<Pose> request, bool park);
+  template <class Space, class Pose>
+  Leg<Pose> search(const Space& space, const ReservationTable& table, const Member<Pose>& robot,
+                   const MultiLabelRequest<Pose>& request, bool park);
+  template <class Pose>
+  void park_at(ReservationTable& table, const Member<Pose>& robot, const Pose& pose,
+               std::int64_t from);
+  template <class Space, class Pose>
+  void restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved);
+
+  ConstructionOptions options_;
+  Scenario site_;
+  Structure structure_;
+  ReservationTable soll_;   // SOLL-E bodies and cells receiving voxels (empty cells)
+  ReservationTable crawl_;  // MMIC-Is (occupied cells); the two kinds never share a cell
+  SolleSpace solle_space_;
+  CrawlerSpace crawler_space_;
+  DepotPacer depot_;
+  Plan plan_;
+  std::vector<Team> teams_;
+  std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
+
+  // The target and the progress of the build.
+  std::vector<Cell> cells_;    // by VoxelId
+  std::vector<char> placed_;   // by VoxelId: part of the structure
+  std::vector<char> claimed_;  // by VoxelId
+  std::unique_ptr<OrderPolicy> order_;
+  // Something changed — a placement, a claim, robots sent home — since epoch_ began; a voxel
+  // whose claim was undone in the current epoch is not tried again in it.
+  std::uint64_t epoch_ = 0;
+  std::vector<std::uint64_t> failed_in_epoch_;       // by VoxelId
+  using Pending = std::pair<std::int64_t, VoxelId>;  // placed at, voxel
+  std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending_;
+  std::int64_t build_time_ = 0;
+};
+
+// --- Setting up ---------------------------------------------------------------------------
+
+void Builder::set_up_order() {
+  const geometry::Configuration& target = site_.target;
+  cells_.assign(target.cells().begin(), target.cells().end());
+  placed_.assign(cells_.size(), 0);
+  claimed_.assign(cells_.size(), 0);
+  failed_in_epoch_.assign(cells_.size(), std::numeric_limits<std::uint64_t>::max());
+  order_ = make_order_policy(options_.order, target, options_.teams, placed_);
+}
+
+void Builder::set_up_teams() {
+  std::vector<Stance> endpoints = robot_endpoints(site_, structure_, 2 * options_.teams);
+  if (site_.endpoints.empty()) {  // rim slots are drawn; endpoints the user lists go in order
+    std::mt19937_64 rng(options_.seed);
+    std::shuffle(endpoints.begin(), endpoints.end(), rng);
+  }
+  std::vector<Stance> loading = depot_stances(structure_, site_.depot, options_.model.soll_e);
+  if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
+  depot_ = DepotPacer(std::move(loading), options_.depot_lead);
+
+  plan_.scenario = site_.name;
+  plan_.base = site_.base;
+  plan_.depot = site_.depot;
+  plan_.timings = timings();
+  plan_.prebuilt = false;
+  plan_.robots.resize(3 * options_.teams);
+  teams_.resize(options_.teams);
+  for (std::size_t k = 0; k < options_.teams; ++k) {
+    const Stance cargo_end = endpoints[2 * k], crane_end = endpoints[2 * k + 1];
+    const Cell bolter_end = crane_end.a.cell;  // a base cell under the crane's endpoint
+    const auto id = static_cast<RobotId>(3 * k);
+    const std::array<Role, 3> roles{Role::cargo, Role::crane, Role::bolter};
+    for (std::size_t j = 0; j < 3; ++j) {
+      RobotTrajectory& r = plan_.robots[3 * k + j];
+      r.id = id + static_cast<RobotId>(j);
+      r.role = roles[j];
+      r.team = static_cast<int>(k);
+      r.kind = j == 2 ? RobotKind::mmic_i : RobotKind::soll_e;
+    }
+    plan_.robots[3 * k].stances = {cargo_end};
+    plan_.robots[3 * k + 1].stances = {crane_end};
+    plan_.robots[3 * k + 2].cells = {bolter_end};
+    Team& team = teams_[k];
+    team.cargo = {id, cargo_end, &plan_.robots[3 * k].stances, 0};
+    team.crane = {id + 1, crane_end, &plan_.robots[3 * k + 1].stances, 0};
+    team.bolter = {id + 2, bolter_end, &plan_.robots[3 * k + 2].cells, 0};
+    for (const Cell& c : stance_cells(cargo_end)) soll_.reserve_endpoint(c, id);
+    for (const Cell& c : stance_cells(crane_end)) soll_.reserve_endpoint(c, id + 1);
+    crawl_.reserve_endpoint(bolter_end, id + 2);
+  }
+}
+
+// --- The build ----------------------------------------------------------------------------
+
+ConstructionResult Builder::run() {
+  const auto started = std::chrono::steady_clock::now();
+  if (timings().move != 1)
+    throw std::invalid_argument("the planner supports moves of one step only (timings.move = 1)");
+  set_up_order();
+  set_up_teams();
+  claim_every_voxel();
+  send_everyone_home();
+  apply_placements_until(kNever);
+  finish_plan(plan_);
+  return result(started);
+}
+
+// Teams in the order they become free (ties by index) claim voxels; teams with nothing to do wait
+// for the next placement, which may make a voxel or a node available.
+void Builder::claim_every_voxel() {
+  using Free = std::pair<std::int64_t, std::size_t>;
+  std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
+  for (std::size_t k = 0; k < teams_.size(); ++k) free_at.emplace(0, k);
+  std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
+  std::size_t claimed = 0;
+  while (claimed < cells_.size()) {
+    if (free_at.empty()) {
+      throw BuildStalled("the build stalled with " + std::to_string(cells_.size() - claimed) +
+                             " voxels unclaimed: no team can place any of them",
+                         cells_.size() - claimed);
+    }
+    const auto [now, k] = free_at.top();
+    free_at.pop();
+    // The depot serves one cargo robot at a time: a team claims its next voxel only when its
+    // cargo robot could reach the depot about when it frees up — claiming earlier would only
+    // park its crane and bolter at the site, in everyone's way, for the length of the queue.
+    if (const std::int64_t when = depot_.earliest_departure(teams_[k].cargo.at(now)); when > now) {
+      free_at.emplace(when, k);
+      continue;
+    }
+    apply_placements_until(now);
+    if (try_claim(k, now)) {
+      ++claimed;
+      free_at.emplace(teams_[k].cargo.available, k);
+      for (const std::size_t waiting : idle) free_at.emplace(pending_.top().first, waiting);
+      idle.clear();
+      continue;
+    }
+    // Nothing to do now: the team's robots go home, out of everyone's way; teams waiting for a
+    // change try again (the robots that left may have stood where they wanted to build).
+    if (send_home(k, now)) {
+      for (const std::size_t waiting : idle) free_at.emplace(now, waiting);
+      idle.clear();
+      free_at.emplace(now, k);  // its own robots may have been in its way
+    } else if (!pending_.empty()) {
+      free_at.emplace(pending_.top().first, k);  // the structure changes next then
+    } else {
+      idle.push_back(k);
+    }
+  }
+}
+
+// Everyone home, in the order they are free; a robot walled in by parked ones tries again once
+// they have left.
+void Builder::send_everyone_home() {
+  std::vector<std::pair<std::int64_t, std::size_t>> last;
+  for (std::size_t k = 0; k < teams_.size(); ++k) last.emplace_back(teams_[k].cargo.available, k);
+  std::sort(last.begin(), last.end());
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (const auto& [t, k] : last) progress |= teams_[k].is_parked() && send_home(k, t);
+  }
+  for (std::size_t k = 0; k < teams_.size(); ++k) {
+    if (teams_[k].is_parked())
+      throw BuildStalled("team " + std::to_string(k) + " cannot get back to its endpoints", 0);
+  }
+}
+
+ConstructionResult Builder::result(std::chrono::steady_clock::time_point started) {
+  ConstructionResult result;
+  std::vector<Stance> cargo_endpoints;
+  for (const Team& team : teams_) cargo_endpoints.push_back(team.cargo.endpoint);
+  result.bounds = build_time_bounds(site_, cargo_endpoints, teams_.size(), timings());
+  result.plan = std::move(plan_);
+  result.site = std::move(site_);
+  result.build_time = build_time_;
+  result.searches = searches_;
+  result.expansions = expansions_;
+  result.failed_searches = failed_searches_;
+  result.undone_claims = undone_claims_;
+  if (const graphs::BuildOrder* order = order_->build_order()) result.build_order = *order;
+  result.planning_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+// --- One claim ----------------------------------------------------------------------------
+
+bool Builder::try_claim(std::size_t k, std::int64_t now) {
+  const std::optional<ClaimList> list = order_->claimable(k);
+  if (!list || !claim_first_ready(k, now, *list)) return false;
+  order_->claimed(k);
+  return true;
+}
+
+// Claims the first unclaimed voxel of the list that is ready and can be served now.
+bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList& list) {
+  std::size_t& first = *list.first_unclaimed;
+  while (first < list.voxels.size() && claimed_[list.voxels[first]]) ++first;
+  int attempts = 0;  // claims undone because robots are in the way: wait for a change
+  for (std::size_t i = first; i < list.voxels.size(); ++i) {
+    const VoxelId v = list.voxels[i];
+    if (claimed_[v] || failed_in_epoch_[v] == epoch_ || !order_->is_ready(v)) continue;
+    if (const auto site = find_site(cells_[v], teams_[k])) {
+      if (place(k, v, *site, now)) return true;
+      // Undone: no team is likely to do better until something changes (a placement, a robot
+      // leaving a park), so no one tries this voxel again before that.
+      failed_in_epoch_[v] = epoch_;
+      if (++attempts == kClaimAttempts) return false;
+    }
+  }
+  return false;
+}
+
+namespace {
+// Eventually free for `owner`: no other owner holds the cell for ever.
+bool eventually_free(const ReservationTable& table, const Cell& c, RobotId owner) {
+  return table.is_free_from(c, kForever - 1, owner);
+}
+}  // namespace
+
+std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& team) const {
+  if (soll_.free_for_ever_from(cell) == kForever) return std::nullopt;
+  PlacementSite site;
+  for (const Direction d : geometry::kDirections) {
+    const Cell c = geometry::neighbour(cell, d);
+    if (structure_.is_occupied(c) && eventually_free(crawl_, c, team.bolter.id))
+      site.bolter_cells.push_back(c);
+  }
+  if (site.bolter_cells.empty()) return std::nullopt;
+  // Robots park at these stances: never on the voxel's cell, the partner's cells or the depot.
+  const Cell depot{site_.depot.x, site_.depot.y, 1};
+  auto usable = [&](const Stance& s, RobotId owner, const std::vector<Cell>& avoid) {
+    for (const Cell& c : stance_cells(s)) {
+      if (c == cell || c == depot || std::find(avoid.begin(), avoid.end(), c) != avoid.end())
+        return false;
+      if (!eventually_free(soll_, c, owner)) return false;
+    }
+    return true;
+  };
+  // Robots parked in cells still to be built hold the build up: prefer stances outside them.
+  auto in_the_way = [&](const Stance& s) {
+    for (const Cell& c : stance_cells(s)) {
+      const VoxelId u = site_.target.find(c);
+      if (u != geometry::kNoVoxel && !placed_[u]) return true;
+    }
+    return false;
+  };
+  std::vector<Stance> candidates = crane_stances(structure_, cell, options_.model.soll_e);
+  std::stable_partition(candidates.begin(), candidates.end(),
+                        [&](const Stance& s) { return !in_the_way(s); });
+  for (const Stance& crane : candidates) {
+    if (!usable(crane, team.crane.id, {})) continue;
+    const std::vector<Cell> crane_cells = stance_cells(crane);
+    std::vector<Stance> handoffs;
+    for (const Cell& k : crane_cells) {
+      for (const Stance& s : handoff_stances(structure_, k, options_.model.soll_e)) {
+        if (usable(s, team.cargo.id, crane_cells) &&
+            std::find(handoffs.begin(), handoffs.end(), s) == handoffs.end())
+          handoffs.push_back(s);
+      }
+    }
+    if (handoffs.empty()) continue;
+    std::stable_partition(handoffs.begin(), handoffs.end(),
+                          [&](const Stance& s) { return !in_the_way(s); });
+    if (!in_the_way(handoffs[0])) {
+      handoffs.erase(std::find_if(handoffs.begin(), handoffs.end(), in_the_way), handoffs.end());
+    }
+    site.crane_stances.push_back(crane);
+    site.handoffs.push_back(std::move(handoffs));
+  }
+  if (site.crane_stances.empty()) return std::nullopt;
+  site.preferred = static_cast<std::size_t>(
+      std::find_if(site.crane_stances.begin(), site.crane_stances.end(), in_the_way) -
+      site.crane_stances.begin());
+  if (site.preferred == 0) site.preferred = site.crane_stances.size();
+  return site;
+}
+
+// --- One placement ------------------------------------------------------------------------
+
+// Claim, bolter, crane, cargo, bolting — or, if a robot cannot be served for now, the claim is
+// given up and every reservation it made is undone.
+bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std::int64_t now) {
+  Team& team = teams_[k];
+  const Cell cell = cells_[voxel];
+  const std::int64_t cell_ready = close_cell(cell);
+  const std::int64_t bolter_start = std::max(now, team.bolter.available);
+  const Saved<Cell> bolter_before(team.bolter, bolter_start);
+  const Saved<Stance> crane_before(team.crane, std::max(now, team.crane.available));
+  const Leg<Cell> bolter = send_bolter(team, site, bolter_start);
+  std::optional<Delivery> delivery;
+  if (bolter) {
+    delivery = send_crane_and_cargo(team, site, bolter.arrival(bolter_start), cell_ready, now,
+                                    crane_before);
+  }
+  if (!delivery) {
+    if (bolter) restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
+    undo_claim(cell);
+    return false;
+  }
+  record_bolting(k, voxel, *delivery);
+  return true;
+}
+
+// Claim: the cell is closed to SOLL-E bodies from the first tick nobody holds it any more (so no
+// later path puts a foot on a face it will cover). Returns the first step it is free for the voxel.
+std::int64_t Builder::close_cell(const Cell& cell) {
+  const Tick closed_from = soll_.free_for_ever_from(cell);
+  soll_.reserve_from(cell, closed_from, kStructureOwner);
+  return (closed_from + 1) / 2;
+}
+
+// Bolter: to an occupied cell face-adjacent to the voxel, where it parks.
+Leg<Cell> Builder::send_bolter(Team& team, const PlacementSite& site, std::int64_t start) {
+  MultiLabelRequest<Cell> request;
+  request.park = site.bolter_cells;
+  return plan(crawler_space_, crawl_, team.bolter, start, request, true);
+}
+
+// Crane, then cargo. The crane parks at the preferred stance it reaches first; if the cargo robot
+// then can never hand off to it (the crane down in a pit walls its own hand-off stances in, say),
+// the crane tries the site without that stance, a few times, and then the fallback stances (in
+// cells still to be built) the same way. A search that only ran out of expansions ends the claim.
+// On failure the crane's reservations are restored.
+std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const PlacementSite& site,
+                                                      std::int64_t bolter_arrival,
+                                                      std::int64_t cell_ready, std::int64_t now,
+                                                      const Saved<Stance>& crane_before) {
+  const Timings& time = timings();
+  const std::span<const Stance> stances(site.crane_stances);
+  const std::array groups{stances.first(site.preferred), stances.subspan(site.preferred)};
+  for (const std::span<const Stance> group : groups) {
+    std::vector<Stance> choices(group.begin(), group.end());
+    for (int attempt = 0; attempt < kCraneAttempts && !choices.empty(); ++attempt) {
+      MultiLabelRequest<Stance> crane_request;
+      crane_request.park = choices;
+      const Leg<Stance> crane =
+          plan(solle_space_, soll_, team.crane, crane_before.start, crane_request, true);
+      if (!crane) {
+        if (crane.is_blocked()) break;  // walled off from this group: try the next
+        return std::nullopt;
+      }
+      const Stance crane_stance = crane.path.poses.back();
+      const auto chosen = static_cast<std::size_t>(
+          std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
+          site.crane_stances.begin());
+      // The cargo robot hands off once crane and bolter are in place.
+      const std::int64_t ready = std::max(
+          {crane.arrival(crane_before.start), bolter_arrival - time.handoff, cell_ready});
+      const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now);
+      if (cargo) return Delivery{cargo.path.goal_times[0], cargo.path.goal_times[1]};
+      restore<SolleSpace>(soll_, team.crane, crane_before);
+      // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that only
+      // ran out of search (late, or held up in traffic) will not do better with the crane
+      // elsewhere.
+      if (!cargo.is_blocked()) return std::nullopt;
+      std::erase(choices, crane_stance);
+    }
+  }
+  return std::nullopt;
+}
+
+// Cargo: from where it is to the depot (load), then to a hand-off stance, where the hand-off starts
+// once crane and bolter are in place (`ready`), then on towards its endpoint. It sets out so as to
+// reach the hand-off about then (the depot's own pacing is already in the claim's time).
+Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
+                                std::int64_t ready, std::int64_t now) {
+  const Timings& time = timings();
+  const std::vector<Stance>& loading = depot_.loading_stances();
+  const Stance from = team.cargo.at(now);
+  const std::int64_t to_depot = fewest_moves({&from, 1}, loading);
+  const std::int64_t to_handoff = fewest_moves(loading, handoffs);
+  const std::int64_t start =
+      std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
+  MultiLabelRequest<Stance> request;
+  request.goals = {{loading, time.load}, {handoffs, time.handoff, ready}};
+  return plan(solle_space_, soll_, team.cargo, start, request, false);
+}
+
+// Bolting: the crane holds still from the hand-off to the end of the bolting, the bolter bolts;
+// from then on the voxel is part of the structure. All three stay parked — crane and bolter at
+// least until the voxel is bolted — until the team's next placement replans them, or send_home
+// when the team has nothing to do.
+void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& delivery) {
+  Team& team = teams_[k];
+  const Cell cell = cells_[voxel];
+  const Timings& time = timings();
+  depot_.record_load(delivery.loaded_at, time.load);
+  const std::int64_t placed_at = delivery.handed_at + time.handoff + time.bolt;
+  team.crane.available = team.bolter.available = placed_at;
+  team.cargo.available = delivery.handed_at + time.handoff;
+  plan_.events.push_back({delivery.loaded_at, PlanEvent::load, team.cargo.id, std::nullopt, cell});
+  plan_.events.push_back(
+      {delivery.handed_at, PlanEvent::handoff, team.cargo.id, std::nullopt, cell});
+  plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
+  pending_.emplace(placed_at, voxel);
+  ++epoch_;
+  build_time_ = std::max(build_time_, placed_at);
+  claimed_[voxel] = 1;
+}
+
+// Release: a claim given up opens its cell again.
+void Builder::undo_claim(const Cell& cell) {
+  soll_.cancel_permanent(cell, kStructureOwner);
+  ++undone_claims_;
+}
+
+bool Builder::send_home(std::size_t k, std::int64_t now) {
+  Team& team = teams_[k];
+  bool moved = false;
+  if (team.cargo.parked)
+    moved |= static_cast<bool>(
+        plan(solle_space_, soll_, team.cargo, std::max(now, team.cargo.available), {}, false));
+  if (team.crane.parked)
+    moved |= static_cast<bool>(
+        plan(solle_space_, soll_, team.crane, std::max(now, team.crane.available), {}, false));
+  if (team.bolter.parked)
+    moved |= static_cast<bool>(plan(crawler_space_, crawl_, team.bolter,
+                                    std::max(now, team.bolter.available), {}, false));
+  if (moved) ++epoch_;
+  return moved;
+}
+
+void Builder::apply_placements_until(std::int64_t t) {
+  while (!pending_.empty() && pending_.top().first <= t) {
+    const VoxelId v = pending_.top().second;
+    pending_.pop();
+    structure_.place(cells_[v]);
+    placed_[v] = 1;
+    ++epoch_;
+    order_->placed(v);
+  }
+}
+
+// --- Searches and reservations ------------------------------------------------------------
+
+// Plans `robot`'s path from `start`, keeping its trajectory up to `start` (standing at its end if
+// it ended earlier) and replacing the rest; a robot that cannot be served for now is left as it
+// was (its reservations restored).
+template <class Space, class Pose>
+Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose>& robot,
+                        std::int64_t start, MultiLabelRequest<Pose> request, bool park) {
+  request.start = robot.at(start);
+  request.start_time = start;
+  request.endpoint = robot.endpoint;
+  const Saved<Pose> before(robot, start);
+  std::vector<Pose>& line = *robot.line;
+  while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
+  line.resize(static_cast<std::size_t>(start) + 1);
+  table.release_from(robot.id, move_after(start));
+  Leg<Pose> leg = search(space, table, robot, request, park);
+  if (!leg) {
+    ++failed_searches_;
+    restore<Space>(table, robot, before);
+    return leg;
+  }
+  reserve_path<Space>(table, leg.path.poses, start, robot.id);
+  robot.parked = park;
+  if (park) park_at(table, robot, leg.path.poses.back(), leg.arrival(start));
+  line.insert(line.end(), leg.path.poses.begin() + 1, leg.path.poses.end());
+  return leg;
+}
+
+// Most searches need few expansions. One that needs more may be hopeless — robots parked for ever
+// (for now) can wall a goal off, and the search would wait in vain until its limit — so that is
+// checked first (a search of the pose graph without time), then the search goes on. A robot going
+// to park next to a voxel is the one most often walled in (by parked robots around the voxels being
+// built), so its request is checked before any search.
+template <class Space, class Pose>
+Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
+                          const Member<Pose>& robot, const MultiLabelRequest<Pose>& request,
+                          bool park) {
+  Leg<Pose> leg;
+  ++searches_;
+  if (park && !reachable_eventually(space, request, table, robot.id)) {
+    leg.outcome = SearchOutcome::walled_in;
+    return leg;
+  }
+  const SearchLimits& limits = request.goals.empty() ? options_.limits : options_.trip_limits;
+  SearchLimits quick = limits;
+  quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
+  leg.path = multi_label_astar(space, request, table, robot.id, quick);
+  expansions_ += leg.path.expansions;
+  if (leg.path.status.code == PlannerStatus::expansion_limit &&
+      limits.max_expansions > kQuickSearch) {
+    if (!park && !reachable_eventually(space, request, table, robot.id)) {
+      leg.outcome = SearchOutcome::walled_in;
+      return leg;
+    }
+    leg.path = multi_label_astar(space, request, table, robot.id, limits);
+    expansions_ += leg.path.expansions;
+  }
+  // No path through space and time (the search covers all of time): not with these reservations.
+  leg.outcome = leg.path.status            ? SearchOutcome::solved
+                : leg.path.status.is_no_path() ? SearchOutcome::no_path
+                                               : SearchOutcome::out_of_budget;
+  return leg;
+}
+
+template <class Pose>
+void Builder::park_at(ReservationTable& table, const Member<Pose>& robot, const Pose& pose,
+                      std::int64_t from) {
+  std::vector<Cell> cells;
+  if constexpr (std::is_same_v<Pose, Stance>) {
+    SolleSpace::cells(pose, cells);
+  } else {
+    CrawlerSpace::cells(pose, cells);
+  }
+  for (const Cell& c : cells) {
+    if (!table.reserve_from(c, instant(from), robot.id))
+      throw std::logic_error("robot " + std::to_string(robot.id) + " cannot park where planned");
+  }
+}
+
+template <class Space, class Pose>
+void Builder::restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved) {
+  table.release_from(robot.id, move_after(saved.start));
+  std::vector<Pose>& line = *robot.line;
+  line.resize(saved.kept);
+  line.insert(line.end(), saved.tail.begin(), saved.tail.end());
+  robot.parked = saved.parked;
+  const auto last = static_cast<std::int64_t>(line.size()) - 1;
+  if (last > saved.start) {
+    const std::vector<Pose> rest(line.begin() + saved.start, line.end());
+    reserve_path<Space>(table, rest, saved.start, robot.id);
+  }
+  if (saved.parked) park_at(table, robot, line.back(), std::max(last, saved.start));
+}
+
+}  // namespace
+
+ConstructionResult build_with_teams(const Scenario& scenario, const ConstructionOptions& options) {
+  return Builder(scenario, options).run();
+}
+
+}  // namespace voxplan::planning::detail

@@ -1,0 +1,121 @@
+#include "voxplan/planning/construction/figures.hpp"
+
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace voxplan::planning {
+
+namespace {
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+}  // namespace
+
+BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> cargo_endpoints,
+                                  std::size_t teams, const Timings& timings) {
+  BuildTimeBounds bounds;
+  const auto cells = site.target.cells();
+  if (cells.empty() || teams == 0) return bounds;
+  const Cell depot{site.depot.x, site.depot.y, 1};  // the cell a loading robot's foot faces into
+  // Moves from a loading stance to a hand-off stance for v: a loading robot has a cell at `depot`
+  // and its other cell within 2 of it; a hand-off stance has a cell within 2 of v (next to the
+  // crane, next to v); a move keeps one cell and puts the other within 2 of it, so the nearest
+  // cell to v gets at most 2 closer per move.
+  auto trip = [&](const Cell& v) -> std::int64_t {
+    return std::max(0, (geometry::manhattan_distance(depot, v) - 4 + 1) / 2);
+  };
+  // First arrival at a loading stance.
+  std::int64_t first = kNever;
+  const Face depot_top{{site.depot.x, site.depot.y, 0}, Direction::plus_z};
+  for (const Stance& s : cargo_endpoints) {
+    const int d = std::min(face_distance(s.a, depot_top),
+                           face_distance(s.b, depot_top));
+    first = std::min<std::int64_t>(first, (d + 3) / 4);
+  }
+  if (first == kNever) first = 0;
+  std::int64_t nearest = kNever, farthest = 0, total = 0;
+  int closest_to_depot = std::numeric_limits<int>::max();
+  for (const Cell& v : cells) {
+    const std::int64_t m = trip(v);
+    nearest = std::min(nearest, m);
+    farthest = std::max(farthest, m);
+    total += timings.load + timings.handoff + 2 * m;
+    closest_to_depot = std::min(closest_to_depot, geometry::manhattan_distance(depot, v));
+  }
+  // A loading robot holds the depot cell from the move in to the move out: load + 2 steps between
+  // consecutive loads, unless a robot could hand off without leaving the depot cell (only when a
+  // voxel lies within 2 of it), then load + hand-off.
+  const std::int64_t gap =
+      timings.load + (closest_to_depot > 2 ? 2 : std::min(2, std::max(1, timings.handoff)));
+  const auto n = static_cast<std::int64_t>(cells.size());
+  bounds.depot = first + (n - 1) * gap + timings.load + nearest + timings.handoff + timings.bolt;
+  const auto k = static_cast<std::int64_t>(teams);
+  const std::int64_t shared = total - k * farthest;
+  bounds.work = first + timings.bolt + std::max<std::int64_t>(0, (shared + k - 1) / k);
+  bounds.work = std::max(bounds.work, first + timings.load + nearest + timings.handoff + timings.bolt);
+  return bounds;
+}
+
+std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
+  std::array<RoleUsage, 3> usage{};
+  if (build_time <= 0) return usage;
+  const auto steps = static_cast<std::size_t>(build_time);
+  // Working steps from the events: loads and hand-offs of the cargo robots; for each placement,
+  // the crane from the hand-off to the end of the bolting and the bolter during the bolting.
+  std::vector<std::vector<char>> working(plan.robots.size(), std::vector<char>(steps, 0));
+  auto mark = [&](std::size_t r, std::int64_t from, std::int64_t to) {
+    for (std::int64_t t = std::max<std::int64_t>(0, from); t < to && t < build_time; ++t)
+      working[r][static_cast<std::size_t>(t)] = 1;
+  };
+  std::unordered_map<RobotId, std::size_t> by_id;
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) by_id[plan.robots[i].id] = i;
+  // The last hand-off of each team's cargo robot, to find the crane's holding interval.
+  std::unordered_map<int, std::int64_t> last_handoff;
+  for (const PlanEvent& e : plan.events) {
+    if (e.type == PlanEvent::load || e.type == PlanEvent::handoff) {
+      const auto it = by_id.find(e.robot);
+      if (it == by_id.end()) continue;
+      const int duration = e.type == PlanEvent::load ? plan.timings.load : plan.timings.handoff;
+      mark(it->second, e.t, e.t + duration);
+      if (e.type == PlanEvent::handoff && plan.robots[it->second].team)
+        last_handoff[*plan.robots[it->second].team] = e.t;
+    } else if (e.team) {
+      const std::int64_t start =
+          last_handoff.count(*e.team) ? last_handoff[*e.team] : e.t - plan.timings.bolt;
+      for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+        const RobotTrajectory& r = plan.robots[i];
+        if (r.team != e.team) continue;
+        if (r.role == Role::crane) mark(i, start, e.t);
+        if (r.role == Role::bolter) mark(i, e.t - plan.timings.bolt, e.t);
+      }
+    }
+  }
+  std::array<std::size_t, 3> count{};
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    const RobotTrajectory& r = plan.robots[i];
+    if (r.role == Role::free) continue;
+    const auto role = static_cast<std::size_t>(r.role);
+    std::size_t busy = 0, waiting = 0;
+    for (std::size_t t = 0; t < steps && t + 1 < r.steps(); ++t) {
+      const bool moved = r.kind == RobotKind::soll_e ? !(r.stances[t] == r.stances[t + 1])
+                                                     : !(r.cells[t] == r.cells[t + 1]);
+      const bool home = r.kind == RobotKind::soll_e ? r.stances[t] == r.stances.front()
+                                                    : r.cells[t] == r.cells.front();
+      if (moved || working[i][t]) {
+        ++busy;
+      } else if (!home) {
+        ++waiting;
+      }
+    }
+    usage[role].busy += static_cast<double>(busy) / static_cast<double>(steps);
+    usage[role].waiting += static_cast<double>(waiting) / static_cast<double>(steps);
+    ++count[role];
+  }
+  for (std::size_t role = 0; role < 3; ++role) {
+    if (count[role] == 0) continue;
+    usage[role].busy /= static_cast<double>(count[role]);
+    usage[role].waiting /= static_cast<double>(count[role]);
+  }
+  return usage;
+}
+
+}  // namespace voxplan::planning

@@ -1,0 +1,126 @@
+#include "order_policy.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace voxplan::planning::detail {
+
+namespace {
+
+using geometry::Direction;
+using geometry::VoxelId;
+
+/// The lexicographic baseline (§IV): the (z, y, x) order; a voxel is ready once its earlier
+/// face-neighbours (-z, -y, -x) are placed.
+class SortedOrder final : public OrderPolicy {
+ public:
+  SortedOrder(const geometry::Configuration& target, const std::vector<char>& placed)
+      : target_(target), placed_(placed) {
+    for (const geometry::Cell& c : sorted_build_order(target)) order_.push_back(target.find(c));
+  }
+  std::optional<ClaimList> claimable(std::size_t) override {
+    return ClaimList{order_, &first_unclaimed_};
+  }
+  bool is_ready(VoxelId v) const override {
+    static constexpr std::array kEarlier{Direction::minus_z, Direction::minus_y,
+                                         Direction::minus_x};
+    return std::all_of(kEarlier.begin(), kEarlier.end(), [&](Direction d) {
+      const VoxelId u = target_.find(geometry::neighbour(target_.cell(v), d));
+      return u == geometry::kNoVoxel || placed_[u];
+    });
+  }
+
+ private:
+  const geometry::Configuration& target_;
+  const std::vector<char>& placed_;
+  std::vector<VoxelId> order_;
+  std::size_t first_unclaimed_ = 0;
+};
+
+/// The paper's order (§III.C): a team stays on its node of G_C while it has unclaimed voxels, then
+/// takes the node choose_node_for_team gives it; in a node, a voxel is ready once its
+/// face-neighbours earlier in the node's order are placed (neighbours in other nodes are in
+/// complete predecessors or in successors not yet started). Every placement sequence that respects
+/// this is valid — docs/algorithms.md, "Teams sharing a node".
+class PaperOrder final : public OrderPolicy {
+ public:
+  PaperOrder(const geometry::Configuration& target, std::size_t teams,
+             const std::vector<char>& placed)
+      : target_(target), placed_(placed), order_(graphs::compute_build_order(target)),
+        node_of_team_(teams) {
+    const auto nodes = boost::num_vertices(order_.graph);
+    progress_.resize(nodes);
+    first_unclaimed_in_node_.assign(nodes, 0);
+    placed_in_node_.assign(nodes, 0);
+    rank_in_node_.assign(target.size(), 0);
+    node_of_voxel_.assign(target.size(), 0);
+    for (graphs::NodeId v = 0; v < nodes; ++v) {
+      const auto& voxels = order_.graph[v].voxels;
+      progress_[v].unclaimed = voxels.size();
+      for (std::size_t i = 0; i < voxels.size(); ++i) {
+        node_of_voxel_[voxels[i]] = v;
+        rank_in_node_[voxels[i]] = i;
+      }
+    }
+  }
+
+  std::optional<ClaimList> claimable(std::size_t team) override {
+    std::optional<graphs::NodeId>& node = node_of_team_[team];
+    if (node && progress_[*node].unclaimed == 0) {
+      --progress_[*node].teams;
+      node.reset();
+    }
+    if (!node) {
+      node = choose_node_for_team(order_.graph, progress_);
+      if (!node) return std::nullopt;
+      ++progress_[*node].teams;
+    }
+    return ClaimList{order_.graph[*node].voxels, &first_unclaimed_in_node_[*node]};
+  }
+
+  bool is_ready(VoxelId v) const override {
+    const graphs::NodeId node = node_of_voxel_[v];
+    for (const Direction d : geometry::kDirections) {
+      const VoxelId u = target_.find(geometry::neighbour(target_.cell(v), d));
+      if (u != geometry::kNoVoxel && node_of_voxel_[u] == node &&
+          rank_in_node_[u] < rank_in_node_[v] && !placed_[u])
+        return false;
+    }
+    return true;
+  }
+
+  void claimed(std::size_t team) override { --progress_[*node_of_team_[team]].unclaimed; }
+
+  void placed(VoxelId v) override {
+    const graphs::NodeId node = node_of_voxel_[v];
+    if (++placed_in_node_[node] == order_.graph[node].voxels.size())
+      progress_[node].complete = true;
+  }
+
+  const graphs::BuildOrder* build_order() const override { return &order_; }
+
+ private:
+  const geometry::Configuration& target_;
+  const std::vector<char>& placed_;
+  graphs::BuildOrder order_;
+  std::vector<NodeProgress> progress_;
+  std::vector<std::optional<graphs::NodeId>> node_of_team_;
+  std::vector<std::size_t> first_unclaimed_in_node_, placed_in_node_, rank_in_node_;
+  std::vector<graphs::NodeId> node_of_voxel_;
+};
+
+}  // namespace
+
+std::unique_ptr<OrderPolicy> make_order_policy(OrderKind kind,
+                                               const geometry::Configuration& target,
+                                               std::size_t teams, const std::vector<char>& placed) {
+  switch (kind) {
+    case OrderKind::sorted:
+      return std::make_unique<SortedOrder>(target, placed);
+    case OrderKind::paper:
+      break;
+  }
+  return std::make_unique<PaperOrder>(target, teams, placed);
+}
+
+}  // namespace voxplan::planning::detail

@@ -1,0 +1,47 @@
+// Order policies of the builder (not API): which voxels a free team may claim, in what order, and
+// when a voxel is ready to be claimed. One class per OrderKind; a new order is a new class here and
+// a case in make_order_policy (docs/robot-model.md, "Orders").
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "voxplan/graphs/build_order.hpp"
+#include "voxplan/planning/construction/orders.hpp"
+#include "voxplan/planning/construction/team_assignment.hpp"
+
+namespace voxplan::planning::detail {
+
+/// A list of voxels a team may claim, in the order to try them, and where the first unclaimed one
+/// is (the builder advances it past claimed voxels).
+struct ClaimList {
+  std::span<const geometry::VoxelId> voxels;
+  std::size_t* first_unclaimed = nullptr;
+};
+
+/// What an order decides for the builder. `placed` (by VoxelId) is the builder's record of the
+/// voxels that are part of the structure; the policy reads it, never writes it.
+class OrderPolicy {
+ public:
+  virtual ~OrderPolicy() = default;
+  /// The voxels team `team` may claim now, or nullopt if there are none for it.
+  virtual std::optional<ClaimList> claimable(std::size_t team) = 0;
+  /// True if `voxel` may be claimed: every voxel the order requires before it is placed.
+  virtual bool is_ready(geometry::VoxelId voxel) const = 0;
+  /// Team `team` claimed a voxel of its last claimable() list.
+  virtual void claimed(std::size_t /*team*/) {}
+  /// `voxel` became part of the structure.
+  virtual void placed(geometry::VoxelId /*voxel*/) {}
+  /// The paper's order has G_C; others have none.
+  virtual const graphs::BuildOrder* build_order() const { return nullptr; }
+};
+
+/// The policy of `kind` for building `target` with `teams` teams.
+/// @throws SortedOrderCannotBuild (sorted) or graphs::UnbuildableConfiguration (paper).
+std::unique_ptr<OrderPolicy> make_order_policy(OrderKind kind,
+                                               const geometry::Configuration& target,
+                                               std::size_t teams, const std::vector<char>& placed);
+
+}  // namespace voxplan::planning::detail

@@ -1,0 +1,63 @@
+#include "voxplan/planning/model/plan.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace voxplan::planning {
+
+namespace {
+
+// One table per enum: the value and its name.
+constexpr std::array<std::pair<RobotKind, std::string_view>, 2> kKindNames{
+    {{RobotKind::soll_e, "soll-e"}, {RobotKind::mmic_i, "mmic-i"}}};
+constexpr std::array<std::pair<Role, std::string_view>, 4> kRoleNames{
+    {{Role::cargo, "cargo"}, {Role::crane, "crane"}, {Role::bolter, "bolter"}, {Role::free, "free"}}};
+constexpr std::array<std::pair<PlanEvent::Type, std::string_view>, 3> kEventNames{
+    {{PlanEvent::load, "load"}, {PlanEvent::handoff, "handoff"}, {PlanEvent::place, "place"}}};
+
+template <class Table, class Value>
+std::string_view name_in(const Table& table, Value value) {
+  for (const auto& [v, name] : table) {
+    if (v == value) return name;
+  }
+  return table.front().second;
+}
+template <class Table>
+auto value_in(const Table& table, std::string_view name)
+    -> std::optional<typename Table::value_type::first_type> {
+  for (const auto& [v, n] : table) {
+    if (n == name) return v;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view to_string(RobotKind kind) { return name_in(kKindNames, kind); }
+std::string_view to_string(Role role) { return name_in(kRoleNames, role); }
+std::string_view to_string(PlanEvent::Type type) { return name_in(kEventNames, type); }
+std::optional<RobotKind> robot_kind_named(std::string_view name) {
+  return value_in(kKindNames, name);
+}
+std::optional<Role> role_named(std::string_view name) { return value_in(kRoleNames, name); }
+std::optional<PlanEvent::Type> event_type_named(std::string_view name) {
+  return value_in(kEventNames, name);
+}
+
+void finish_plan(Plan& plan) {
+  for (const RobotTrajectory& r : plan.robots)
+    plan.makespan = std::max<std::int64_t>(plan.makespan, static_cast<std::int64_t>(r.steps()) - 1);
+  const auto length = static_cast<std::size_t>(plan.makespan) + 1;
+  for (RobotTrajectory& r : plan.robots) {
+    if (r.kind == RobotKind::soll_e) {
+      r.stances.resize(length, r.stances.back());
+    } else {
+      r.cells.resize(length, r.cells.back());
+    }
+  }
+  std::stable_sort(plan.events.begin(), plan.events.end(),
+                   [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
+}
+
+}  // namespace voxplan::planning
