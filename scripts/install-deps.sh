@@ -12,6 +12,7 @@ packages=(
   python3 python3-matplotlib         # scripts/plot_sweep.py: the evaluation's figures
   libopenvdb-dev                     # OpenVDB: the comparison in bench/ (built only when found)
   libgtest-dev                       # GoogleTest (tests/)
+  libcli11-dev                       # CLI11: the voxplan command line
   graphviz                           # `dot -Tsvg` renders the DOT files the CLI writes
 )
 missing=()

@@ -1,20 +1,12 @@
-// voxplan: the command-line front end. Thin: it parses arguments, calls the library, prints.
+// voxplan: the command-line front end. Thin: it parses arguments (CLI11), calls the library,
+// prints. `voxplan --help` and `voxplan COMMAND --help` print the usage; there is no other copy of
+// it.
 //
-//   voxplan order SCENARIO [--json FILE] [--dot FILE] [--slice-dot FILE]
-//   voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]
-//   voxplan convert SCENARIO -o OUT
-//   voxplan voxelize MESH (--resolution R | --pitch P) [grid and transform options] -o OUT
-//   voxplan plan SCENARIO --teams N [--order paper|sorted] [--plan FILE] [--dot FILE] [--seed S]
-//   voxplan sweep SCENARIO... --teams A..B --csv FILE [--jobs J] [--shard i/n] [--orders LIST]
-//   voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE]
-//   voxplan verify-plan SCENARIO PLAN_JSON
-//
-// SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh (with the grid
-// options of voxelize).
-//
-// Exit codes: 0 success; 1 the verifier found a fault; 2 bad input or usage (one line on stderr).
+// Exit codes: 0 success; 1 the verifier found a fault, or the planner could not finish a build;
+// 2 bad input or usage (one line on stderr).
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +14,6 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <map>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,12 +26,13 @@
 #include "voxplan/io/plan_json.hpp"
 #include "voxplan/io/robot_model_json.hpp"
 #include "voxplan/io/scenario_json.hpp"
+#include "voxplan/io/sweep_csv.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
 #include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/construction/sweep.hpp"
 #include "voxplan/planning/deliveries/deliveries.hpp"
 #include "voxplan/planning/verify/plan_verifier.hpp"
-#include "voxplan/planning/construction/sweep.hpp"
 
 namespace {
 
@@ -50,122 +42,71 @@ using Clock = std::chrono::steady_clock;
 constexpr int kExitFault = 1;
 constexpr int kExitBadInput = 2;
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  voxplan order SCENARIO [--json FILE] [--dot FILE] [--slice-dot FILE]\n"
-    "      compute G_C and a build order; print a summary; write the order JSON and DOT files\n"
-    "  voxplan verify-order SCENARIO ORDER_JSON [--samples N] [--seed S]\n"
-    "      check an order file: its full order, and when it has nodes, every interleaving they\n"
-    "      allow (exactly) plus N random interleavings (default 100, seed 1)\n"
-    "  voxplan convert SCENARIO -o OUT\n"
-    "      write the target as OUT: .json scenario, .txt Goxel, .binvox or .vox\n"
-    "  voxplan plan SCENARIO --teams N [--order paper|sorted] [--plan FILE] [--dot FILE] [--seed S]\n"
-    "      build the target with N teams (cargo, crane, bolter) following G_C (paper) or the\n"
-    "      (z, y, x) order (sorted); prints the build time, the paper's baseline, a lower bound,\n"
-    "      and per-role utilisation and waiting; the plan file passes verify-plan\n"
-    "  voxplan sweep SCENARIO... --teams A..B --csv FILE [--jobs J] [--shard i/n] [--orders LIST]\n"
-    "      build every scenario with A..B teams in both orders (LIST: paper,sorted) on J threads;\n"
-    "      one CSV row per build; --shard i/n (0 <= i < n) keeps every n-th build from the i-th\n"
-    "  voxplan deliveries SCENARIO --robots K --tasks M [--seed S] [--plan FILE] [--depot-lead L]\n"
-    "      K SOLL-Es carry M voxels each from the depot to hand-off stances around the prebuilt\n"
-    "      structure (Multi-Label A*, dedicated endpoints); prints makespan and planning figures\n"
-    "  voxplan verify-plan SCENARIO PLAN_JSON\n"
-    "      check a plan with the independent verifier; exit 1 on the first fault\n"
-    "  voxplan voxelize MESH (--resolution R | --pitch P) [--origin X,Y,Z] [--scale S] [--rotate "
-    "X,Y,Z]\n"
-    "                  [--translate X,Y,Z] [--repair] [--keep grounded] [--quiet] [--timings] -o "
-    "OUT\n"
-    "      voxelise a closed mesh (.off, .obj, .stl, .ply) exactly; OUT: .json, .txt, .binvox or "
-    ".vox\n"
-    "plan, sweep, deliveries and verify-plan take --robot-model FILE (docs/robot-model.md)\n"
-    "SCENARIO is a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh with the "
-    "grid\n"
-    "options of voxelize, placed on the base\n";
-
-/// A usage error: reported as one line with exit code 2.
+/// A usage error found after parsing: reported as one line with exit code 2.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-/// Positional arguments and --options of one command.
-struct Arguments {
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-
-  /// `valued` options take the next argument as their value; `flags` take none.
-  static Arguments parse(int argc, char** argv, int first, const std::vector<std::string>& valued,
-                         const std::vector<std::string>& flags = {}) {
-    Arguments args;
-    for (int i = first; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a.size() < 2 || a[0] != '-') {
-        args.positional.push_back(a);
-        continue;
-      }
-      if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
-        args.options[a] = "";
-        continue;
-      }
-      if (std::find(valued.begin(), valued.end(), a) == valued.end())
-        throw UsageError("unknown option " + a);
-      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
-      args.options[a] = argv[++i];
-    }
-    return args;
-  }
-  bool flag(const std::string& name) const { return options.count(name) != 0; }
-  double real(const std::string& name) const {
-    const std::string value = *option(name);
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(value, &used);
-      if (used != value.size() || !std::isfinite(v)) throw std::invalid_argument("");
-      return v;
-    } catch (const std::exception&) {
-      throw UsageError("option " + name + " needs a number, not '" + value + "'");
-    }
-  }
-  std::array<double, 3> triple(const std::string& name) const {
-    const std::string value = *option(name);
-    std::array<double, 3> v{};
-    std::size_t at = 0;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t end = k < 2 ? value.find(',', at) : value.size();
-      try {
-        if (end == std::string::npos) throw std::invalid_argument("");
-        std::size_t used = 0;
-        const std::string part = value.substr(at, end - at);
-        v[static_cast<std::size_t>(k)] = std::stod(part, &used);
-        if (used != part.size() || !std::isfinite(v[static_cast<std::size_t>(k)]))
-          throw std::invalid_argument("");
-      } catch (const std::exception&) {
-        throw UsageError("option " + name + " needs three numbers X,Y,Z, not '" + value + "'");
-      }
-      at = end + 1;
-    }
-    return v;
-  }
-  std::optional<std::string> option(const std::string& name) const {
-    const auto it = options.find(name);
-    return it == options.end() ? std::nullopt : std::optional(it->second);
-  }
-  std::uint64_t number(const std::string& name, std::uint64_t fallback) const {
-    const auto value = option(name);
-    if (!value) return fallback;
-    try {
-      std::size_t used = 0;
-      const unsigned long long n = std::stoull(*value, &used);
-      if (used != value->size() || (*value)[0] == '-') throw std::invalid_argument("");
-      return n;
-    } catch (const std::exception&) {
-      throw UsageError("option " + name + " needs a non-negative integer, not '" + *value + "'");
-    }
-  }
 };
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
+
+// --- Validators -----------------------------------------------------------------------------
+
+/// A finite number (CLI11 would take "inf" and "nan").
+const CLI::Validator kFinite(
+    [](std::string& text) -> std::string {
+      double value = 0;
+      if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value))
+        return "needs a finite number, not '" + text + "'";
+      return {};
+    },
+    "FINITE");
+
+/// A positive finite number.
+const CLI::Validator kPositive(
+    [](std::string& text) -> std::string {
+      double value = 0;
+      if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0))
+        return "needs a positive number, not '" + text + "'";
+      return {};
+    },
+    "POSITIVE");
+
+/// "N" or "A..B" with 1 <= A <= B <= `max`, or nullopt.
+std::optional<std::pair<std::size_t, std::size_t>> parse_range(const std::string& text,
+                                                               std::size_t max) {
+  const auto dots = text.find("..");
+  auto number = [&](const std::string& part) -> std::optional<std::size_t> {
+    std::size_t value = 0;
+    if (part.empty() || part[0] == '-' || !CLI::detail::lexical_cast(part, value) || value < 1 ||
+        value > max)
+      return std::nullopt;
+    return value;
+  };
+  const auto a = number(dots == std::string::npos ? text : text.substr(0, dots));
+  const auto b = dots == std::string::npos ? a : number(text.substr(dots + 2));
+  if (!a || !b || *a > *b) return std::nullopt;
+  return std::pair{*a, *b};
+}
+
+/// "i/n" with 0 <= i < n, or nullopt.
+std::optional<std::pair<std::size_t, std::size_t>> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  std::size_t i = 0, n = 0;
+  if (slash == std::string::npos || text[0] == '-' ||
+      !CLI::detail::lexical_cast(text.substr(0, slash), i) ||
+      !CLI::detail::lexical_cast(text.substr(slash + 1), n) || n == 0 || i >= n)
+    return std::nullopt;
+  return std::pair{i, n};
+}
+
+// Limits of what the options may ask for: beyond them the numbers mean a typo, not a plan.
+constexpr std::size_t kMaxTeams = 1000;
+constexpr std::size_t kMaxRobots = 3000;
+constexpr std::size_t kMaxJobs = 256;
+
+// --- Files ----------------------------------------------------------------------------------
 
 /// Writes a file atomically: to a temporary beside it, then renamed, so a failure never leaves a
 /// truncated file in place of a good one. @throws io::FormatError if it cannot be written.
@@ -189,30 +130,12 @@ void write_file(const std::string& path, const std::function<void(std::ostream&)
   }
 }
 
-/// The options that say how a mesh given as SCENARIO becomes a target.
-const std::vector<std::string> kMeshOptions = {"--resolution", "--pitch",     "--origin", "--scale",
-                                               "--rotate",     "--translate", "--keep"};
-const std::vector<std::string> kMeshFlags = {"--repair"};
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-io::MeshTargetOptions mesh_options(const Arguments& args) {
-  io::MeshTargetOptions o;
-  if (args.option("--resolution")) o.resolution = args.real("--resolution");
-  if (args.option("--pitch")) o.pitch = args.real("--pitch");
-  if (args.option("--origin")) o.origin = args.triple("--origin");
-  if (args.option("--scale")) o.transform.scale = args.real("--scale");
-  if (args.option("--rotate")) o.transform.rotate_degrees = args.triple("--rotate");
-  if (args.option("--translate")) o.transform.translate = args.triple("--translate");
-  o.read.repair = args.flag("--repair");
-  if (const auto keep = args.option("--keep")) {
-    if (*keep != "grounded") throw UsageError("--keep takes 'grounded', not '" + *keep + "'");
-    o.keep_grounded_only = true;
-  }
-  return o;
+/// Refuses an output path that names an input file, so a typo never overwrites the user's input.
+void refuse_overwrite(const std::string& option, const std::string& out, const std::string& input,
+                      const char* what) {
+  std::error_code ec;
+  if (!out.empty() && std::filesystem::equivalent(out, input, ec))
+    throw UsageError(option + " " + out + " would overwrite the " + what);
 }
 
 /// A progress bar on stderr, drawn only when stderr is a terminal.
@@ -223,6 +146,8 @@ class ProgressBar {
   ~ProgressBar() {
     if (drawn_) std::fputc('\n', stderr);
   }
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
   void operator()(double fraction) {
     if (!enabled_) return;
     const int filled = static_cast<int>(fraction * 40);
@@ -239,32 +164,234 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
-/// Refuses an output path that names the input file, so a typo never overwrites the user's input.
-void refuse_overwrite(const std::string& option, const std::optional<std::string>& out,
-                      const std::string& input, const char* what) {
-  std::error_code ec;
-  if (out && std::filesystem::equivalent(*out, input, ec)) {
-    throw UsageError(option + " " + *out + " would overwrite the " + what);
+// --- Option groups shared by several commands -----------------------------------------------
+
+/// How a mesh given as SCENARIO (or MESH) becomes a target: the grid and the transform.
+struct MeshOptions {
+  double resolution = 0, pitch = 0, scale = 1;
+  std::vector<double> origin, rotate, translate;
+  bool repair = false;
+  std::string keep;
+  CLI::Option* resolution_option = nullptr;
+  CLI::Option* pitch_option = nullptr;
+
+  void add_to(CLI::App& command) {
+    CLI::Option_group* group = command.add_option_group(
+        "mesh grid", "how a mesh (.off, .obj, .stl, .ply) becomes a target (docs/formats.md)");
+    resolution_option =
+        group
+            ->add_option("--resolution", resolution,
+                         "cells along the mesh's longest side: pitch = longest side / R")
+            ->check(kPositive);
+    pitch_option = group->add_option("--pitch", pitch, "the grid's cell size, in mesh units")
+                       ->check(kPositive)
+                       ->excludes(resolution_option);
+    group->add_option("--origin", origin, "grid origin X,Y,Z (default: the mesh's minimum corner)")
+        ->delimiter(',')
+        ->expected(3)
+        ->check(kFinite);
+    group->add_option("--scale", scale, "scale the mesh by S first")->check(kFinite);
+    group->add_option("--rotate", rotate, "then rotate it by X,Y,Z degrees about the axes")
+        ->delimiter(',')
+        ->expected(3)
+        ->check(kFinite);
+    group->add_option("--translate", translate, "then translate it by X,Y,Z")
+        ->delimiter(',')
+        ->expected(3)
+        ->check(kFinite);
+    group->add_flag("--repair", repair,
+                    "repair what CGAL can (borders, orientation, degenerate faces) and list it");
+    group->add_option("--keep", keep, "'grounded': drop voxels not connected to the base")
+        ->check(CLI::IsMember({"grounded"}));
+  }
+
+  io::MeshTargetOptions options() const {
+    io::MeshTargetOptions o;
+    if (resolution_option->count() > 0) o.resolution = resolution;
+    if (pitch_option->count() > 0) o.pitch = pitch;
+    if (!origin.empty()) o.origin = {origin[0], origin[1], origin[2]};
+    o.transform.scale = scale;
+    if (!rotate.empty()) o.transform.rotate_degrees = {rotate[0], rotate[1], rotate[2]};
+    if (!translate.empty()) o.transform.translate = {translate[0], translate[1], translate[2]};
+    o.read.repair = repair;
+    o.keep_grounded_only = keep == "grounded";
+    return o;
+  }
+
+  /// Reads SCENARIO with these options; a mesh's missing grid option is named by its flags.
+  planning::Scenario read(const std::string& path) const {
+    if (io::is_mesh_file(path) && resolution_option->count() + pitch_option->count() == 0)
+      throw UsageError(path + ": a mesh needs --resolution R or --pitch P");
+    return io::read_target(path, options());
+  }
+};
+
+/// --robot-model FILE.
+struct ModelOption {
+  std::string path;
+  void add_to(CLI::App& command) {
+    command
+        .add_option("--robot-model", path,
+                    "robot timings and stance kinds (JSON, docs/robot-model.md; default: the "
+                    "built-in model, as in examples/robot_model.json)")
+        ->check(CLI::ExistingFile);
+  }
+  planning::RobotModel read() const {
+    return path.empty() ? planning::RobotModel{} : io::read_robot_model(path);
+  }
+};
+
+/// The planner refusing a scenario, as a one-line input error naming the file.
+template <class Run>
+auto refusing_as_input_error(const std::string& source, const std::string& robots, Run&& run) {
+  try {
+    return run();
+  } catch (const planning::IllFormedScenario& e) {
+    throw io::FormatError(source, "ill-formed for " + robots + ": " + e.what());
+  } catch (const planning::SortedOrderCannotBuild& e) {
+    throw io::FormatError(source, e.what());
   }
 }
+
+/// The SCENARIO positional of every command.
+constexpr const char* kScenarioHelp =
+    "a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh (.off, .obj, .stl, .ply, "
+    "with the mesh grid options)";
+
+// --- Commands -------------------------------------------------------------------------------
+
+struct OrderCommand {
+  std::string scenario, json, dot, slice_dot;
+  MeshOptions mesh;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "order",
+        "compute G_C and a build order (§III.A-B); print a summary; write the order JSON "
+        "and the DOT files");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    c->add_option("--json", json, "write the order JSON (docs/formats.md)");
+    c->add_option("--dot", dot, "write G_C as GraphViz DOT");
+    c->add_option("--slice-dot", slice_dot, "write the slice graph (before flips) as DOT");
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
+  }
+
+  int run() const {
+    for (const auto& [option, path] :
+         {std::pair{"--json", json}, {"--dot", dot}, {"--slice-dot", slice_dot}})
+      refuse_overwrite(option, path, scenario, "scenario");
+    const auto start = Clock::now();
+    const planning::Scenario target = mesh.read(scenario);
+    const double read_seconds = seconds_since(start);
+
+    const auto plan_start = Clock::now();
+    const graphs::BuildOrder build = graphs::compute_build_order(target.target);
+    const double order_seconds = seconds_since(plan_start);
+    const auto shape_start = Clock::now();
+    const geometry::ShapeAnalysis shape = geometry::analyse_shape(target.target);
+    const double shape_seconds = seconds_since(shape_start);
+
+    std::cout << "scenario " << target.name << ": " << target.target.size() << " voxels\n"
+              << "slice graph: " << boost::num_vertices(build.slices.graph) << " nodes, "
+              << boost::num_edges(build.slices.graph) << " edges; flips: " << build.flipped.size()
+              << "\n"
+              << "G_C: " << boost::num_vertices(build.graph) << " nodes, "
+              << boost::num_edges(build.graph) << " edges\n"
+              << "holes: " << shape.sealed_cavities << " sealed cavities (" << shape.cavity_cells
+              << " cells), " << shape.through_holes
+              << " through-holes; overhangs: " << shape.overhangs.size() << "\n";
+    std::printf(
+        "time: %.3f ms to order (verified), %.3f ms to analyse holes, %.3f ms to read the "
+        "scenario\n",
+        order_seconds * 1e3, shape_seconds * 1e3, read_seconds * 1e3);
+    std::fflush(stdout);
+    write_if(json, [&](std::ostream& out) { io::write_order_json(out, target.target, build); });
+    write_if(dot, [&](std::ostream& out) { io::write_dependency_dot(out, build.graph); });
+    write_if(slice_dot, [&](std::ostream& out) { io::write_slice_dot(out, build); });
+    return 0;
+  }
+
+  static void write_if(const std::string& path, const std::function<void(std::ostream&)>& write) {
+    if (path.empty()) return;
+    write_file(path, write);
+    std::cout << "wrote " << path << "\n";
+  }
+};
+
+struct VerifyOrderCommand {
+  std::string scenario, order;
+  std::uint64_t samples = 100, seed = 1;
+  MeshOptions mesh;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "verify-order",
+        "check an order file with the independent verifier: its full order and, when it lists "
+        "nodes, every interleaving they allow (exactly) plus random ones; exit 1 on a fault");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    c->add_option("ORDER_JSON", order, "the order file (voxplan order --json)")->required();
+    c->add_option("--samples", samples, "random interleavings to check")
+        ->capture_default_str()
+        ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{10'000'000}));
+    c->add_option("--seed", seed, "seed of the first random interleaving")->capture_default_str();
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
+  }
+
+  int run() const {
+    const planning::Scenario target = mesh.read(scenario);
+    const io::OrderFile file = io::read_order(order);
+    auto report = [](const std::string& what, const graphs::OrderVerdict& verdict) {
+      if (verdict) {
+        std::cout << what << ": valid\n";
+      } else {
+        std::cout << what << ": INVALID, " << graphs::to_string(verdict.fault) << " at "
+                  << verdict.message << "\n";
+      }
+      return static_cast<bool>(verdict);
+    };
+    bool valid = report("order (" + std::to_string(file.order.size()) + " placements)",
+                        graphs::verify_order(target.target, file.order));
+    if (file.has_nodes) {
+      const bool dag =
+          report("nodes (" + std::to_string(file.nodes.size()) + ", every interleaving)",
+                 graphs::verify_all_interleavings(target.target, file.nodes));
+      valid = valid && dag;
+      if (dag) {
+        for (std::uint64_t k = 0; k < samples && valid; ++k) {
+          const auto sequence = graphs::random_interleaving(file.nodes, seed + k);
+          if (const auto verdict = graphs::verify_order(target.target, sequence); !verdict)
+            valid = report("random interleaving " + std::to_string(k), verdict);
+        }
+        if (valid) std::cout << samples << " random interleavings (seed " << seed << "): valid\n";
+      }
+    }
+    std::cout << (valid ? "verdict: valid\n" : "verdict: INVALID\n");
+    return valid ? 0 : kExitFault;
+  }
+};
 
 /// The -o OUT of commands that write a target: a scenario (.json) or a voxel file.
 struct TargetOutput {
   std::string path;
-  std::optional<io::VoxelFormat> format;  ///< nullopt: scenario JSON
 
-  static TargetOutput of(const Arguments& args, const std::string& command,
-                         const std::string& input, const char* what) {
-    const auto out = args.option("-o");
-    if (!out) throw UsageError(command + " needs -o OUT");
-    TargetOutput result{*out, io::voxel_format_for(*out)};
-    if (!result.format && std::filesystem::path(*out).extension() != ".json") {
-      throw UsageError("-o " + *out + ": unknown extension (.json, .txt, .binvox, .vox)");
-    }
-    refuse_overwrite("-o", out, input, what);
-    return result;
+  void add_to(CLI::App& command) {
+    command
+        .add_option("-o,--output", path,
+                    "the file to write: .json scenario, .txt Goxel, "
+                    ".binvox or .vox")
+        ->required()
+        ->check(CLI::Validator(
+            [](std::string& out) -> std::string {
+              if (io::voxel_format_for(out) || std::filesystem::path(out).extension() == ".json")
+                return {};
+              return "unknown extension (.json, .txt, .binvox, .vox)";
+            },
+            "FILE"));
   }
   void write(const planning::Scenario& scenario) const {
+    const auto format = io::voxel_format_for(path);
     write_file(path, [&](std::ostream& stream) {
       if (format) {
         const std::vector<geometry::Cell> cells(scenario.target.cells().begin(),
@@ -277,443 +404,465 @@ struct TargetOutput {
   }
 };
 
-int run_voxelize(const Arguments& args) {
-  if (args.positional.size() != 1) throw UsageError("voxelize takes one MESH");
-  const std::string& mesh_path = args.positional[0];
-  const TargetOutput out = TargetOutput::of(args, "voxelize", mesh_path, "mesh");
-  if (!io::is_mesh_file(mesh_path))
-    throw UsageError(mesh_path + ": not a mesh file (.off, .obj, .stl, .ply)");
+struct ConvertCommand {
+  std::string scenario;
+  TargetOutput out;
+  MeshOptions mesh;
 
-  io::MeshTargetOptions options = mesh_options(args);
-  ProgressBar bar("voxelise", !args.flag("--quiet"));
-  options.progress = [&bar](double f) { bar(f); };
-  const io::MeshTarget target = io::voxelize_mesh_file(mesh_path, options);
-  const auto write_start = Clock::now();
-  out.write(target.scenario);
-  const double write_seconds = seconds_since(write_start);
-
-  const io::MeshReport& r = target.report;
-  std::cout << "mesh " << mesh_path << ": " << r.input_vertices << " vertices, " << r.input_faces
-            << " faces\n";
-  for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
-  for (const std::string& repair : r.repairs) std::cout << "repaired: " << repair << "\n";
-  const auto& g = target.grid;
-  std::printf("grid: pitch %.17g, origin (%.17g, %.17g, %.17g); target shifted by %d along z\n",
-              g.pitch, g.origin[0], g.origin[1], g.origin[2], target.scenario.grid->offset.z);
-  std::cout << "voxels: " << target.scenario.target.size() << "\n";
-  if (target.floating_voxels > 0) {
-    std::cout << "floating: " << target.floating_voxels << " voxels in " << target.floating_parts
-              << " parts do not reach the base"
-              << (target.dropped_voxels > 0
-                      ? " (dropped: --keep grounded)"
-                      : " (voxplan order refuses them; --keep grounded drops them)")
-              << "\n";
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "convert", "write the target as a scenario JSON or a voxel file (by OUT's extension)");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    out.add_to(*c);
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
-  std::cout << "wrote " << out.path << "\n";
-  if (args.flag("--timings")) {
-    std::fprintf(stderr, "read: %.3f s\nvalidate: %.3f s\nvoxelise: %.3f s\nwrite: %.3f s\n",
-                 r.read_seconds, r.validate_seconds, target.voxelise_seconds, write_seconds);
+
+  int run() const {
+    refuse_overwrite("-o", out.path, scenario, "input");
+    const planning::Scenario target = mesh.read(scenario);
+    out.write(target);
+    std::cout << "wrote " << out.path << " (" << target.target.size() << " voxels)\n";
+    return 0;
   }
-  return 0;
-}
+};
 
-int run_order(const Arguments& args) {
-  if (args.positional.size() != 1) throw UsageError("order takes one SCENARIO");
-  for (const char* option : {"--json", "--dot", "--slice-dot"}) {
-    refuse_overwrite(option, args.option(option), args.positional[0], "scenario");
+struct VoxelizeCommand {
+  std::string mesh_path;
+  TargetOutput out;
+  MeshOptions mesh;
+  bool quiet = false, timings = false;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "voxelize",
+        "voxelise a closed mesh exactly: a cell is in iff its centre is inside the "
+        "mesh or on it");
+    c->add_option("MESH", mesh_path, "a closed mesh: .off, .obj, .stl or .ply")->required();
+    out.add_to(*c);
+    mesh.add_to(*c);
+    c->add_flag("--quiet", quiet, "no progress bar");
+    c->add_flag("--timings", timings, "print the time of each phase on stderr");
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
-  const auto start = Clock::now();
-  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  const double read_seconds = seconds_since(start);
 
-  const auto plan_start = Clock::now();
-  const graphs::BuildOrder build = graphs::compute_build_order(scenario.target);
-  const double order_seconds = seconds_since(plan_start);
-  const auto shape_start = Clock::now();
-  const geometry::ShapeAnalysis shape = geometry::analyse_shape(scenario.target);
-  const double shape_seconds = seconds_since(shape_start);
+  int run() const {
+    if (!io::is_mesh_file(mesh_path))
+      throw UsageError(mesh_path + ": not a mesh file (.off, .obj, .stl, .ply)");
+    refuse_overwrite("-o", out.path, mesh_path, "mesh");
+    if (mesh.resolution_option->count() + mesh.pitch_option->count() == 0)
+      throw UsageError("voxelize needs --resolution R or --pitch P");
+    io::MeshTargetOptions options = mesh.options();
+    ProgressBar bar("voxelise", !quiet);
+    options.progress = [&bar](double f) { bar(f); };
+    const io::MeshTarget target = io::voxelize_mesh_file(mesh_path, options);
+    const auto write_start = Clock::now();
+    out.write(target.scenario);
+    const double write_seconds = seconds_since(write_start);
 
-  std::cout << "scenario " << scenario.name << ": " << scenario.target.size() << " voxels\n"
-            << "slice graph: " << boost::num_vertices(build.slices.graph) << " nodes, "
-            << boost::num_edges(build.slices.graph) << " edges; flips: " << build.flipped.size()
-            << "\n"
-            << "G_C: " << boost::num_vertices(build.graph) << " nodes, "
-            << boost::num_edges(build.graph) << " edges\n"
-            << "holes: " << shape.sealed_cavities << " sealed cavities (" << shape.cavity_cells
-            << " cells), " << shape.through_holes
-            << " through-holes; overhangs: " << shape.overhangs.size() << "\n";
-  std::printf(
-      "time: %.3f ms to order (verified), %.3f ms to analyse holes, %.3f ms to read the scenario\n",
-      order_seconds * 1e3, shape_seconds * 1e3, read_seconds * 1e3);
-  std::fflush(stdout);
-
-  if (const auto path = args.option("--json")) {
-    write_file(*path,
-               [&](std::ostream& out) { io::write_order_json(out, scenario.target, build); });
-    std::cout << "wrote " << *path << "\n";
+    const io::MeshReport& r = target.report;
+    std::cout << "mesh " << mesh_path << ": " << r.input_vertices << " vertices, " << r.input_faces
+              << " faces\n";
+    for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
+    for (const std::string& repair : r.repairs) std::cout << "repaired: " << repair << "\n";
+    const auto& g = target.grid;
+    std::printf("grid: pitch %.17g, origin (%.17g, %.17g, %.17g); target shifted by %d along z\n",
+                g.pitch, g.origin[0], g.origin[1], g.origin[2], target.scenario.grid->offset.z);
+    std::cout << "voxels: " << target.scenario.target.size() << "\n";
+    if (target.floating_voxels > 0) {
+      std::cout << "floating: " << target.floating_voxels << " voxels in " << target.floating_parts
+                << " parts do not reach the base"
+                << (target.dropped_voxels > 0
+                        ? " (dropped: --keep grounded)"
+                        : " (voxplan order refuses them; --keep grounded drops them)")
+                << "\n";
+    }
+    std::cout << "wrote " << out.path << "\n";
+    if (timings) {
+      std::fprintf(stderr, "read: %.3f s\nvalidate: %.3f s\nvoxelise: %.3f s\nwrite: %.3f s\n",
+                   r.read_seconds, r.validate_seconds, target.voxelise_seconds, write_seconds);
+    }
+    return 0;
   }
-  if (const auto path = args.option("--dot")) {
-    write_file(*path, [&](std::ostream& out) { io::write_dependency_dot(out, build.graph); });
-    std::cout << "wrote " << *path << "\n";
-  }
-  if (const auto path = args.option("--slice-dot")) {
-    write_file(*path, [&](std::ostream& out) { io::write_slice_dot(out, build); });
-    std::cout << "wrote " << *path << "\n";
-  }
-  return 0;
-}
+};
 
-int run_verify_order(const Arguments& args) {
-  if (args.positional.size() != 2) throw UsageError("verify-order takes SCENARIO and ORDER_JSON");
-  const std::uint64_t samples = args.number("--samples", 100);
-  const std::uint64_t seed = args.number("--seed", 1);
-  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  const io::OrderFile file = io::read_order(args.positional[1]);
+/// The options every build shares: order, seed, depot lead, robot model.
+struct BuildOptions {
+  std::string order = "paper";
+  std::uint64_t seed = 1;
+  std::int64_t depot_lead = 8;
+  ModelOption model;
 
-  auto report = [](const std::string& what, const graphs::OrderVerdict& verdict) {
-    if (verdict) {
-      std::cout << what << ": valid\n";
+  /// The order names, from the library's table.
+  static std::vector<std::string> order_names() {
+    std::vector<std::string> names;
+    for (const planning::OrderKind kind : planning::kOrderKinds)
+      names.emplace_back(planning::to_string(kind));
+    return names;
+  }
+  void add_to(CLI::App& command, bool with_order) {
+    if (with_order) {
+      command
+          .add_option("--order", order, "paper: G_C (§III.C); sorted: the (z, y, x) order (§IV)")
+          ->check(CLI::IsMember(order_names()))
+          ->capture_default_str();
+    }
+    command.add_option("--seed", seed, "draws the robots' endpoints on the rim")
+        ->capture_default_str();
+    command
+        .add_option("--depot-lead", depot_lead,
+                    "steps ahead of the depot freeing up that a cargo robot may set out")
+        ->capture_default_str()
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+    model.add_to(command);
+  }
+  planning::ConstructionOptions construction(std::size_t teams) const {
+    planning::ConstructionOptions o;
+    o.teams = teams;
+    o.order = *planning::order_kind_named(order);
+    o.seed = seed;
+    o.depot_lead = depot_lead;
+    o.model = model.read();
+    return o;
+  }
+};
+
+struct PlanCommand {
+  std::string scenario, plan_path, dot;
+  std::size_t teams = 0;
+  BuildOptions build;
+  MeshOptions mesh;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "plan",
+        "build the target with N teams (cargo, crane, bolter) following G_C (paper) or the (z, y, "
+        "x) order (sorted); print the build time, the paper's baseline, a lower bound and per-role "
+        "usage; the plan file passes verify-plan");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    c->add_option("--teams", teams, "teams of three robots")
+        ->required()
+        ->check(CLI::Range(std::size_t{1}, kMaxTeams));
+    build.add_to(*c, true);
+    c->add_option("--plan", plan_path, "write the plan JSON (docs/robot-model.md)");
+    c->add_option("--dot", dot, "write G_C as GraphViz DOT");
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
+  }
+
+  int run() const {
+    refuse_overwrite("--plan", plan_path, scenario, "scenario");
+    refuse_overwrite("--dot", dot, scenario, "scenario");
+    const planning::ConstructionOptions options = build.construction(teams);
+    const planning::Scenario target = mesh.read(scenario);
+    const auto [result, baseline] =
+        refusing_as_input_error(scenario, std::to_string(teams) + " teams", [&] {
+          auto built = planning::plan_construction(target, options);
+          auto base = planning::paper_baseline(target, options, built);
+          return std::pair{std::move(built), std::move(base)};
+        });
+    print_summary(target, options, result, baseline);
+    if (!plan_path.empty()) {
+      write_file(plan_path, [&](std::ostream& out) { io::write_plan_json(out, result.plan); });
+      std::cout << "wrote " << plan_path << "\n";
+    }
+    if (!dot.empty()) {
+      // The sorted order has no G_C of its own: draw the one the paper's order would follow.
+      const graphs::BuildOrder order =
+          result.build_order ? *result.build_order : graphs::compute_build_order(target.target);
+      write_file(dot, [&](std::ostream& out) { io::write_dependency_dot(out, order.graph); });
+      std::cout << "wrote " << dot << "\n";
+    }
+    return 0;
+  }
+
+  static void print_summary(const planning::Scenario& target,
+                            const planning::ConstructionOptions& options,
+                            const planning::ConstructionResult& result,
+                            const planning::PaperBaseline& baseline) {
+    const auto usage = planning::role_usage(result.plan, result.build_time);
+    const std::int64_t bound = result.bounds.lower();
+    const auto& site = result.site;
+    std::printf(
+        "scenario %s: %zu voxels, %zu teams, %s order (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
+        target.name.c_str(), target.target.size(), options.teams,
+        std::string(planning::to_string(options.order)).c_str(), site.base.min.x, site.base.min.y,
+        site.base.max.x, site.base.max.y, site.depot.x, site.depot.y);
+    std::printf("makespan: %lld steps (last voxel placed; all robots home at %lld)\n",
+                static_cast<long long>(result.build_time),
+                static_cast<long long>(result.plan.makespan));
+    if (baseline.steps) {
+      std::printf(
+          "baseline: %.1f steps (sorted order, one team, divided by %zu); makespan / baseline "
+          "%.3f\n",
+          *baseline.steps, options.teams, static_cast<double>(result.build_time) / *baseline.steps);
     } else {
-      std::cout << what << ": INVALID, " << graphs::to_string(verdict.fault) << " at "
-                << verdict.message << "\n";
+      std::printf("baseline: none (%s)\n", baseline.unavailable.c_str());
     }
-    return static_cast<bool>(verdict);
-  };
-  bool valid = report("order (" + std::to_string(file.order.size()) + " placements)",
-                      graphs::verify_order(scenario.target, file.order));
-  if (file.has_nodes) {
-    const bool dag = report("nodes (" + std::to_string(file.nodes.size()) + ", every interleaving)",
-                            graphs::verify_all_interleavings(scenario.target, file.nodes));
-    valid = valid && dag;
-    if (dag) {
-      for (std::uint64_t k = 0; k < samples && valid; ++k) {
-        const auto sequence = graphs::random_interleaving(file.nodes, seed + k);
-        if (const auto verdict = graphs::verify_order(scenario.target, sequence); !verdict) {
-          valid = report("random interleaving " + std::to_string(k), verdict);
-        }
-      }
-      if (valid) std::cout << samples << " random interleavings (seed " << seed << "): valid\n";
+    std::printf(
+        "lower bound: %lld steps (depot %lld, work %lld); makespan / bound %.3f\n",
+        static_cast<long long>(bound), static_cast<long long>(result.bounds.depot),
+        static_cast<long long>(result.bounds.work),
+        bound > 0 ? static_cast<double>(result.build_time) / static_cast<double>(bound) : 1.0);
+    for (const planning::Role role :
+         {planning::Role::cargo, planning::Role::crane, planning::Role::bolter}) {
+      const auto& u = usage[static_cast<std::size_t>(role)];
+      std::printf("%-6s  busy %5.1f%%  waiting %5.1f%%  at endpoint %5.1f%%\n",
+                  std::string(planning::to_string(role)).c_str(), 100 * u.busy, 100 * u.waiting,
+                  100 * (1 - u.busy - u.waiting));
     }
+    std::printf(
+        "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions, %zu claims undone\n",
+        result.planning_seconds, result.searches, result.failed_searches, result.expansions,
+        result.undone_claims);
+    std::fflush(stdout);
   }
-  std::cout << (valid ? "verdict: valid\n" : "verdict: INVALID\n");
-  return valid ? 0 : kExitFault;
-}
+};
 
-int run_deliveries(const Arguments& args) {
-  if (args.positional.size() != 1) throw UsageError("deliveries takes one SCENARIO");
-  if (!args.option("--robots") || !args.option("--tasks"))
-    throw UsageError("deliveries needs --robots K and --tasks M");
-  planning::DeliveryOptions options;
-  options.robots = args.number("--robots", 0);
-  options.tasks_per_robot = args.number("--tasks", 0);
-  options.seed = args.number("--seed", 1);
-  options.depot_lead = static_cast<std::int64_t>(args.number("--depot-lead", 8));
-  if (options.robots == 0) throw UsageError("--robots must be at least 1");
-  if (const auto file = args.option("--robot-model")) options.model = io::read_robot_model(*file);
-  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  planning::DeliveryStats stats;
-  planning::Plan plan;
-  try {
-    plan = planning::plan_deliveries(scenario, options, &stats);
-  } catch (const planning::IllFormedScenario& e) {
-    throw io::FormatError(
-        args.positional[0],
-        std::string("ill-formed for ") + std::to_string(options.robots) + " robots: " + e.what());
+struct SweepCommand {
+  std::vector<std::string> scenarios;
+  std::string teams = "1..16", csv, shard;
+  std::vector<std::string> orders{"paper", "sorted"};
+  std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
+  BuildOptions build;
+  MeshOptions mesh;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "sweep",
+        "build every scenario with A..B teams in each order on J threads (the same results for "
+        "any J); one CSV row per build; a stalled build is reported and the other rows written");
+    c->add_option("SCENARIO", scenarios, kScenarioHelp)->required();
+    c->add_option("--teams", teams, "team counts N or A..B")
+        ->capture_default_str()
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+              if (parse_range(text, kMaxTeams)) return {};
+              return "takes N or A..B with 1 <= A <= B <= " + std::to_string(kMaxTeams) +
+                     ", not '" + text + "'";
+            },
+            "A..B"));
+    c->add_option("--csv", csv, "the CSV to write (docs/formats.md)")->required();
+    c->add_option("--orders", orders, "orders to build, comma-separated")
+        ->delimiter(',')
+        ->check(CLI::IsMember(BuildOptions::order_names()))
+        ->default_str("paper,sorted");
+    c->add_option("--jobs", jobs, "worker threads (default: the cores)")
+        ->check(CLI::Range(std::size_t{1}, kMaxJobs));
+    c->add_option("--shard", shard,
+                  "i/n: keep every n-th build from the i-th (0 <= i < n), e.g. one Slurm array "
+                  "task's share; the shards' CSVs concatenate to the whole sweep")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+              if (parse_shard(text)) return {};
+              return "takes i/n with 0 <= i < n, not '" + text + "'";
+            },
+            "i/n"));
+    build.add_to(*c, false);
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
-  std::printf(
-      "deliveries: %zu robots x %zu tasks on %s (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
-      options.robots, options.tasks_per_robot, scenario.name.c_str(), plan.base.min.x,
-      plan.base.min.y, plan.base.max.x, plan.base.max.y, plan.depot.x, plan.depot.y);
-  std::printf("makespan: %lld steps\nplanning: %.3f s, %zu A* expansions (%.0f expansions/s)\n",
-              static_cast<long long>(plan.makespan), stats.planning_seconds, stats.expansions,
-              static_cast<double>(stats.expansions) / std::max(stats.planning_seconds, 1e-9));
-  if (const auto path = args.option("--plan")) {
-    write_file(*path, [&](std::ostream& out) { io::write_plan_json(out, plan); });
-    std::cout << "wrote " << *path << "\n";
-  }
-  return 0;
-}
 
-planning::OrderKind order_kind(const Arguments& args) {
-  const std::string order = args.option("--order").value_or("paper");
-  if (order == "paper") return planning::OrderKind::paper;
-  if (order == "sorted") return planning::OrderKind::sorted;
-  throw UsageError("--order takes 'paper' or 'sorted', not '" + order + "'");
-}
-
-/// Runs a build, turning the library's refusals into one-line input errors naming the scenario.
-planning::ConstructionResult build(const std::string& source, const planning::Scenario& scenario,
-                                   const planning::ConstructionOptions& options) {
-  try {
-    return planning::plan_construction(scenario, options);
-  } catch (const planning::IllFormedScenario& e) {
-    throw io::FormatError(source, std::string("ill-formed for ") + std::to_string(options.teams) +
-                                      " teams: " + e.what());
-  } catch (const planning::SortedOrderCannotBuild& e) {
-    throw io::FormatError(source, e.what());
-  }
-}
-
-int run_plan(const Arguments& args) {
-  if (args.positional.size() != 1) throw UsageError("plan takes one SCENARIO");
-  if (!args.option("--teams")) throw UsageError("plan needs --teams N");
-  for (const char* option : {"--plan", "--dot"})
-    refuse_overwrite(option, args.option(option), args.positional[0], "scenario");
-  planning::ConstructionOptions options;
-  options.teams = args.number("--teams", 0);
-  if (options.teams == 0) throw UsageError("--teams must be at least 1");
-  options.order = order_kind(args);
-  options.seed = args.number("--seed", 1);
-  options.depot_lead = static_cast<std::int64_t>(args.number("--depot-lead", 8));
-  if (const auto file = args.option("--robot-model")) options.model = io::read_robot_model(*file);
-  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  const auto result = build(args.positional[0], scenario, options);
-
-  // The paper's baseline: one team on the sorted order, its time divided by the teams.
-  std::optional<double> baseline;
-  std::string no_baseline;
-  if (options.order == planning::OrderKind::sorted && options.teams == 1) {
-    baseline = static_cast<double>(result.build_time);
-  } else {
-    planning::ConstructionOptions single = options;
-    single.teams = 1;
-    single.order = planning::OrderKind::sorted;
-    try {
-      baseline = static_cast<double>(planning::plan_construction(scenario, single).build_time) /
-                 static_cast<double>(options.teams);
-    } catch (const planning::SortedOrderCannotBuild& e) {
-      no_baseline = e.what();
+  int run() const {
+    for (const std::string& input : scenarios) refuse_overwrite("--csv", csv, input, "scenario");
+    const auto [teams_min, teams_max] = *parse_range(teams, kMaxTeams);  // validated
+    const auto [shard_index, shard_count] =
+        shard.empty() ? std::pair<std::size_t, std::size_t>{0, 1} : *parse_shard(shard);
+    std::vector<planning::OrderKind> kinds;
+    for (const std::string& name : orders) kinds.push_back(*planning::order_kind_named(name));
+    const planning::ConstructionOptions options = build.construction(1);
+    std::vector<planning::Scenario> targets;
+    for (const std::string& input : scenarios) targets.push_back(mesh.read(input));
+    const auto runs =
+        planning::sweep_runs(targets.size(), kinds, teams_min, teams_max, shard_index, shard_count);
+    const auto started = Clock::now();
+    std::vector<planning::SweepResult> results;
+    {
+      ProgressBar bar("sweep", true);
+      results = planning::run_sweep(targets, runs, options, jobs,
+                                    [&](std::size_t done, std::size_t total) {
+                                      bar(static_cast<double>(done) / static_cast<double>(total));
+                                    });
     }
-  }
-  const auto usage = planning::role_usage(result.plan, result.build_time);
-  const std::int64_t bound = result.bounds.lower();
-  std::printf("scenario %s: %zu voxels, %zu teams, %s order (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
-              scenario.name.c_str(), scenario.target.size(), options.teams,
-              std::string(planning::to_string(options.order)).c_str(), result.site.base.min.x,
-              result.site.base.min.y, result.site.base.max.x, result.site.base.max.y,
-              result.site.depot.x, result.site.depot.y);
-  std::printf("makespan: %lld steps (last voxel placed; all robots home at %lld)\n",
-              static_cast<long long>(result.build_time),
-              static_cast<long long>(result.plan.makespan));
-  if (baseline) {
-    std::printf("baseline: %.1f steps (sorted order, one team, divided by %zu); makespan / baseline %.3f\n",
-                *baseline, options.teams, static_cast<double>(result.build_time) / *baseline);
-  } else {
-    std::printf("baseline: none (%s)\n", no_baseline.c_str());
-  }
-  std::printf("lower bound: %lld steps (depot %lld, work %lld); makespan / bound %.3f\n",
-              static_cast<long long>(bound), static_cast<long long>(result.bounds.depot),
-              static_cast<long long>(result.bounds.work),
-              bound > 0 ? static_cast<double>(result.build_time) / static_cast<double>(bound) : 1.0);
-  const char* roles[] = {"cargo", "crane", "bolter"};
-  for (std::size_t r = 0; r < 3; ++r) {
-    std::printf("%-6s  busy %5.1f%%  waiting %5.1f%%  at endpoint %5.1f%%\n", roles[r],
-                100 * usage[r].busy, 100 * usage[r].waiting,
-                100 * (1 - usage[r].busy - usage[r].waiting));
-  }
-  std::printf("planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions, %zu claims undone\n",
-              result.planning_seconds, result.searches, result.failed_searches, result.expansions,
-              result.undone_claims);
-  std::fflush(stdout);
-  if (const auto path = args.option("--plan")) {
-    write_file(*path, [&](std::ostream& out) { io::write_plan_json(out, result.plan); });
-    std::cout << "wrote " << *path << "\n";
-  }
-  if (const auto path = args.option("--dot")) {
-    const graphs::BuildOrder order = graphs::compute_build_order(scenario.target);
-    write_file(*path, [&](std::ostream& out) { io::write_dependency_dot(out, order.graph); });
-    std::cout << "wrote " << *path << "\n";
-  }
-  return 0;
-}
-
-/// "A..B" or "N" as an inclusive range.
-std::pair<std::size_t, std::size_t> team_range(const std::string& text) {
-  const auto dots = text.find("..");
-  auto parse = [&](const std::string& part) -> std::size_t {
-    std::size_t used = 0;
-    try {
-      const unsigned long long n = std::stoull(part, &used);
-      if (used == part.size() && part[0] != '-' && n >= 1) return n;
-    } catch (const std::exception&) {
-    }
-    throw UsageError("--teams takes N or A..B with 1 <= A <= B, not '" + text + "'");
-  };
-  const std::size_t a = parse(dots == std::string::npos ? text : text.substr(0, dots));
-  const std::size_t b = dots == std::string::npos ? a : parse(text.substr(dots + 2));
-  if (a > b) throw UsageError("--teams takes N or A..B with 1 <= A <= B, not '" + text + "'");
-  return {a, b};
-}
-
-int run_sweep(const Arguments& args) {
-  if (args.positional.empty()) throw UsageError("sweep takes one or more SCENARIO files");
-  const auto teams = team_range(args.option("--teams").value_or("1..16"));
-  const auto csv = args.option("--csv");
-  if (!csv) throw UsageError("sweep needs --csv FILE");
-  for (const std::string& input : args.positional) refuse_overwrite("--csv", csv, input, "scenario");
-  std::size_t shard = 0, shards = 1;
-  if (const auto text = args.option("--shard")) {
-    const auto slash = text->find('/');
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument("");
-      std::size_t used_i = 0, used_n = 0;
-      shard = std::stoull(text->substr(0, slash), &used_i);
-      shards = std::stoull(text->substr(slash + 1), &used_n);
-      if (used_i != slash || used_n != text->size() - slash - 1 || (*text)[0] == '-' ||
-          shards == 0 || shard >= shards)
-        throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      throw UsageError("--shard takes i/n with 0 <= i < n, not '" + *text + "'");
-    }
-  }
-  std::vector<planning::OrderKind> orders;
-  const std::string list = args.option("--orders").value_or("paper,sorted");
-  for (std::size_t at = 0; at <= list.size();) {
-    const std::size_t end = std::min(list.find(',', at), list.size());
-    const std::string name = list.substr(at, end - at);
-    if (name == "paper") {
-      orders.push_back(planning::OrderKind::paper);
-    } else if (name == "sorted") {
-      orders.push_back(planning::OrderKind::sorted);
-    } else {
-      throw UsageError("--orders takes paper, sorted or paper,sorted, not '" + list + "'");
-    }
-    at = end + 1;
-  }
-  const std::size_t jobs = args.number("--jobs", std::max(1u, std::thread::hardware_concurrency()));
-  if (jobs == 0) throw UsageError("--jobs must be at least 1");
-  planning::ConstructionOptions options;
-  options.seed = args.number("--seed", 1);
-  if (const auto file = args.option("--robot-model")) options.model = io::read_robot_model(*file);
-
-  std::vector<planning::Scenario> scenarios;
-  for (const std::string& input : args.positional)
-    scenarios.push_back(io::read_target(input, mesh_options(args)));
-  const auto runs = planning::sweep_runs(scenarios.size(), orders, teams.first, teams.second,
-                                         shard, shards);
-  const auto started = Clock::now();
-  std::vector<planning::SweepResult> results;
-  {
-    ProgressBar bar("sweep", true);
-    results = planning::run_sweep(scenarios, runs, options, jobs, [&](std::size_t done,
-                                                                       std::size_t total) {
-      bar(static_cast<double>(done) / static_cast<double>(total));
-    });
-  }
-  std::size_t written = 0;
-  write_file(*csv, [&](std::ostream& out) {
-    out << "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds\n";
-    char line[512];
+    std::size_t written = 0;
+    write_file(csv,
+               [&](std::ostream& out) { written = io::write_sweep_csv(out, targets, results); });
+    std::size_t stalled = 0;
     for (const planning::SweepResult& r : results) {
-      if (!r.makespan) continue;
-      const std::string baseline = r.baseline ? std::to_string(*r.baseline) : "";
-      std::snprintf(line, sizeof line, "%s,%s,%zu,%lld,%s,%lld,%.3f\n",
-                    scenarios[r.run.scenario].name.c_str(),
-                    std::string(planning::to_string(r.run.order)).c_str(), r.run.teams,
-                    static_cast<long long>(*r.makespan), baseline.c_str(),
-                    static_cast<long long>(r.lower_bound), r.planning_seconds);
-      out << line;
-      ++written;
-    }
-  });
-  std::size_t stalled = 0;
-  for (const planning::SweepResult& r : results) {
-    if (!r.makespan) {
+      if (r.makespan) continue;
       std::fprintf(stderr, "voxplan: %s %s, %s order, %zu teams: %s\n",
-                   r.stalled ? "failed" : "skipped", scenarios[r.run.scenario].name.c_str(),
+                   r.stalled ? "failed" : "skipped", targets[r.run.scenario].name.c_str(),
                    std::string(planning::to_string(r.run.order)).c_str(), r.run.teams,
                    r.error.c_str());
       stalled += r.stalled;
     }
+    std::printf(
+        "sweep: %zu builds (shard %zu/%zu) on %zu threads in %.2f s; wrote %zu rows to %s\n",
+        runs.size(), shard_index, shard_count, jobs, seconds_since(started), written, csv.c_str());
+    // A stalled build is the planner's fault: the other rows are written, the exit code says so.
+    return stalled ? kExitFault : 0;
   }
-  std::printf("sweep: %zu builds (shard %zu/%zu) on %zu threads in %.2f s; wrote %zu rows to %s\n",
-              runs.size(), shard, shards, jobs, seconds_since(started), written, csv->c_str());
-  // A stalled build is the planner's fault: the other rows are written, the exit code says so.
-  return stalled ? kExitFault : 0;
-}
+};
 
-int run_verify_plan(const Arguments& args) {
-  if (args.positional.size() != 2) throw UsageError("verify-plan takes SCENARIO and PLAN_JSON");
-  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  const planning::Plan plan = io::read_plan(args.positional[1]);
-  planning::RobotModel model;
-  if (const auto file = args.option("--robot-model")) model = io::read_robot_model(*file);
-  const planning::PlanVerdict verdict = planning::verify_plan(scenario, plan, model.soll_e);
-  std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
-            << plan.events.size() << " events\n";
-  std::cout << (verdict ? "verdict: valid\n" : "verdict: INVALID, " + verdict.message + "\n");
-  return verdict ? 0 : kExitFault;
-}
+struct DeliveriesCommand {
+  std::string scenario, plan_path;
+  planning::DeliveryOptions options;
+  ModelOption model;
+  MeshOptions mesh;
 
-int run_convert(const Arguments& args) {
-  if (args.positional.size() != 1) throw UsageError("convert takes one SCENARIO");
-  const TargetOutput out = TargetOutput::of(args, "convert", args.positional[0], "input");
-  const planning::Scenario scenario = io::read_target(args.positional[0], mesh_options(args));
-  out.write(scenario);
-  std::cout << "wrote " << out.path << " (" << scenario.target.size() << " voxels)\n";
-  return 0;
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "deliveries",
+        "K SOLL-Es carry M voxels each from the depot to hand-off stances around the prebuilt "
+        "structure (Multi-Label A*, dedicated endpoints); print the makespan and planning figures");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    c->add_option("--robots", options.robots, "SOLL-Es")
+        ->required()
+        ->check(CLI::Range(std::size_t{1}, kMaxRobots));
+    c->add_option("--tasks", options.tasks_per_robot, "deliveries per robot")
+        ->required()
+        ->check(CLI::Range(std::size_t{0}, std::size_t{100'000}));
+    c->add_option("--seed", options.seed, "draws the delivery cells")->capture_default_str();
+    c->add_option("--depot-lead", options.depot_lead,
+                  "steps ahead of the depot freeing up that a robot may set out")
+        ->capture_default_str()
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+    c->add_option("--plan", plan_path, "write the plan JSON");
+    model.add_to(*c);
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
+  }
+
+  int run() {
+    refuse_overwrite("--plan", plan_path, scenario, "scenario");
+    options.model = model.read();
+    const planning::Scenario target = mesh.read(scenario);
+    planning::DeliveryStats stats;
+    const planning::Plan plan =
+        refusing_as_input_error(scenario, std::to_string(options.robots) + " robots",
+                                [&] { return planning::plan_deliveries(target, options, &stats); });
+    std::printf(
+        "deliveries: %zu robots x %zu tasks on %s (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
+        options.robots, options.tasks_per_robot, target.name.c_str(), plan.base.min.x,
+        plan.base.min.y, plan.base.max.x, plan.base.max.y, plan.depot.x, plan.depot.y);
+    std::printf("makespan: %lld steps\nplanning: %.3f s, %zu A* expansions (%.0f expansions/s)\n",
+                static_cast<long long>(plan.makespan), stats.planning_seconds, stats.expansions,
+                static_cast<double>(stats.expansions) / std::max(stats.planning_seconds, 1e-9));
+    if (!plan_path.empty()) {
+      write_file(plan_path, [&](std::ostream& out) { io::write_plan_json(out, plan); });
+      std::cout << "wrote " << plan_path << "\n";
+    }
+    return 0;
+  }
+};
+
+struct VerifyPlanCommand {
+  std::string scenario, plan_path;
+  ModelOption model;
+  MeshOptions mesh;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "verify-plan", "check a plan with the independent verifier; exit 1 on the first fault");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    c->add_option("PLAN_JSON", plan_path, "the plan (voxplan plan --plan, deliveries --plan)")
+        ->required();
+    model.add_to(*c);
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
+  }
+
+  int run() const {
+    const planning::Scenario target = mesh.read(scenario);
+    const planning::Plan plan = io::read_plan(plan_path);
+    const planning::PlanVerdict verdict = planning::verify_plan(target, plan, model.read().soll_e);
+    std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
+              << plan.events.size() << " events\n";
+    std::cout << (verdict ? "verdict: valid\n" : "verdict: INVALID, " + verdict.message + "\n");
+    return verdict ? 0 : kExitFault;
+  }
+};
+
+/// The message of a library error, with the flag that fixes it where there is one.
+std::string with_flags(const std::exception& e) {
+  std::string message = e.what();
+  if (const auto* defect = dynamic_cast<const io::MeshDefect*>(&e))
+    message += defect->repairable() ? " (--repair may fix it)" : " (--repair cannot fix it)";
+  return message;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{
+      "voxplan: plans how teams of robots assemble voxel structures (Peters, Cheung, "
+      "Kostitsyna, Assembly Order Planning for Modular Structures by Autonomous Multi-Robot "
+      "Systems)",
+      "voxplan"};
+  app.set_version_flag("--version", std::string("voxplan ") + VOXPLAN_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success; 1 the verifier found a fault or the planner could not finish a "
+      "build; 2 bad input (one line on stderr). `voxplan COMMAND --help` for a command's options.");
+  std::function<int()> run;
+  OrderCommand order;
+  VerifyOrderCommand verify_order;
+  ConvertCommand convert;
+  VoxelizeCommand voxelize;
+  PlanCommand plan;
+  SweepCommand sweep;
+  DeliveriesCommand deliveries;
+  VerifyPlanCommand verify_plan;
+  plan.add_to(app, run);
+  sweep.add_to(app, run);
+  order.add_to(app, run);
+  verify_order.add_to(app, run);
+  convert.add_to(app, run);
+  voxelize.add_to(app, run);
+  deliveries.add_to(app, run);
+  verify_plan.add_to(app, run);
+
+  if (argc == 1 || argv[1][0] != '-') {  // CLI11 would only say a command is required
+    const CLI::App& commands = app;
+    std::string names;
+    bool known = false;
+    for (const CLI::App* command :
+         commands.get_subcommands(std::function<bool(const CLI::App*)>{})) {
+      names += (names.empty() ? "" : ", ") + command->get_name();
+      known = known || (argc > 1 && command->get_name() == argv[1]);
+    }
+    if (!known) {
+      std::cerr << "voxplan: "
+                << (argc == 1 ? "missing command"
+                              : "unknown command '" + std::string(argv[1]) + "'")
+                << " (" << names << "; see voxplan --help)\n";
+      return kExitBadInput;
+    }
+  }
   try {
-    if (argc < 2)
-      throw UsageError(
-          "missing command (order, plan, sweep, verify-order, convert, voxelize, deliveries, verify-plan)");
-    const std::string command = argv[1];
-    if (command == "--help" || command == "-h" || command == "help") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (command == "order") {
-      return run_order(Arguments::parse(
-          argc, argv, 2, with({"--json", "--dot", "--slice-dot"}, kMeshOptions), kMeshFlags));
-    }
-    if (command == "verify-order") {
-      return run_verify_order(
-          Arguments::parse(argc, argv, 2, with({"--samples", "--seed"}, kMeshOptions), kMeshFlags));
-    }
-    if (command == "convert")
-      return run_convert(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions), kMeshFlags));
-    if (command == "deliveries") {
-      return run_deliveries(Arguments::parse(
-          argc, argv, 2,
-          with({"--robots", "--tasks", "--seed", "--plan", "--depot-lead", "--robot-model"},
-               kMeshOptions),
-          kMeshFlags));
-    }
-    if (command == "plan") {
-      return run_plan(Arguments::parse(
-          argc, argv, 2,
-          with({"--teams", "--order", "--seed", "--plan", "--dot", "--depot-lead", "--robot-model"},
-               kMeshOptions),
-          kMeshFlags));
-    }
-    if (command == "sweep") {
-      return run_sweep(Arguments::parse(
-          argc, argv, 2, with({"--teams", "--csv", "--jobs", "--shard", "--orders", "--seed", "--robot-model"},
-               kMeshOptions),
-          kMeshFlags));
-    }
-    if (command == "verify-plan")
-      return run_verify_plan(
-          Arguments::parse(argc, argv, 2, with({"--robot-model"}, kMeshOptions), kMeshFlags));
-    if (command == "voxelize") {
-      return run_voxelize(Arguments::parse(argc, argv, 2, with({"-o"}, kMeshOptions),
-                                           with({"--quiet", "--timings"}, kMeshFlags)));
-    }
-    throw UsageError("unknown command '" + command +
-                     "' (order, plan, sweep, verify-order, convert, voxelize, deliveries, verify-plan)");
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const auto parsed = app.get_subcommands();
+    const std::string help =
+        parsed.empty() ? "voxplan --help" : "voxplan " + parsed.back()->get_name() + " --help";
+    std::cerr << "voxplan: " << e.what() << " (see " << help << ")\n";
+    return kExitBadInput;
+  }
+  try {
+    return run();
   } catch (const UsageError& e) {
-    std::cerr << "voxplan: " << e.what() << " (see voxplan --help)\n";
-  } catch (const io::FormatError& e) {
-    std::cerr << "voxplan: " << e.what() << "\n";
-  } catch (const graphs::UnbuildableConfiguration& e) {
     std::cerr << "voxplan: " << e.what() << "\n";
   } catch (const planning::BuildStalled& e) {
     std::cerr << "voxplan: error: " << e.what() << "\n";
     return kExitFault;  // the planner's limitation, not bad input
+  } catch (const Error& e) {
+    std::cerr << "voxplan: " << with_flags(e) << "\n";
   } catch (const std::bad_alloc&) {
     std::cerr << "voxplan: out of memory\n";
   } catch (const std::exception& e) {

@@ -19,6 +19,8 @@
 #include <string>
 #include <thread>
 
+#include "voxplan/geometry/detail/parallel_for.hpp"
+
 namespace voxplan::geometry {
 
 namespace {
@@ -305,15 +307,23 @@ std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid
     std::int64_t i, first, last;
   };
   std::vector<std::vector<Run>> row_runs(static_cast<std::size_t>(ny));
-  std::atomic<std::int64_t> next_row{j0}, rows_done{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&](bool reports_progress) {
+  std::atomic<std::int64_t> rows_done{0};
+  const unsigned threads =
+      std::max(1u, std::min<unsigned>(options.threads, static_cast<unsigned>(ny)));
+  struct Buffers {
     std::vector<Height> crossings, touches;
     std::vector<std::pair<Height, Height>> spans;
     std::vector<std::pair<std::int64_t, std::int64_t>> runs;
-    for (std::int64_t j = next_row++; j <= j1; j = next_row++) {
-      try {
+  };
+  std::vector<Buffers> buffers(threads);
+  voxplan::detail::parallel_for(
+      static_cast<std::size_t>(ny), threads, [&](std::size_t row, std::size_t worker) {
+        Buffers& own = buffers[worker];
+        auto& crossings = own.crossings;
+        auto& touches = own.touches;
+        auto& spans = own.spans;
+        auto& runs = own.runs;
+        const std::int64_t j = j0 + static_cast<std::int64_t>(row);
         CGAL::Protect_FPU_rounding<true> guard;  // intervals below need rounding towards +infinity
         std::vector<Run>& out = row_runs[static_cast<std::size_t>(j - j0)];
         const GridCoordinate y{grid.origin[1], grid.pitch, j, {}};
@@ -390,27 +400,11 @@ std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid
             }
           }
         }
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next_row = j1 + 1;
-        return;
-      }
-      const std::int64_t done = ++rows_done;
-      if (reports_progress && options.progress && (done % 16 == 0 || done == ny)) {
-        options.progress(static_cast<double>(done) / static_cast<double>(ny));
-      }
-    }
-  };
-  const unsigned threads =
-      std::max(1u, std::min<unsigned>(options.threads, static_cast<unsigned>(ny)));
-  {
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
-    work(true);
-    for (std::thread& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+        const std::int64_t done = ++rows_done;
+        if (worker == 0 && options.progress && (done % 16 == 0 || done == ny)) {
+          options.progress(static_cast<double>(done) / static_cast<double>(ny));
+        }
+      });
 
   // Pass 2: the cells, row by row (deterministic whatever the number of threads).
   std::size_t total = 0;

@@ -131,12 +131,37 @@ TEST(Cli, BadInputFloatingVoxels) {
 TEST(Cli, BadUsage) {
   expect_bad_input("", "missing command");
   expect_bad_input("frobnicate", "unknown command");
-  expect_bad_input("order", "takes one SCENARIO");
-  expect_bad_input("order " + example("block_6x6x6.json") + " --bogus 1", "unknown option");
-  expect_bad_input("order " + example("block_6x6x6.json") + " --json", "needs a value");
-  expect_bad_input("verify-order " + example("block_6x6x6.json"), "takes SCENARIO and ORDER_JSON");
-  expect_bad_input("verify-order a b --samples x", "non-negative integer");
+  expect_bad_input("order", "SCENARIO is required");
+  expect_bad_input("order " + example("block_6x6x6.json") + " --bogus 1",
+                   "not expected: 1 --bogus");
+  expect_bad_input("order " + example("block_6x6x6.json") + " --json", "--json: 1 required");
+  expect_bad_input("verify-order " + example("block_6x6x6.json"), "ORDER_JSON is required");
+  expect_bad_input("verify-order a b --samples x", "--samples: Value x not in range");
 }
+TEST(Cli, EveryCommandHasHelpAndTheProgramAVersion) {
+  const CommandResult top = voxplan("--help");
+  ASSERT_EQ(top.exit_code, 0) << top.err;
+  for (const char* command : {"plan", "sweep", "order", "verify-order", "convert", "voxelize",
+                              "deliveries", "verify-plan"}) {
+    EXPECT_NE(top.out.find(std::string("  ") + command + " "), std::string::npos) << command;
+    const CommandResult help = voxplan(std::string(command) + " --help");
+    EXPECT_EQ(help.exit_code, 0) << command << ": " << help.err;
+    EXPECT_NE(help.out.find(std::string("Usage: voxplan ") + command), std::string::npos)
+        << help.out;
+  }
+  const CommandResult version = voxplan("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("voxplan ", 0), 0u) << version.out;
+}
+
+TEST(Cli, OptionsTakeTheirValueAfterAnEqualsSign) {
+  const std::string scenario =
+      write_temp("eq.json", R"({"name": "eq", "voxels": [[0,0,1],[1,0,1]]})");
+  const CommandResult r = voxplan("plan " + scenario + " --teams=2 --order=sorted --seed=3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 teams, sorted order"), std::string::npos) << r.out;
+}
+
 TEST(Cli, BadOrderFile) {
   expect_bad_input("verify-order " + example("block_6x6x6.json") + " " +
                        write_temp("bo.json", R"({"nodes": []})"),
@@ -163,7 +188,7 @@ TEST(Cli, BadVoxelFiles) {
   expect_bad_input("order " + write_temp("bad.txt", "1 2\n"), "line 1");
   expect_bad_input("convert " + example("block_6x6x6.json") + " -o " + temp("x.stl"),
                    "unknown extension");
-  expect_bad_input("convert " + example("block_6x6x6.json"), "needs -o");
+  expect_bad_input("convert " + example("block_6x6x6.json"), "--output is required");
 }
 // Two unit-aligned boxes as an OFF mesh: one standing on z = 0, one floating above it (optional).
 std::string box_mesh(const std::string& name, bool with_floating_box) {
@@ -214,10 +239,10 @@ TEST(Cli, OrderTakesAMeshWithGridOptions) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": 192 voxels"), std::string::npos)
       << r.out;  // pitch 4/8: 6 x 8 x 4 cells once rotated
-  expect_bad_input("order " + mesh, "needs exactly one of a grid resolution or a pitch");
-  expect_bad_input("order " + mesh + " --pitch 1 --resolution 3", "needs exactly one of");
-  expect_bad_input("order " + mesh + " --pitch -1", "the grid pitch must be positive");
-  expect_bad_input("order " + mesh + " --pitch 1 --rotate 1,2", "three numbers");
+  expect_bad_input("order " + mesh, "a mesh needs --resolution R or --pitch P");
+  expect_bad_input("order " + mesh + " --pitch 1 --resolution 3", "--resolution excludes --pitch");
+  expect_bad_input("order " + mesh + " --pitch -1", "--pitch: needs a positive number, not '-1'");
+  expect_bad_input("order " + mesh + " --pitch 1 --rotate 1,2", "--rotate: At least 3 required");
 }
 
 TEST(Cli, VoxelizeReportsAndDropsFloatingParts) {
@@ -248,7 +273,7 @@ TEST(Cli, VoxelizeRefusesBadMeshes) {
                    "unknown extension");
   expect_bad_input(
       "voxelize " + box_mesh("b.off", false) + " --pitch 1 --keep all -o " + temp("x.json"),
-      "--keep takes 'grounded'");
+      "--keep: all not in {grounded}");
   expect_bad_input("voxelize " + box_mesh("b.off", false) + " --pitch 100 -o " + temp("x.json"),
                    "covers no cell centre");
 }
@@ -273,8 +298,10 @@ TEST(Cli, DeliveriesWriteAPlanThatVerifyPlanAccepts) {
   EXPECT_NE(bad.out.find("INVALID"), std::string::npos) << bad.out;
 }
 TEST(Cli, DeliveriesBadInput) {
-  expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 2", "needs --robots K and --tasks M");
-  expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 0 --tasks 1", "at least 1");
+  expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 2",
+                   "--tasks is required");
+  expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 0 --tasks 1",
+                   "--robots: Value 0 not in range 1");
   expect_bad_input("verify-plan " + example("block_6x6x6.json") + " " + write_temp("p.json", "{\"makespan\": 1}"), "missing \"base\"");
 }
 TEST(Cli, RefusesToOverwriteTheScenario) {
@@ -313,8 +340,8 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
 
 TEST(Cli, PlanBadInput) {
   const std::string scenario = example("block_6x6x6.json");
-  expect_bad_input("plan " + scenario, "--teams");
-  expect_bad_input("plan " + scenario + " --teams 0", "--teams must be at least 1");
+  expect_bad_input("plan " + scenario, "--teams is required");
+  expect_bad_input("plan " + scenario + " --teams 0", "--teams: Value 0 not in range 1");
   expect_bad_input("plan " + scenario + " --teams 1 --order zigzag", "--order");
   const std::string overhang =
       write_temp("overhang.json", R"({"name": "o", "voxels": [[1,0,1],[1,0,2],[0,0,2]]})");

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "voxplan/geometry/detail/parallel_for.hpp"
 #include "voxplan/graphs/unbuildable.hpp"
 
 namespace voxplan::planning {
@@ -28,32 +29,6 @@ std::vector<SweepRun> sweep_runs(std::size_t scenarios, const std::vector<OrderK
   }
   return runs;
 }
-
-namespace {
-
-// Runs tasks 0..count-1 on `jobs` threads; task(i) must only write its own slot.
-void parallel_for(std::size_t count, std::size_t jobs, const std::function<void(std::size_t)>& task) {
-  std::atomic<std::size_t> next{0};
-  std::mutex failure_lock;
-  std::exception_ptr failure;
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < count;) {
-      try {
-        task(i);
-      } catch (...) {
-        std::lock_guard lock(failure_lock);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t j = 1; j < std::max<std::size_t>(1, jobs); ++j) threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
-}  // namespace
 
 std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
                                    const std::vector<SweepRun>& runs,
@@ -82,7 +57,7 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
   std::stable_sort(schedule.begin(), schedule.end(), [&](std::size_t a, std::size_t b) {
     return builds[a].teams > builds[b].teams;
   });
-  parallel_for(builds.size(), jobs, [&](std::size_t k) {
+  voxplan::detail::parallel_for(builds.size(), jobs, [&](std::size_t k, std::size_t) {
     const std::size_t i = schedule[k];
     SweepResult& r = results[i];
     r.run = builds[i];
