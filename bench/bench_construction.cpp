@@ -11,8 +11,8 @@
 
 #include "voxplan/io/target.hpp"
 #include "voxplan/planning/construction/construction.hpp"
-#include "voxplan/planning/verify/plan_verifier.hpp"
 #include "voxplan/planning/construction/sweep.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
 
 int main(int argc, char** argv) {
   using namespace voxplan;

@@ -156,8 +156,7 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
           path, "not closed after removing degenerate faces: " + count_of(border, "border edge"));
     }
   }
-  if (PMP::does_self_intersect(mesh))
-    throw MeshDefect(path, "self-intersecting", false);
+  if (PMP::does_self_intersect(mesh)) throw MeshDefect(path, "self-intersecting", false);
   if (options.repair && !PMP::is_outward_oriented(mesh)) {
     PMP::orient_to_bound_a_volume(mesh);
     report.repairs.push_back("oriented the mesh to bound a volume");

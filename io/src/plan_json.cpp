@@ -116,8 +116,7 @@ planning::Plan parse_plan(const std::string& text, const std::string& source) {
     const Json& kind = detail::member(robots[i], "kind", path, source);
     const auto kind_value =
         kind.is_string() ? planning::robot_kind_named(kind.get<std::string>()) : std::nullopt;
-    if (!kind_value)
-      throw FormatError(source, path + ".kind is neither \"soll-e\" nor \"mmic-i\"");
+    if (!kind_value) throw FormatError(source, path + ".kind is neither \"soll-e\" nor \"mmic-i\"");
     r.kind = *kind_value;
     if (const auto it = robots[i].find("role"); it != robots[i].end() && it->is_string())
       r.role = planning::role_named(it->get<std::string>()).value_or(Role::free);

@@ -147,9 +147,8 @@ class Builder {
   std::int64_t close_cell(const Cell& cell);
   Leg<Cell> send_bolter(Team& team, const PlacementSite& site, std::int64_t start);
   std::optional<Delivery> send_crane_and_cargo(Team& team, const PlacementSite& site,
-                                               std::int64_t bolter_arrival,
-                                               std::int64_t cell_ready, std::int64_t now,
-                                               const Saved<Stance>& crane_before);
+                                               std::int64_t bolter_arrival, std::int64_t cell_ready,
+                                               std::int64_t now, const Saved<Stance>& crane_before);
   Leg<Stance> send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
                          std::int64_t now);
   void record_bolting(std::size_t team, VoxelId voxel, const Delivery& delivery);
@@ -505,8 +504,8 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
           std::find(site.crane_stances.begin(), site.crane_stances.end(), crane_stance) -
           site.crane_stances.begin());
       // The cargo robot hands off once crane and bolter are in place.
-      const std::int64_t ready = std::max(
-          {crane.arrival(crane_before.start), bolter_arrival - time.handoff, cell_ready});
+      const std::int64_t ready =
+          std::max({crane.arrival(crane_before.start), bolter_arrival - time.handoff, cell_ready});
       const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now);
       if (cargo) return Delivery{cargo.path.goal_times[0], cargo.path.goal_times[1]};
       restore<SolleSpace>(soll_, team.crane, crane_before);
@@ -523,8 +522,8 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
 // Cargo: from where it is to the depot (load), then to a hand-off stance, where the hand-off starts
 // once crane and bolter are in place (`ready`), then on towards its endpoint. It sets out so as to
 // reach the hand-off about then (the depot's own pacing is already in the claim's time).
-Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
-                                std::int64_t ready, std::int64_t now) {
+Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
+                                std::int64_t now) {
   const Timings& time = timings();
   const std::vector<Stance>& loading = depot_.loading_stances();
   const Stance from = team.cargo.at(now);
@@ -575,8 +574,8 @@ bool Builder::send_home(std::size_t k, std::int64_t now) {
     moved |= static_cast<bool>(
         plan(solle_space_, soll_, team.crane, std::max(now, team.crane.available), {}, false));
   if (team.bolter.parked)
-    moved |= static_cast<bool>(plan(crawler_space_, crawl_, team.bolter,
-                                    std::max(now, team.bolter.available), {}, false));
+    moved |= static_cast<bool>(
+        plan(crawler_space_, crawl_, team.bolter, std::max(now, team.bolter.available), {}, false));
   if (moved) ++epoch_;
   return moved;
 }
@@ -651,7 +650,7 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
     expansions_ += leg.path.expansions;
   }
   // No path through space and time (the search covers all of time): not with these reservations.
-  leg.outcome = leg.path.status            ? SearchOutcome::solved
+  leg.outcome = leg.path.status                ? SearchOutcome::solved
                 : leg.path.status.is_no_path() ? SearchOutcome::no_path
                                                : SearchOutcome::out_of_budget;
   return leg;

@@ -27,8 +27,8 @@ PaperBaseline paper_baseline(const Scenario& scenario, const ConstructionOptions
   single.teams = 1;
   single.order = OrderKind::sorted;
   try {
-    baseline.steps = paper_baseline_steps(plan_construction(scenario, single).build_time,
-                                          options.teams);
+    baseline.steps =
+        paper_baseline_steps(plan_construction(scenario, single).build_time, options.teams);
   } catch (const SortedOrderCannotBuild& e) {
     baseline.unavailable = e.what();
   }

@@ -27,8 +27,7 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   std::int64_t first = kNever;
   const Face depot_top{{site.depot.x, site.depot.y, 0}, Direction::plus_z};
   for (const Stance& s : cargo_endpoints) {
-    const int d = std::min(face_distance(s.a, depot_top),
-                           face_distance(s.b, depot_top));
+    const int d = std::min(face_distance(s.a, depot_top), face_distance(s.b, depot_top));
     first = std::min<std::int64_t>(first, (d + 3) / 4);
   }
   if (first == kNever) first = 0;
@@ -51,7 +50,8 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   const auto k = static_cast<std::int64_t>(teams);
   const std::int64_t shared = total - k * farthest;
   bounds.work = first + timings.bolt + std::max<std::int64_t>(0, (shared + k - 1) / k);
-  bounds.work = std::max(bounds.work, first + timings.load + nearest + timings.handoff + timings.bolt);
+  bounds.work =
+      std::max(bounds.work, first + timings.load + nearest + timings.handoff + timings.bolt);
   return bounds;
 }
 

@@ -46,7 +46,9 @@ class PaperOrder final : public OrderPolicy {
  public:
   PaperOrder(const geometry::Configuration& target, std::size_t teams,
              const std::vector<char>& placed)
-      : target_(target), placed_(placed), order_(graphs::compute_build_order(target)),
+      : target_(target),
+        placed_(placed),
+        order_(graphs::compute_build_order(target)),
         node_of_team_(teams) {
     const auto nodes = boost::num_vertices(order_.graph);
     progress_.resize(nodes);

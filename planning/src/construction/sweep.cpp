@@ -54,9 +54,8 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
   // Builds with more teams take longer: start those first, so no long one is left for the end.
   std::vector<std::size_t> schedule(builds.size());
   for (std::size_t i = 0; i < schedule.size(); ++i) schedule[i] = i;
-  std::stable_sort(schedule.begin(), schedule.end(), [&](std::size_t a, std::size_t b) {
-    return builds[a].teams > builds[b].teams;
-  });
+  std::stable_sort(schedule.begin(), schedule.end(),
+                   [&](std::size_t a, std::size_t b) { return builds[a].teams > builds[b].teams; });
   voxplan::detail::parallel_for(builds.size(), jobs, [&](std::size_t k, std::size_t) {
     const std::size_t i = schedule[k];
     SweepResult& r = results[i];
@@ -88,7 +87,8 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
   });
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SweepResult& single = results[*single_sorted[runs[i].scenario]];
-    if (single.makespan) results[i].baseline = paper_baseline_steps(*single.makespan, runs[i].teams);
+    if (single.makespan)
+      results[i].baseline = paper_baseline_steps(*single.makespan, runs[i].teams);
   }
   results.resize(runs.size());
   return results;

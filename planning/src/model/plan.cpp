@@ -11,8 +11,10 @@ namespace {
 // One table per enum: the value and its name.
 constexpr std::array<std::pair<RobotKind, std::string_view>, 2> kKindNames{
     {{RobotKind::soll_e, "soll-e"}, {RobotKind::mmic_i, "mmic-i"}}};
-constexpr std::array<std::pair<Role, std::string_view>, 4> kRoleNames{
-    {{Role::cargo, "cargo"}, {Role::crane, "crane"}, {Role::bolter, "bolter"}, {Role::free, "free"}}};
+constexpr std::array<std::pair<Role, std::string_view>, 4> kRoleNames{{{Role::cargo, "cargo"},
+                                                                       {Role::crane, "crane"},
+                                                                       {Role::bolter, "bolter"},
+                                                                       {Role::free, "free"}}};
 constexpr std::array<std::pair<PlanEvent::Type, std::string_view>, 3> kEventNames{
     {{PlanEvent::load, "load"}, {PlanEvent::handoff, "handoff"}, {PlanEvent::place, "place"}}};
 

@@ -186,8 +186,8 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
     if (from < 0 || to >= steps) return false;
     const auto f = static_cast<std::size_t>(from);
     for (auto u = f; u <= static_cast<std::size_t>(to); ++u) {
-      const bool same = r.kind == RobotKind::soll_e ? r.stances[u] == r.stances[f]
-                                                    : r.cells[u] == r.cells[f];
+      const bool same =
+          r.kind == RobotKind::soll_e ? r.stances[u] == r.stances[f] : r.cells[u] == r.cells[f];
       if (!same) return false;
     }
     return true;
@@ -217,8 +217,7 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
         bool crane = false, bolter = false;
         for (const RobotTrajectory& r : plan.robots) {
           if (r.team != e.team) continue;
-          if (r.role == Role::crane && r.kind == RobotKind::soll_e &&
-              still(r, from, e.t)) {
+          if (r.role == Role::crane && r.kind == RobotKind::soll_e && still(r, from, e.t)) {
             const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
             for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
             // Or it swings the voxel in like a foot: a foot edge-adjacent to a face of an
@@ -246,7 +245,8 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
     if (e.type == PlanEvent::load) {
       if (!(s.a == depot_top || s.b == depot_top))
         return fault(e.t, {e.robot}, "loads away from the depot");
-      if (!still(*r, e.t, e.t + plan.timings.load)) return fault(e.t, {e.robot}, "moves while loading");
+      if (!still(*r, e.t, e.t + plan.timings.load))
+        return fault(e.t, {e.robot}, "moves while loading");
       if (loaded[e.robot])
         return fault(e.t, {e.robot}, "loads a second voxel into a full backpack");
       loaded[e.robot] = true;

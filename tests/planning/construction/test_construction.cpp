@@ -8,8 +8,8 @@
 
 #include "support/configurations.hpp"
 #include "voxplan/planning/construction/construction.hpp"
-#include "voxplan/planning/verify/plan_verifier.hpp"
 #include "voxplan/planning/construction/sweep.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
 
 namespace voxplan::planning {
 namespace {
@@ -42,15 +42,16 @@ void expect_valid(const Scenario& s, const ConstructionResult& r, const std::str
 TEST(Construction, SmallBuildsPassTheVerifierInBothOrders) {
   const std::vector<Scenario> scenarios = {
       scenario_of("block", testing::box(0, 0, 1, 3, 3, 2)),
-      scenario_of("pillars", testing::join(testing::box(0, 0, 1, 1, 1, 3), testing::box(3, 0, 1, 1, 1, 3))),
+      scenario_of("pillars",
+                  testing::join(testing::box(0, 0, 1, 1, 1, 3), testing::box(3, 0, 1, 1, 1, 3))),
       scenario_of("bridge", testing::join(testing::join(testing::box(0, 0, 1, 1, 1, 2),
-                                                          testing::box(3, 0, 1, 1, 1, 2)),
+                                                        testing::box(3, 0, 1, 1, 1, 2)),
                                           testing::box(0, 0, 3, 4, 1, 1)))};
   for (const Scenario& s : scenarios) {
     for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
       for (std::size_t teams = 1; teams <= 4; ++teams) {
-        const std::string what = s.name + ", " + std::string(to_string(order)) + ", " +
-                                 std::to_string(teams) + " teams";
+        const std::string what =
+            s.name + ", " + std::string(to_string(order)) + ", " + std::to_string(teams) + " teams";
         expect_valid(s, build(s, teams, order), what);
       }
     }
@@ -147,8 +148,9 @@ TEST(Construction, TeamsAreACargoACraneAndABolterEachAtItsOwnEndpoint) {
   ASSERT_EQ(r.plan.robots.size(), 6u);
   std::set<Cell> endpoint_cells;
   for (const RobotTrajectory& robot : r.plan.robots) {
-    const Role expected = robot.id % 3 == 0 ? Role::cargo : robot.id % 3 == 1 ? Role::crane
-                                                                              : Role::bolter;
+    const Role expected = robot.id % 3 == 0   ? Role::cargo
+                          : robot.id % 3 == 1 ? Role::crane
+                                              : Role::bolter;
     EXPECT_EQ(robot.role, expected);
     EXPECT_EQ(robot.team, static_cast<int>(robot.id / 3));
     EXPECT_EQ(robot.kind, expected == Role::bolter ? RobotKind::mmic_i : RobotKind::soll_e);

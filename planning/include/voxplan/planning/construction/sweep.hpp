@@ -1,4 +1,5 @@
-// Sweeps: many builds — scenarios x orders x team counts — on worker threads (paper §IV, Figs. 6-8).
+// Sweeps: many builds — scenarios x orders x team counts — on worker threads (paper §IV, Figs.
+// 6-8).
 #pragma once
 
 #include <cstdint>
@@ -47,9 +48,9 @@ struct SweepResult {
 /// and `options` (teams and order overridden), so the results — all but planning_seconds — are the
 /// same whatever `jobs`. The single-team sorted build of each scenario, needed by the baselines, is
 /// run once. `progress(done, total)` is called from one thread at a time after each build.
-std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
-                                   const std::vector<SweepRun>& runs,
-                                   const ConstructionOptions& options, std::size_t jobs,
-                                   const std::function<void(std::size_t, std::size_t)>& progress = {});
+std::vector<SweepResult> run_sweep(
+    const std::vector<Scenario>& scenarios, const std::vector<SweepRun>& runs,
+    const ConstructionOptions& options, std::size_t jobs,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace voxplan::planning

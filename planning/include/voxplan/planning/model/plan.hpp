@@ -1,4 +1,5 @@
-// A multi-robot plan: every robot's pose at every step and the events (docs/robot-model.md, "Plan JSON").
+// A multi-robot plan: every robot's pose at every step and the events (docs/robot-model.md, "Plan
+// JSON").
 #pragma once
 
 #include <optional>

@@ -80,7 +80,9 @@ std::vector<Stance> all_stances(const Structure& s, const SolleModel& model);
 std::vector<Cell> crawler_moves(const Structure& s, const Cell& cell);
 
 /// A face centre in half cells (up to a common offset).
-inline geometry::Cell face_centre(const Face& f) { return f.cell + f.cell + geometry::offset(f.normal); }
+inline geometry::Cell face_centre(const Face& f) {
+  return f.cell + f.cell + geometry::offset(f.normal);
+}
 
 /// Manhattan distance between face centres, in half cells.
 inline int face_distance(const Face& f, const Face& g) {

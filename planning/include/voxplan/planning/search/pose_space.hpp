@@ -18,14 +18,13 @@ namespace voxplan::planning {
 ///  - `heuristic(a, b)`: a lower bound on the moves from a to b, consistent (it changes by at most
 ///    one per move).
 template <class S>
-concept PoseSpace =
-    std::equality_comparable<typename S::Pose> && std::copyable<typename S::Pose> &&
+concept PoseSpace = std::equality_comparable<typename S::Pose> && std::copyable<typename S::Pose> &&
     requires(const S& space, const typename S::Pose& pose, std::vector<typename S::Pose>& poses,
              std::vector<geometry::Cell>& cells) {
-      { typename S::PoseHash{}(pose) } -> std::convertible_to<std::size_t>;
-      space.neighbours(pose, poses);
-      S::cells(pose, cells);
-      { space.heuristic(pose, pose) } -> std::convertible_to<int>;
-    };
+  { typename S::PoseHash{}(pose) } -> std::convertible_to<std::size_t>;
+  space.neighbours(pose, poses);
+  S::cells(pose, cells);
+  { space.heuristic(pose, pose) } -> std::convertible_to<int>;
+};
 
 }  // namespace voxplan::planning

@@ -19,7 +19,8 @@ namespace voxplan::planning {
 /// so `true` can still mean "only in time", which the search decides.
 /// A breadth-first search from the start that stops once every set is met. O(poses visited).
 template <PoseSpace Space>
-bool reachable_eventually(const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
+bool reachable_eventually(const Space& space,
+                          const MultiLabelRequest<typename Space::Pose>& request,
                           const ReservationTable& table, RobotId robot) {
   using Pose = typename Space::Pose;
   std::vector<geometry::Cell> cells;
