@@ -89,7 +89,7 @@ Phases measure(const Block& block) {
     graphs::compute_workloads(g);
     graphs::compute_levels(g);
   });
-  std::vector<graphs::VoxelId> order;
+  std::vector<geometry::VoxelId> order;
   p.total_order = seconds([&] { order = graphs::total_voxel_order(g); });
   p.full = seconds([&] {
     (void)graphs::compute_build_order(geometry::Configuration(cells), {.verify = false});

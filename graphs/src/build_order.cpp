@@ -7,6 +7,10 @@
 
 namespace voxplan::graphs {
 
+using geometry::Cell;
+using geometry::Configuration;
+using geometry::VoxelId;
+
 BuildOrder compute_build_order(const Configuration& configuration,
                                const BuildOrderOptions& options) {
   BuildOrder result;

@@ -6,6 +6,9 @@
 
 namespace voxplan::graphs {
 
+using geometry::Configuration;
+using geometry::VoxelId;
+
 using geometry::Axis;
 using geometry::Cell;
 using geometry::Direction;

@@ -6,6 +6,8 @@
 
 namespace voxplan::graphs {
 
+using geometry::Cell;
+
 using geometry::Axis;
 using geometry::Direction;
 using geometry::to_string;

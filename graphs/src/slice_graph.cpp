@@ -5,6 +5,9 @@
 
 namespace voxplan::graphs {
 
+using geometry::Configuration;
+using geometry::VoxelId;
+
 using geometry::Direction;
 using geometry::kNoVoxel;
 

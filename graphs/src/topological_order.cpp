@@ -6,6 +6,8 @@
 
 namespace voxplan::graphs {
 
+using geometry::VoxelId;
+
 std::vector<NodeId> topological_node_order(const DependencyGraph& graph) {
   const std::size_t count = boost::num_vertices(graph);
   std::vector<std::size_t> pending(count);

@@ -10,6 +10,8 @@
 
 namespace voxplan::io {
 
+using geometry::Cell;
+
 namespace {
 
 struct Extent {

@@ -8,6 +8,10 @@
 
 namespace voxplan::graphs::test {
 
+using geometry::Cell;
+using geometry::Configuration;
+using geometry::VoxelId;
+
 /// Like the paper's Fig. 3 (examples/fig3_hanging_layers.json): a post carries a beam at z = 4; a
 /// layer hangs under the beam at z = 3, and a cell under its end at z = 2.
 inline std::vector<Cell> fig3_cells() {

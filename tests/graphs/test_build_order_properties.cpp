@@ -8,6 +8,10 @@
 #include "voxplan/graphs/build_order.hpp"
 
 namespace voxplan::graphs {
+
+using geometry::Cell;
+using geometry::Configuration;
+using geometry::VoxelId;
 namespace {
 
 using testing::has_valid_order;

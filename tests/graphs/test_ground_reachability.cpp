@@ -5,6 +5,9 @@
 #include "common.hpp"
 
 namespace voxplan::graphs {
+
+using geometry::Cell;
+using geometry::Configuration;
 namespace {
 
 using test::slice_at;

@@ -4,6 +4,9 @@
 #include "voxplan/graphs/node_order.hpp"
 
 namespace voxplan::graphs {
+
+using geometry::Cell;
+using geometry::Configuration;
 namespace {
 
 using testing::box;

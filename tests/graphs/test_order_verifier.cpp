@@ -4,6 +4,9 @@
 #include "common.hpp"
 
 namespace voxplan::graphs {
+
+using geometry::Cell;
+using geometry::Configuration;
 namespace {
 
 const Configuration kRow({{0, 0, 1}, {1, 0, 1}, {2, 0, 1}});

@@ -3,6 +3,9 @@
 #include "common.hpp"
 
 namespace voxplan::graphs {
+
+using geometry::Cell;
+using geometry::Configuration;
 namespace {
 
 DependencyGraph contracted(const Configuration& c) {

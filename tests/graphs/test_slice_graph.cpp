@@ -3,6 +3,10 @@
 #include "common.hpp"
 
 namespace voxplan::graphs {
+
+using geometry::Cell;
+using geometry::Configuration;
+using geometry::VoxelId;
 namespace {
 
 using test::fig3_cells;

@@ -8,6 +8,8 @@
 #include "voxplan/io/voxel_formats.hpp"
 
 namespace voxplan::io {
+
+using geometry::Cell;
 namespace {
 
 std::vector<Cell> sorted(std::vector<Cell> cells) {

@@ -6,6 +6,10 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
+
 namespace {
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 }  // namespace

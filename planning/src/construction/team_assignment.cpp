@@ -2,6 +2,9 @@
 
 namespace voxplan::planning {
 
+using graphs::DependencyGraph;
+using graphs::NodeId;
+
 namespace {
 __extension__ using Wide = unsigned __int128;
 }  // namespace

@@ -15,6 +15,9 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+using geometry::Direction;
+
 Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, DeliveryStats* stats) {
   const auto started = std::chrono::steady_clock::now();
   const Scenario scenario = site_for_robots(given, options.robots);

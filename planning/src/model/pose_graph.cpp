@@ -4,6 +4,10 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
+
 namespace {
 
 bool face_less(const Face& f, const Face& g) {

@@ -5,6 +5,10 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
+
 Structure::Structure(const Scenario& scenario) {
   lo_ = {scenario.base.min.x, scenario.base.min.y, 0};
   hi_ = {scenario.base.max.x, scenario.base.max.y, 1};

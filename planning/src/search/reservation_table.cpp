@@ -4,6 +4,8 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+
 namespace {
 
 using Entries = std::vector<std::pair<Tick, RobotId>>;

@@ -6,6 +6,10 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
+
 namespace {
 
 constexpr Direction kUp = Direction::plus_z;

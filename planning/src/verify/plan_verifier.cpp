@@ -10,6 +10,10 @@
 
 namespace voxplan::planning {
 
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
+
 namespace {
 
 struct CellHasher {

@@ -12,6 +12,8 @@
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
 namespace voxplan::planning {
+
+using geometry::Cell;
 namespace {
 
 Scenario scenario_of(const std::string& name, const std::vector<Cell>& cells) {

@@ -6,6 +6,8 @@
 #include "voxplan/planning/construction/sweep.hpp"
 
 namespace voxplan::planning {
+
+using geometry::Cell;
 namespace {
 
 Scenario scenario_of(const std::string& name, const std::vector<Cell>& cells) {

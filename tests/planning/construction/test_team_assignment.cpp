@@ -4,6 +4,9 @@
 #include "voxplan/planning/construction/team_assignment.hpp"
 
 namespace voxplan::planning {
+
+using graphs::DependencyGraph;
+using graphs::NodeId;
 namespace {
 
 // root (2 voxels) -> left (3), root -> right (10).

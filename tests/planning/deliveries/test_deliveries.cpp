@@ -7,6 +7,8 @@
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
 namespace voxplan::planning {
+
+using geometry::Cell;
 namespace {
 
 Scenario block() {

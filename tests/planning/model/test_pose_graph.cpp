@@ -9,6 +9,10 @@
 #include "voxplan/planning/model/pose_graph.hpp"
 
 namespace voxplan::planning {
+
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
 namespace {
 
 using geometry::Configuration;

@@ -10,6 +10,10 @@
 #include "voxplan/planning/search/robot_spaces.hpp"
 
 namespace voxplan::planning {
+
+using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
 namespace {
 
 constexpr Direction kUp = Direction::plus_z;

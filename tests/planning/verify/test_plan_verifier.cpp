@@ -7,6 +7,9 @@
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
 namespace voxplan::planning {
+
+using geometry::Cell;
+using geometry::Direction;
 namespace {
 
 Scenario block() {

@@ -30,7 +30,7 @@ struct BuildOrder {
   /// node_of_slice[s] is the node of G_C that contains slice s.
   std::vector<NodeId> node_of_slice;
   /// One full valid placement sequence.
-  std::vector<VoxelId> order;
+  std::vector<geometry::VoxelId> order;
 };
 
 /// Computes the dependency DAG G_C and a build order of `configuration` (§III.A–B):
@@ -41,11 +41,11 @@ struct BuildOrder {
 ///         or no valid order is found.
 /// Complexity: O(n log n) for n voxels (one sort into (z, y, x) order; everything else linear),
 /// plus the O(V·(V + E)/64) of `compute_workloads` on the V nodes of G_C.
-BuildOrder compute_build_order(const Configuration& configuration,
+BuildOrder compute_build_order(const geometry::Configuration& configuration,
                                const BuildOrderOptions& options = {});
 
 /// The nodes of G_C as the verifier sees them (cells instead of ids), indexed by NodeId.
-std::vector<NodeSchedule> node_schedules(const Configuration& configuration,
+std::vector<NodeSchedule> node_schedules(const geometry::Configuration& configuration,
                                          const DependencyGraph& graph);
 
 }  // namespace voxplan::graphs

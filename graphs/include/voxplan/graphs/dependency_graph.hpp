@@ -14,7 +14,7 @@ struct DependencyNode {
   /// The slices of the node in the order they are built; consecutive slices are adjacent layers.
   std::vector<SliceId> slices;
   /// The node's voxels in build order (filled by `order_node_voxels`).
-  std::vector<VoxelId> voxels;
+  std::vector<geometry::VoxelId> voxels;
   std::int32_t z_min = 0;
   std::int32_t z_max = 0;
   /// Voxels of this node plus those of every node that has it as an ancestor (§III.C).

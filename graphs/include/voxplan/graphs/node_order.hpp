@@ -31,7 +31,7 @@ namespace voxplan::graphs {
 /// by
 ///         built cells, or the repaired G_v has a cycle (no valid order found for the slice).
 /// Complexity: O(n) for n voxels.
-void order_node_voxels(const Configuration& configuration, const SliceGraph& slices,
+void order_node_voxels(const geometry::Configuration& configuration, const SliceGraph& slices,
                        DependencyGraph& graph);
 
 }  // namespace voxplan::graphs

@@ -13,8 +13,6 @@
 
 namespace voxplan::graphs {
 
-using geometry::Cell;
-
 /// What is wrong with a placement sequence or a node schedule.
 enum class OrderFault : std::uint8_t {
   none,
@@ -36,7 +34,7 @@ struct OrderVerdict {
   /// Index of the offending placement in the sequence (for sequence faults).
   std::size_t step = 0;
   /// The offending cell (for cell faults).
-  Cell cell;
+  geometry::Cell cell;
   /// One line naming the fault, its step and cell; empty when valid.
   std::string message;
 
@@ -48,12 +46,13 @@ struct OrderVerdict {
 /// placement has occupied cells on both sides along any axis (no-tight-building). Reports the first
 /// fault in sequence order.
 /// Complexity: expected O(n).
-OrderVerdict verify_order(const geometry::Configuration& target, std::span<const Cell> sequence);
+OrderVerdict verify_order(const geometry::Configuration& target,
+                          std::span<const geometry::Cell> sequence);
 
 /// A node of a dependency DAG as the verifier sees it: its voxels in build order and the indices of
 /// the nodes that must be complete before it starts.
 struct NodeSchedule {
-  std::vector<Cell> voxels;
+  std::vector<geometry::Cell> voxels;
   std::vector<std::size_t> predecessors;
 };
 
@@ -72,6 +71,7 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
 /// startable (all predecessors complete) and unfinished places its next voxel. Deterministic for a
 /// given seed. @pre `nodes` form a DAG (see verify_all_interleavings). Complexity: O(n·V) worst
 /// case.
-std::vector<Cell> random_interleaving(std::span<const NodeSchedule> nodes, std::uint64_t seed);
+std::vector<geometry::Cell> random_interleaving(std::span<const NodeSchedule> nodes,
+                                                std::uint64_t seed);
 
 }  // namespace voxplan::graphs

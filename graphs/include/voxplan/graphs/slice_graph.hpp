@@ -9,14 +9,11 @@
 
 namespace voxplan::graphs {
 
-using geometry::Configuration;
-using geometry::VoxelId;
-
 /// One node of the slice graph: a 4-connected component of one z-layer.
 struct SliceNode {
   std::int32_t z = 0;
   /// The component's voxels, sorted by (y, x).
-  std::vector<VoxelId> voxels;
+  std::vector<geometry::VoxelId> voxels;
 };
 
 /// Directed graph of slices. An edge (u, v) means u must be complete before v is started.
@@ -39,6 +36,6 @@ struct SliceGraph {
 /// Method: one pass in (z, y, x) order with a union-find over the -x and -y links.
 /// Complexity: O(n α(n)) for n voxels, plus O(n log n) to sort the voxels into (z, y, x) order
 /// (skipped when they are given in that order).
-SliceGraph build_slice_graph(const Configuration& configuration);
+SliceGraph build_slice_graph(const geometry::Configuration& configuration);
 
 }  // namespace voxplan::graphs

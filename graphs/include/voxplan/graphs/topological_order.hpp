@@ -15,6 +15,6 @@ std::vector<NodeId> topological_node_order(const DependencyGraph& graph);
 
 /// One full valid placement sequence: the nodes in `topological_node_order`, each node's voxels in
 /// its own order. @pre `voxels` of each node is filled. Complexity: O(n + (V + E) log V).
-std::vector<VoxelId> total_voxel_order(const DependencyGraph& graph);
+std::vector<geometry::VoxelId> total_voxel_order(const DependencyGraph& graph);
 
 }  // namespace voxplan::graphs

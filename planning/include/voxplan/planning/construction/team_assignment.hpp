@@ -9,9 +9,6 @@
 
 namespace voxplan::planning {
 
-using graphs::DependencyGraph;
-using graphs::NodeId;
-
 /// Progress of one node of G_C during a build.
 struct NodeProgress {
   /// Voxels of the node not yet claimed by a team.
@@ -31,7 +28,7 @@ struct NodeProgress {
 ///  3. nothing (std::nullopt) when no node has unclaimed voxels available.
 /// @pre progress.size() == num_vertices(graph); workloads are computed.
 /// Complexity: O(V + E).
-std::optional<NodeId> choose_node_for_team(const DependencyGraph& graph,
-                                           std::span<const NodeProgress> progress);
+std::optional<graphs::NodeId> choose_node_for_team(const graphs::DependencyGraph& graph,
+                                                   std::span<const NodeProgress> progress);
 
 }  // namespace voxplan::planning

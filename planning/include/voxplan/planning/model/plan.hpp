@@ -31,7 +31,7 @@ struct RobotTrajectory {
   Role role = Role::free;
   std::optional<int> team;
   std::vector<Stance> stances;  ///< SOLL-E poses, one per step
-  std::vector<Cell> cells;      ///< MMIC-I poses, one per step
+  std::vector<geometry::Cell> cells;  ///< MMIC-I poses, one per step
   std::size_t steps() const { return kind == RobotKind::soll_e ? stances.size() : cells.size(); }
 };
 
@@ -43,7 +43,8 @@ struct PlanEvent {
   Type type = load;
   RobotId robot = 0;         ///< load, handoff
   std::optional<int> team;   ///< place
-  std::optional<Cell> cell;  ///< place; for a delivery's handoff, the cell it was brought next to
+  std::optional<geometry::Cell>
+      cell;  ///< place; for a delivery's handoff, the cell it was brought next to
 };
 
 /// A plan for a scenario.

@@ -16,11 +16,11 @@ namespace voxplan::planning {
 
 /// A SOLL-E stance: two distinct, edge-adjacent footholds, stored in a canonical order.
 struct Stance {
-  Face a;
-  Face b;
+  geometry::Face a;
+  geometry::Face b;
   friend bool operator==(const Stance&, const Stance&) = default;
   /// The stance of two feet in canonical order (the smaller face first).
-  static Stance of(const Face& f, const Face& g);
+  static Stance of(const geometry::Face& f, const geometry::Face& g);
 };
 
 /// Hash of a stance.
@@ -37,21 +37,21 @@ enum class Adjacency : std::uint8_t { flat, convex, concave };
 /// Calls visit(face, adjacency) for every foothold edge-adjacent to foothold `f` (see
 /// adjacent_footholds), without allocating. O(1).
 template <class Visit>
-void for_each_adjacent_foothold(const Structure& s, const Face& f, const SolleModel& model,
-                                Visit&& visit) {
+void for_each_adjacent_foothold(const Structure& s, const geometry::Face& f,
+                                const SolleModel& model, Visit&& visit) {
   const geometry::Axis normal_axis = geometry::axis_of(f.normal);
-  for (const Direction d : geometry::kDirections) {
+  for (const geometry::Direction d : geometry::kDirections) {
     if (geometry::axis_of(d) == normal_axis) continue;
     if (model.flat) {
-      const Face flat{geometry::neighbour(f.cell, d), f.normal};
+      const geometry::Face flat{geometry::neighbour(f.cell, d), f.normal};
       if (s.is_foothold(flat)) visit(flat, Adjacency::flat);
     }
     if (model.convex) {
-      const Face convex{f.cell, d};
+      const geometry::Face convex{f.cell, d};
       if (s.is_foothold(convex)) visit(convex, Adjacency::convex);
     }
     if (model.concave) {
-      const Face concave{geometry::neighbour(f.outside(), d), geometry::opposite(d)};
+      const geometry::Face concave{geometry::neighbour(f.outside(), d), geometry::opposite(d)};
       if (s.is_foothold(concave)) visit(concave, Adjacency::concave);
     }
   }
@@ -60,14 +60,16 @@ void for_each_adjacent_foothold(const Structure& s, const Face& f, const SolleMo
 /// The footholds edge-adjacent to foothold `f`, with how, for the stance kinds `model` allows:
 /// for each d perpendicular to the normal n of f = (c, n): flat (c + d, n), convex (c, d), concave
 /// (c + n + d, -d), whichever are footholds. @pre f is a foothold. O(1) (at most 12 candidates).
-std::vector<std::pair<Face, Adjacency>> adjacent_footholds(const Structure& s, const Face& f,
-                                                           const SolleModel& model);
+std::vector<std::pair<geometry::Face, Adjacency>> adjacent_footholds(const Structure& s,
+                                                                     const geometry::Face& f,
+                                                                     const SolleModel& model);
 
 /// True if the two faces form a stance on `s`: both footholds, distinct, edge-adjacent. O(1).
-bool is_stance(const Structure& s, const Face& f, const Face& g, const SolleModel& model);
+bool is_stance(const Structure& s, const geometry::Face& f, const geometry::Face& g,
+               const SolleModel& model);
 
 /// The cells a stance occupies: the outside cells of its two feet (one or two cells).
-std::vector<Cell> stance_cells(const Stance& stance);
+std::vector<geometry::Cell> stance_cells(const Stance& stance);
 
 /// The stances one SOLL-E move away: one foot stays, the other swings to another foothold
 /// edge-adjacent to the fixed one. O(1).
@@ -77,15 +79,15 @@ std::vector<Stance> stance_moves(const Structure& s, const Stance& stance, const
 std::vector<Stance> all_stances(const Structure& s, const SolleModel& model);
 
 /// The cells one MMIC-I move away from `cell`: face-adjacent occupied cells. O(1).
-std::vector<Cell> crawler_moves(const Structure& s, const Cell& cell);
+std::vector<geometry::Cell> crawler_moves(const Structure& s, const geometry::Cell& cell);
 
 /// A face centre in half cells (up to a common offset).
-inline geometry::Cell face_centre(const Face& f) {
+inline geometry::Cell face_centre(const geometry::Face& f) {
   return f.cell + f.cell + geometry::offset(f.normal);
 }
 
 /// Manhattan distance between face centres, in half cells.
-inline int face_distance(const Face& f, const Face& g) {
+inline int face_distance(const geometry::Face& f, const geometry::Face& g) {
   return geometry::manhattan_distance(face_centre(f), face_centre(g));
 }
 

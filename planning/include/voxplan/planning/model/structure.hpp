@@ -11,13 +11,9 @@
 
 namespace voxplan::planning {
 
-using geometry::Cell;
-using geometry::Direction;
-using geometry::Face;
-
 /// Hash of a face: its packed cell and its normal.
 struct FaceHash {
-  std::size_t operator()(const Face& f) const noexcept {
+  std::size_t operator()(const geometry::Face& f) const noexcept {
     std::uint64_t h =
         geometry::pack(f.cell) * 6 + static_cast<std::uint64_t>(geometry::index(f.normal));
     h ^= h >> 31;
@@ -36,40 +32,40 @@ class Structure {
   explicit Structure(const Scenario& scenario);
 
   /// True if `c` is occupied (a base cell or a placed voxel). O(1).
-  bool is_occupied(const Cell& c) const { return inside(c) && occupied_[offset(c)] != 0; }
+  bool is_occupied(const geometry::Cell& c) const { return inside(c) && occupied_[offset(c)] != 0; }
   /// True if the face is a foothold. O(1).
-  bool is_foothold(const Face& f) const {
-    const Cell out = f.outside();
+  bool is_foothold(const geometry::Face& f) const {
+    const geometry::Cell out = f.outside();
     return out.z >= 1 && is_occupied(f.cell) && !is_occupied(out);
   }
   /// The current footholds.
-  const std::unordered_set<Face, FaceHash>& footholds() const { return footholds_; }
+  const std::unordered_set<geometry::Face, FaceHash>& footholds() const { return footholds_; }
 
   /// Places a voxel: footholds appear on its free faces and vanish where it covers a face.
   /// @pre `c` is empty, z >= 1, inside the box. O(1): only the 12 faces it touches change.
-  void place(const Cell& c);
+  void place(const geometry::Cell& c);
 
   /// The box of cells the structure covers (base, target and a margin of one), inclusive.
-  std::pair<Cell, Cell> bounds() const { return {lo_, hi_}; }
+  std::pair<geometry::Cell, geometry::Cell> bounds() const { return {lo_, hi_}; }
 
   /// Recomputes every foothold from the occupancy (what `place` keeps current); for tests. O(box).
-  std::unordered_set<Face, FaceHash> footholds_from_scratch() const;
+  std::unordered_set<geometry::Face, FaceHash> footholds_from_scratch() const;
 
  private:
   // Inline: the robot searches ask these for every neighbour they generate.
-  std::size_t offset(const Cell& c) const {
+  std::size_t offset(const geometry::Cell& c) const {
     return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
   }
-  bool inside(const Cell& c) const {
+  bool inside(const geometry::Cell& c) const {
     return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
            c.z <= hi_.z;
   }
-  void refresh(const Face& f);
+  void refresh(const geometry::Face& f);
 
-  Cell lo_, hi_;
+  geometry::Cell lo_, hi_;
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<std::uint8_t> occupied_;
-  std::unordered_set<Face, FaceHash> footholds_;
+  std::unordered_set<geometry::Face, FaceHash> footholds_;
 };
 
 }  // namespace voxplan::planning

@@ -16,7 +16,6 @@
 
 namespace voxplan::planning {
 
-using geometry::Cell;
 /// The owner of reservations that belong to no robot (a cell receiving a voxel).
 inline constexpr RobotId kStructureOwner = std::numeric_limits<RobotId>::max();
 using Tick = std::int64_t;
@@ -33,20 +32,20 @@ class ReservationTable {
  public:
   ReservationTable() = default;
   /// A table whose look-ups inside the box [lo, hi] need no hashing.
-  ReservationTable(const Cell& lo, const Cell& hi);
+  ReservationTable(const geometry::Cell& lo, const geometry::Cell& hi);
 
   /// Reserves `cell` at `tick` for `owner`. @returns false (and changes nothing) if another owner
   /// holds it. O(log k) for k reservations of the cell (O(1) when ticks come in increasing order).
-  bool reserve(const Cell& cell, Tick tick, RobotId owner);
+  bool reserve(const geometry::Cell& cell, Tick tick, RobotId owner);
   /// Reserves `cell` for `owner` at every tick from `from` on (a parked robot, a placed voxel).
   /// @returns false if another owner holds it at some tick >= from. O(k).
-  bool reserve_from(const Cell& cell, Tick from, RobotId owner);
+  bool reserve_from(const geometry::Cell& cell, Tick from, RobotId owner);
   /// Makes `cell` the dedicated endpoint of `owner` (Ma, Li, Kumar, Koenig 2017): closed to every
   /// other owner at every tick, for ever, and kept by `release_from`. @returns false if another
   /// owner holds the cell at some tick or it is already another owner's endpoint. O(k).
-  bool reserve_endpoint(const Cell& cell, RobotId owner);
+  bool reserve_endpoint(const geometry::Cell& cell, RobotId owner);
   /// True if no owner other than `owner` holds `cell` at `tick`. O(log k).
-  bool is_free(const Cell& cell, Tick tick, RobotId owner) const;
+  bool is_free(const geometry::Cell& cell, Tick tick, RobotId owner) const;
   /// The first run of ticks from `from` on at which no owner other than `owner` holds `cell` (a
   /// safe interval, for a search with safe intervals): [first, end), end = kForever if the run
   /// never ends; first = kForever if there is none. O(log k + the ticks scanned).
@@ -54,17 +53,17 @@ class ReservationTable {
     Tick first = kForever;
     Tick end = kForever;
   };
-  FreeRun free_run(const Cell& cell, Tick from, RobotId owner) const;
+  FreeRun free_run(const geometry::Cell& cell, Tick from, RobotId owner) const;
   /// True if no owner other than `owner` holds `cell` at any tick >= from. O(k).
-  bool is_free_from(const Cell& cell, Tick from, RobotId owner) const;
+  bool is_free_from(const geometry::Cell& cell, Tick from, RobotId owner) const;
   /// The first tick from which an owner other than `owner` holds `cell` for ever: its endpoint
   /// (from the beginning of time), a permanent reservation's start, or kForever. O(1).
-  Tick held_for_ever_from(const Cell& cell, RobotId owner) const;
+  Tick held_for_ever_from(const geometry::Cell& cell, RobotId owner) const;
   /// Withdraws `owner`'s permanent reservation of `cell` (a claim given up). O(1).
-  void cancel_permanent(const Cell& cell, RobotId owner);
+  void cancel_permanent(const geometry::Cell& cell, RobotId owner);
   /// The first tick from which no one at all holds `cell`: one past its last reservation, 0 if it
   /// has none, kForever if it is held for ever (a permanent reservation or an endpoint). O(1).
-  Tick free_for_ever_from(const Cell& cell) const;
+  Tick free_for_ever_from(const geometry::Cell& cell) const;
   /// Drops every reservation of `owner` at ticks >= from (a path being replanned). O(its cells ·
   /// (log k + the entries from `from` on)).
   void release_from(RobotId owner, Tick from);
@@ -76,10 +75,10 @@ class ReservationTable {
     RobotId permanent_owner = kStructureOwner;
     RobotId endpoint_owner = kStructureOwner;  ///< kStructureOwner: no robot's endpoint
   };
-  const Timeline* find(const Cell& c) const;
-  Timeline& get(const Cell& c);
+  const Timeline* find(const geometry::Cell& c) const;
+  Timeline& get(const geometry::Cell& c);
 
-  Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
+  geometry::Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<Timeline> dense_;
   std::unordered_map<std::uint64_t, Timeline> sparse_;
@@ -88,7 +87,7 @@ class ReservationTable {
   // release goes back further). Robots replan forward in time, so releases cost what was reserved
   // since the last one, not everything the robot ever held.
   struct OwnerCells {
-    std::vector<Cell> active, settled;
+    std::vector<geometry::Cell> active, settled;
     std::size_t settled_distinct = 0;  // settled's size when last made duplicate-free
     Tick released_from = kForever;
   };

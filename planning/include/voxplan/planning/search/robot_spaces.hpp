@@ -16,15 +16,15 @@ struct SolleSpace {
 
   /// The same stances as stance_moves, without allocating.
   void neighbours(const Stance& s, std::vector<Stance>& out) const {
-    for_each_adjacent_foothold(structure, s.a, model, [&](const Face& to, Adjacency) {
+    for_each_adjacent_foothold(structure, s.a, model, [&](const geometry::Face& to, Adjacency) {
       if (to != s.b) out.push_back(Stance::of(s.a, to));
     });
-    for_each_adjacent_foothold(structure, s.b, model, [&](const Face& to, Adjacency) {
+    for_each_adjacent_foothold(structure, s.b, model, [&](const geometry::Face& to, Adjacency) {
       if (to != s.a) out.push_back(Stance::of(s.b, to));
     });
   }
-  static void cells(const Stance& s, std::vector<Cell>& out) {
-    const Cell a = s.a.outside(), b = s.b.outside();
+  static void cells(const Stance& s, std::vector<geometry::Cell>& out) {
+    const geometry::Cell a = s.a.outside(), b = s.b.outside();
     out.push_back(a);
     if (b != a) out.push_back(b);
   }
@@ -34,20 +34,22 @@ struct SolleSpace {
 
 /// MMIC-I: occupied cells; each move crawls to a face-adjacent occupied cell.
 struct CrawlerSpace {
-  using Pose = Cell;
+  using Pose = geometry::Cell;
   struct PoseHash {
-    std::size_t operator()(const Cell& c) const noexcept {
+    std::size_t operator()(const geometry::Cell& c) const noexcept {
       return static_cast<std::size_t>(geometry::pack(c) * 0x9E3779B97F4A7C15ULL);
     }
   };
   const Structure& structure;
 
-  void neighbours(const Cell& c, std::vector<Cell>& out) const {
+  void neighbours(const geometry::Cell& c, std::vector<geometry::Cell>& out) const {
     const auto moves = crawler_moves(structure, c);
     out.insert(out.end(), moves.begin(), moves.end());
   }
-  static void cells(const Cell& c, std::vector<Cell>& out) { out.push_back(c); }
-  static int heuristic(const Cell& a, const Cell& b) { return geometry::manhattan_distance(a, b); }
+  static void cells(const geometry::Cell& c, std::vector<geometry::Cell>& out) { out.push_back(c); }
+  static int heuristic(const geometry::Cell& a, const geometry::Cell& b) {
+    return geometry::manhattan_distance(a, b);
+  }
 };
 
 }  // namespace voxplan::planning
