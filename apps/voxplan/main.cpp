@@ -778,7 +778,9 @@ struct VerifyPlanCommand {
     const planning::PlanVerdict verdict = planning::verify_plan(target, plan, model.read().soll_e);
     std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
               << plan.events.size() << " events\n";
-    std::cout << (verdict ? "verdict: valid\n" : "verdict: INVALID, " + verdict.message + "\n");
+    std::cout << (verdict ? "verdict: valid\n"
+                          : "verdict: INVALID (" + planning::to_string(verdict.fault) + "), " +
+                                verdict.message + "\n");
     return verdict ? 0 : kExitFault;
   }
 };

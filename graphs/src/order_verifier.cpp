@@ -82,7 +82,8 @@ class CellTable {
 
 OrderVerdict fault_at(OrderFault fault, std::size_t step, const Cell& cell,
                       const std::string& what) {
-  return {fault, step, cell, "step " + std::to_string(step) + ": " + to_string(cell) + " " + what};
+  return {
+      {fault, "step " + std::to_string(step) + ": " + to_string(cell) + " " + what}, step, cell};
 }
 
 const char* axis_name(Axis a) { return a == Axis::x ? "x" : a == Axis::y ? "y" : "z"; }
@@ -157,11 +158,11 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
   for (std::size_t v = 0; v < count; ++v) {
     for (const std::size_t p : nodes[v].predecessors) {
       if (p >= count || p == v) {
-        return {OrderFault::bad_predecessor,
-                0,
-                {},
-                "node " + std::to_string(v) + " lists predecessor " + std::to_string(p) +
-                    ", which is not another node"};
+        return {
+            {OrderFault::bad_predecessor, "node " + std::to_string(v) + " lists predecessor " +
+                                              std::to_string(p) + ", which is not another node"},
+            0,
+            {}};
       }
       successors[p].push_back(v);
       ++pending[v];
@@ -180,7 +181,8 @@ OrderVerdict verify_all_interleavings(const geometry::Configuration& target,
       if (--pending[w] == 0) ready.push_back(w);
     }
   }
-  if (sorted != count) return {OrderFault::cyclic, 0, {}, "the node dependencies contain a cycle"};
+  if (sorted != count)
+    return {{OrderFault::cyclic, "the node dependencies contain a cycle"}, 0, {}};
 
   // slot_of[c]: index of c in the concatenation of the nodes' voxel lists.
   std::vector<std::size_t> node_at, position_at;

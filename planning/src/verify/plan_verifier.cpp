@@ -82,18 +82,52 @@ std::string where(std::int64_t t, std::initializer_list<RobotId> robots) {
   return text + ": ";
 }
 
-PlanVerdict fault(std::int64_t t, std::initializer_list<RobotId> robots, const std::string& what) {
-  return {false, t, std::vector<RobotId>(robots), where(t, robots) + what};
+PlanVerdict fault(PlanFault kind, std::int64_t t, std::initializer_list<RobotId> robots,
+                  const std::string& what) {
+  PlanVerdict verdict;
+  verdict.fault = kind;
+  verdict.message = where(t, robots) + what;
+  verdict.t = t;
+  verdict.robots = robots;
+  return verdict;
 }
 
 }  // namespace
+
+std::string to_string(PlanFault fault) {
+  switch (fault) {
+    case PlanFault::none:
+      return "none";
+    case PlanFault::malformed:
+      return "malformed";
+    case PlanFault::pose:
+      return "pose";
+    case PlanFault::move:
+      return "move";
+    case PlanFault::collision:
+      return "collision";
+    case PlanFault::endpoint:
+      return "endpoint";
+    case PlanFault::event:
+      return "event";
+    case PlanFault::load:
+      return "load";
+    case PlanFault::handoff:
+      return "handoff";
+    case PlanFault::placement:
+      return "placement";
+    case PlanFault::order:
+      return "order";
+  }
+  return "none";
+}
 
 PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleModel& model) {
   const Occupancy structure(scenario, plan);
   const std::int64_t steps = plan.makespan + 1;
   for (const RobotTrajectory& robot : plan.robots) {
     if (static_cast<std::int64_t>(robot.steps()) != steps) {
-      return fault(0, {robot.id},
+      return fault(PlanFault::malformed, 0, {robot.id},
                    "has " + std::to_string(robot.steps()) + " poses for " + std::to_string(steps) +
                        " steps");
     }
@@ -105,27 +139,27 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       const auto k = static_cast<std::size_t>(t);
       if (robot.kind == RobotKind::soll_e) {
         const Stance& s = robot.stances[k];
-        if (s.a == s.b) return fault(t, {robot.id}, "both feet on one face");
+        if (s.a == s.b) return fault(PlanFault::pose, t, {robot.id}, "both feet on one face");
         if (!structure.foothold(s.a, t) || !structure.foothold(s.b, t))
-          return fault(t, {robot.id}, "a foot is not on a foothold");
+          return fault(PlanFault::pose, t, {robot.id}, "a foot is not on a foothold");
         if (!edge_adjacent(s.a, s.b, model))
-          return fault(t, {robot.id}, "the feet are not edge-adjacent");
+          return fault(PlanFault::pose, t, {robot.id}, "the feet are not edge-adjacent");
         if (t > 0) {
           const Stance& p = robot.stances[k - 1];
           const bool kept_a = s.a == p.a || s.a == p.b, kept_b = s.b == p.a || s.b == p.b;
           if (!(p == s) && !(kept_a || kept_b))
-            return fault(t, {robot.id}, "both feet moved at once (a teleport)");
+            return fault(PlanFault::move, t, {robot.id}, "both feet moved at once (a teleport)");
         }
       } else {
         const Cell& c = robot.cells[k];
         if (!structure.occupied(c, t))
-          return fault(t, {robot.id},
+          return fault(PlanFault::pose, t, {robot.id},
                        "an MMIC-I outside the structure at " + geometry::to_string(c));
         if (t > 0) {
           const Cell& p = robot.cells[k - 1];
           const Cell d = c - p;
           if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1)
-            return fault(t, {robot.id}, "an MMIC-I jumped (a teleport)");
+            return fault(PlanFault::move, t, {robot.id}, "an MMIC-I jumped (a teleport)");
         }
       }
     }
@@ -133,7 +167,9 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       const bool home = robot.kind == RobotKind::soll_e
                             ? robot.stances.front() == robot.stances.back()
                             : robot.cells.front() == robot.cells.back();
-      if (!home) return fault(plan.makespan, {robot.id}, "does not end at its endpoint");
+      if (!home)
+        return fault(PlanFault::endpoint, plan.makespan, {robot.id},
+                     "does not end at its endpoint");
     }
   }
 
@@ -146,7 +182,7 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       if (robot.kind == RobotKind::soll_e) {
         for (const Cell& c : body(robot.stances[k])) {
           if (const auto [it, fresh] = at.emplace(c, robot.id); !fresh && it->second != robot.id) {
-            return fault(t, {it->second, robot.id},
+            return fault(PlanFault::collision, t, {it->second, robot.id},
                          "SOLL-E bodies collide in " + geometry::to_string(c));
           }
         }
@@ -157,7 +193,7 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
           for (const Cell& c : sweep) {
             if (const auto [it, fresh] = during.emplace(c, robot.id);
                 !fresh && it->second != robot.id) {
-              return fault(t, {it->second, robot.id},
+              return fault(PlanFault::collision, t, {it->second, robot.id},
                            "SOLL-E bodies collide in " + geometry::to_string(c) + " during a move");
             }
           }
@@ -165,13 +201,14 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       } else {
         const Cell& c = robot.cells[k];
         if (const auto [it, fresh] = crawler_at.emplace(c, robot.id); !fresh) {
-          return fault(t, {it->second, robot.id}, "MMIC-Is share " + geometry::to_string(c));
+          return fault(PlanFault::collision, t, {it->second, robot.id},
+                       "MMIC-Is share " + geometry::to_string(c));
         }
         if (t + 1 < steps && !(robot.cells[k + 1] == c)) {
           const auto edge = std::make_pair(geometry::pack(c), geometry::pack(robot.cells[k + 1]));
           const auto reverse = std::make_pair(edge.second, edge.first);
           if (const auto it = crawler_moves.find(reverse); it != crawler_moves.end()) {
-            return fault(t, {it->second, robot.id}, "MMIC-Is swap cells");
+            return fault(PlanFault::collision, t, {it->second, robot.id}, "MMIC-Is swap cells");
           }
           crawler_moves.emplace(edge, robot.id);
         }
@@ -202,9 +239,10 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
   std::map<RobotId, bool> loaded;
   std::vector<Cell> placements;
   for (const PlanEvent& e : plan.events) {
-    if (e.t < 0 || e.t >= steps) return fault(e.t, {}, "an event outside the plan's steps");
+    if (e.t < 0 || e.t >= steps)
+      return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
     if (e.type == PlanEvent::place) {
-      if (!e.cell) return fault(e.t, {}, "a place event without a cell");
+      if (!e.cell) return fault(PlanFault::event, e.t, {}, "a place event without a cell");
       placements.push_back(*e.cell);
       if (e.team) {
         // The team's cargo robot handed this voxel to the team's crane at least hand-off + bolt
@@ -214,10 +252,12 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
             "team " + std::to_string(*e.team) + " places " + geometry::to_string(*e.cell);
         const auto handed = handed_to_team.find({*e.team, geometry::pack(*e.cell)});
         if (handed == handed_to_team.end())
-          return fault(e.t, {}, what + " without a hand-off by its cargo robot");
+          return fault(PlanFault::placement, e.t, {},
+                       what + " without a hand-off by its cargo robot");
         const std::int64_t from = handed->second;
         if (from + plan.timings.handoff + plan.timings.bolt > e.t)
-          return fault(e.t, {}, what + " before the hand-off and the bolting are done");
+          return fault(PlanFault::placement, e.t, {},
+                       what + " before the hand-off and the bolting are done");
         bool crane = false, bolter = false;
         for (const RobotTrajectory& r : plan.robots) {
           if (r.team != e.team) continue;
@@ -236,37 +276,44 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
               still(r, e.t - plan.timings.bolt, e.t))
             bolter = bolter || beside(r.cells[static_cast<std::size_t>(e.t)], *e.cell);
         }
-        if (!crane) return fault(e.t, {}, what + " without its crane holding still beside it");
-        if (!bolter) return fault(e.t, {}, what + " without its bolter still beside it");
+        if (!crane)
+          return fault(PlanFault::placement, e.t, {},
+                       what + " without its crane holding still beside it");
+        if (!bolter)
+          return fault(PlanFault::placement, e.t, {}, what + " without its bolter still beside it");
         handed_to_team.erase(handed);
       }
       continue;
     }
     const RobotTrajectory* r = robot_of(e.robot);
     if (!r || r->kind != RobotKind::soll_e)
-      return fault(e.t, {e.robot}, "a load or handoff by a robot that is no SOLL-E");
+      return fault(PlanFault::load, e.t, {e.robot},
+                   "a load or handoff by a robot that is no SOLL-E");
     const Stance& s = r->stances[static_cast<std::size_t>(e.t)];
     if (e.type == PlanEvent::load) {
       if (!(s.a == depot_top || s.b == depot_top))
-        return fault(e.t, {e.robot}, "loads away from the depot");
+        return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depot");
       if (!still(*r, e.t, e.t + plan.timings.load))
-        return fault(e.t, {e.robot}, "moves while loading");
+        return fault(PlanFault::load, e.t, {e.robot}, "moves while loading");
       if (loaded[e.robot])
-        return fault(e.t, {e.robot}, "loads a second voxel into a full backpack");
+        return fault(PlanFault::load, e.t, {e.robot}, "loads a second voxel into a full backpack");
       loaded[e.robot] = true;
     } else {
-      if (!loaded[e.robot]) return fault(e.t, {e.robot}, "hands off a voxel it never loaded");
+      if (!loaded[e.robot])
+        return fault(PlanFault::handoff, e.t, {e.robot}, "hands off a voxel it never loaded");
       if (!still(*r, e.t, e.t + plan.timings.handoff))
-        return fault(e.t, {e.robot}, "moves while handing off");
+        return fault(PlanFault::handoff, e.t, {e.robot}, "moves while handing off");
       if (e.cell && (plan.prebuilt || !r->team)) {
         // A delivery: brought next to the cell.
         bool next_to = false;
         for (const Cell& c : body(s)) {
           next_to = next_to || beside(c, *e.cell);
-          if (c == *e.cell) return fault(e.t, {e.robot}, "stands in the cell it delivers to");
+          if (c == *e.cell)
+            return fault(PlanFault::handoff, e.t, {e.robot}, "stands in the cell it delivers to");
         }
         if (!next_to)
-          return fault(e.t, {e.robot}, "hands off away from " + geometry::to_string(*e.cell));
+          return fault(PlanFault::handoff, e.t, {e.robot},
+                       "hands off away from " + geometry::to_string(*e.cell));
       } else if (e.cell) {
         // Construction: handed to the team's crane, which stands still next to the cargo robot.
         bool to_crane = false;
@@ -278,7 +325,7 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
               to_crane = to_crane || beside(a, b);
         }
         if (!to_crane)
-          return fault(e.t, {e.robot},
+          return fault(PlanFault::handoff, e.t, {e.robot},
                        "hands off " + geometry::to_string(*e.cell) +
                            " with no crane of its team holding still beside it");
         handed_to_team[{*r->team, geometry::pack(*e.cell)}] = e.t;
@@ -288,7 +335,10 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
   }
   if (!plan.prebuilt) {
     if (const auto verdict = graphs::verify_order(scenario.target, placements); !verdict) {
-      return {false, 0, {}, "placements: " + verdict.message};
+      PlanVerdict order;
+      order.fault = PlanFault::order;
+      order.message = "placements: " + verdict.message;
+      return order;
     }
   }
   return {};

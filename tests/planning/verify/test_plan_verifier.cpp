@@ -29,9 +29,10 @@ class BrokenPlans : public ::testing::Test {
  protected:
   Scenario scenario = block();
   Plan plan = small_plan(3);
-  void expect_refused(const Plan& broken, const std::string& fault) {
+  void expect_refused(const Plan& broken, PlanFault rule, const std::string& fault) {
     const PlanVerdict v = verify_plan(scenario, broken);
     EXPECT_FALSE(v);
+    EXPECT_EQ(v.fault, rule) << to_string(v.fault) << ": " << v.message;
     EXPECT_NE(v.message.find(fault), std::string::npos) << v.message;
   }
 };
@@ -41,7 +42,7 @@ TEST_F(BrokenPlans, ValidAsPlanned) { EXPECT_TRUE(verify_plan(scenario, plan)); 
 TEST_F(BrokenPlans, Collision) {
   Plan broken = plan;
   broken.robots[1].stances = broken.robots[0].stances;  // legal moves, but in robot 0's body
-  expect_refused(broken, "SOLL-E bodies collide");
+  expect_refused(broken, PlanFault::collision, "SOLL-E bodies collide");
 }
 
 TEST_F(BrokenPlans, Teleport) {
@@ -51,14 +52,14 @@ TEST_F(BrokenPlans, Teleport) {
   while (t < stances.size() && stances[t] == stances[0]) ++t;  // the first step it moves
   ASSERT_LT(t, stances.size());
   stances[t] = Stance::of({{-4, 5, 0}, Direction::plus_z}, {{-4, 6, 0}, Direction::plus_z});
-  expect_refused(broken, "teleport");
+  expect_refused(broken, PlanFault::move, "teleport");
 }
 
 TEST_F(BrokenPlans, FootOnACoveredFace) {
   Plan broken = plan;
   broken.robots[0].stances[0] = Stance::of({{0, 0, 0}, Direction::plus_z},
                                            {{1, 0, 0}, Direction::plus_z});  // under the block
-  expect_refused(broken, "not on a foothold");
+  expect_refused(broken, PlanFault::pose, "not on a foothold");
 }
 
 TEST_F(BrokenPlans, MissingLoad) {
@@ -69,7 +70,7 @@ TEST_F(BrokenPlans, MissingLoad) {
       break;
     }
   }
-  expect_refused(broken, "never loaded");
+  expect_refused(broken, PlanFault::handoff, "never loaded");
 }
 
 TEST_F(BrokenPlans, RobotThatNeverReturns) {
@@ -82,7 +83,7 @@ TEST_F(BrokenPlans, RobotThatNeverReturns) {
   broken.events.erase(std::remove_if(broken.events.begin(), broken.events.end(),
                                      [&](const PlanEvent& e) { return e.t > t; }),
                       broken.events.end());
-  expect_refused(broken, "does not end at its endpoint");
+  expect_refused(broken, PlanFault::endpoint, "does not end at its endpoint");
 }
 
 TEST_F(BrokenPlans, VoxelPushedIntoAGap) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "voxplan/geometry/configuration.hpp"
+#include "voxplan/verdict.hpp"
 
 namespace voxplan::graphs {
 
@@ -29,16 +30,11 @@ enum class OrderFault : std::uint8_t {
 std::string to_string(OrderFault fault);
 
 /// The verdict of a verifier: the first fault found, or none. Converts to true when valid.
-struct OrderVerdict {
-  OrderFault fault = OrderFault::none;
+struct OrderVerdict : Verdict<OrderFault> {
   /// Index of the offending placement in the sequence (for sequence faults).
   std::size_t step = 0;
   /// The offending cell (for cell faults).
   geometry::Cell cell;
-  /// One line naming the fault, its step and cell; empty when valid.
-  std::string message;
-
-  explicit operator bool() const { return fault == OrderFault::none; }
 };
 
 /// Checks a full placement sequence against the target: it is a permutation of the target's voxels;

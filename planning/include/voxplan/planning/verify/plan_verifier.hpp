@@ -2,20 +2,38 @@
 // conflicts from the definitions of docs/robot-model.md, without the planner's code.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "voxplan/planning/model/plan.hpp"
+#include "voxplan/verdict.hpp"
 
 namespace voxplan::planning {
 
-/// The first fault of a plan, or none (converts to true when the plan is valid).
-struct PlanVerdict {
-  bool valid = true;
-  std::int64_t t = 0;
-  std::vector<RobotId> robots;
-  std::string message;  ///< one line: the fault, its step and robots
-  explicit operator bool() const { return valid; }
+/// What a plan gets wrong: the rule of docs/robot-model.md ("The plan verifier") it breaks.
+enum class PlanFault : std::uint8_t {
+  none,
+  malformed,  ///< a trajectory's length disagrees with the makespan
+  pose,  ///< a SOLL-E off two distinct edge-adjacent footholds, an MMIC-I outside the structure
+  move,  ///< a change of pose the model does not allow (a teleport)
+  collision,  ///< two robots in one cell at a step or during a move, or two MMIC-Is swapping
+  endpoint,   ///< a robot that does not end where it started
+  event,      ///< an event outside the plan's steps or without the cell it needs
+  load,     ///< a load away from the depot, while moving, into a full backpack, or not by a SOLL-E
+  handoff,  ///< a hand-off without a load, while moving, away from its cell or its crane
+  placement,  ///< a placement without its hand-off, crane or bolter, or before the bolting is done
+  order,      ///< the placements do not form a valid order (graphs::verify_order)
+};
+
+/// "collision", ...
+std::string to_string(PlanFault fault);
+
+/// The first fault of a plan, or none (converts to true when the plan is valid): the shape of every
+/// verifier's verdict (graphs::OrderVerdict is the same, with a step and a cell for "where").
+struct PlanVerdict : Verdict<PlanFault> {
+  std::int64_t t = 0;           ///< the step of the fault
+  std::vector<RobotId> robots;  ///< the robots at fault
 };
 
 /// Checks a plan against its scenario: every pose valid on the structure of its step (a SOLL-E on
