@@ -18,6 +18,40 @@ namespace voxplan::planning {
 using geometry::Cell;
 using geometry::Direction;
 
+namespace {
+
+/// The cells voxels are delivered to: free cells face-adjacent to the structure with somewhere to
+/// hand off, each with its hand-off stances (computed once).
+struct DeliveryTasks {
+  std::vector<Cell> cells;
+  std::vector<std::vector<Stance>> handoffs;
+};
+
+DeliveryTasks delivery_tasks(const Scenario& scenario, const Structure& structure,
+                             const SolleModel& model) {
+  std::vector<Cell> candidates;
+  for (const Cell& v : scenario.target.cells()) {
+    for (const Direction d : geometry::kDirections) {
+      const Cell c = geometry::neighbour(v, d);
+      if (c.z >= 1 && !structure.is_occupied(c)) candidates.push_back(c);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  DeliveryTasks tasks;
+  for (const Cell& c : candidates) {
+    std::vector<Stance> handoffs = handoff_stances(structure, c, model);
+    if (handoffs.empty()) continue;
+    tasks.cells.push_back(c);
+    tasks.handoffs.push_back(std::move(handoffs));
+  }
+  if (tasks.cells.empty())
+    throw IllFormedScenario("no free cell beside the structure can be reached for a hand-off");
+  return tasks;
+}
+
+}  // namespace
+
 Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, DeliveryStats* stats) {
   const auto started = std::chrono::steady_clock::now();
   const Scenario scenario = site_for_robots(given, options.robots);
@@ -30,28 +64,7 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
   const std::vector<Stance> endpoints = robot_endpoints(scenario, structure, options.robots);
   const std::vector<Stance> loading = depot_stances(structure, scenario.depot, model);
   if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
-  // Task cells: free cells face-adjacent to the structure with somewhere to hand off, each with
-  // its hand-off stances (computed once).
-  std::vector<Cell> candidates;
-  for (const Cell& v : scenario.target.cells()) {
-    for (const Direction d : geometry::kDirections) {
-      const Cell c = geometry::neighbour(v, d);
-      if (c.z >= 1 && !structure.is_occupied(c)) candidates.push_back(c);
-    }
-  }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  std::vector<Cell> task_cells;
-  std::vector<std::vector<Stance>> task_handoffs;
-  for (const Cell& c : candidates) {
-    std::vector<Stance> handoffs = handoff_stances(structure, c, model);
-    if (handoffs.empty()) continue;
-    task_cells.push_back(c);
-    task_handoffs.push_back(std::move(handoffs));
-  }
-  if (task_cells.empty())
-    throw IllFormedScenario("no free cell beside the structure can be reached for a hand-off");
-
+  const DeliveryTasks tasks = delivery_tasks(scenario, structure, model);
   Plan plan;
   plan.scenario = scenario.name;
   plan.base = scenario.base;
@@ -88,12 +101,12 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
       continue;
     }
     const std::int64_t t = free_time;
-    const std::size_t task = rng() % task_cells.size();
-    const Cell target = task_cells[task];
+    const std::size_t task = rng() % tasks.cells.size();
+    const Cell target = tasks.cells[task];
     MultiLabelRequest<Stance> request{
         endpoints[r],
         t,
-        {{depot.loading_stances(), timings.load}, {task_handoffs[task], timings.handoff}},
+        {{depot.loading_stances(), timings.load}, {tasks.handoffs[task], timings.handoff}},
         endpoints[r]};
     const auto path = multi_label_astar(space, request, table, r, options.limits);
     expansions += path.expansions;

@@ -122,109 +122,267 @@ std::string to_string(PlanFault fault) {
   return "none";
 }
 
-PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleModel& model) {
-  const Occupancy structure(scenario, plan);
-  const std::int64_t steps = plan.makespan + 1;
-  for (const RobotTrajectory& robot : plan.robots) {
-    if (static_cast<std::int64_t>(robot.steps()) != steps) {
-      return fault(PlanFault::malformed, 0, {robot.id},
-                   "has " + std::to_string(robot.steps()) + " poses for " + std::to_string(steps) +
-                       " steps");
-    }
+namespace {
+
+/// The verifier's checks, one rule group per method, in the order verify_plan runs them; each
+/// returns the first fault of its rules, or a valid verdict.
+class PlanChecker {
+ public:
+  PlanChecker(const Scenario& scenario, const Plan& plan, const SolleModel& model)
+      : scenario_(scenario),
+        plan_(plan),
+        model_(model),
+        structure_(scenario, plan),
+        steps_(plan.makespan + 1) {}
+
+  PlanVerdict check() {
+    PlanVerdict verdict = lengths();
+    if (verdict) verdict = poses_and_moves();
+    if (verdict) verdict = conflicts();
+    if (verdict) verdict = events();
+    if (verdict) verdict = order();
+    return verdict;
   }
 
-  // Poses and moves.
-  for (const RobotTrajectory& robot : plan.robots) {
-    for (std::int64_t t = 0; t < steps; ++t) {
-      const auto k = static_cast<std::size_t>(t);
-      if (robot.kind == RobotKind::soll_e) {
-        const Stance& s = robot.stances[k];
-        if (s.a == s.b) return fault(PlanFault::pose, t, {robot.id}, "both feet on one face");
-        if (!structure.foothold(s.a, t) || !structure.foothold(s.b, t))
-          return fault(PlanFault::pose, t, {robot.id}, "a foot is not on a foothold");
-        if (!edge_adjacent(s.a, s.b, model))
-          return fault(PlanFault::pose, t, {robot.id}, "the feet are not edge-adjacent");
-        if (t > 0) {
-          const Stance& p = robot.stances[k - 1];
-          const bool kept_a = s.a == p.a || s.a == p.b, kept_b = s.b == p.a || s.b == p.b;
-          if (!(p == s) && !(kept_a || kept_b))
-            return fault(PlanFault::move, t, {robot.id}, "both feet moved at once (a teleport)");
-        }
-      } else {
-        const Cell& c = robot.cells[k];
-        if (!structure.occupied(c, t))
-          return fault(PlanFault::pose, t, {robot.id},
-                       "an MMIC-I outside the structure at " + geometry::to_string(c));
-        if (t > 0) {
-          const Cell& p = robot.cells[k - 1];
-          const Cell d = c - p;
-          if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1)
-            return fault(PlanFault::move, t, {robot.id}, "an MMIC-I jumped (a teleport)");
-        }
+ private:
+  // Every trajectory has one pose per step.
+  PlanVerdict lengths() const {
+    for (const RobotTrajectory& robot : plan_.robots) {
+      if (static_cast<std::int64_t>(robot.steps()) != steps_) {
+        return fault(PlanFault::malformed, 0, {robot.id},
+                     "has " + std::to_string(robot.steps()) + " poses for " +
+                         std::to_string(steps_) + " steps");
       }
     }
-    if (robot.steps() > 0) {
-      const bool home = robot.kind == RobotKind::soll_e
-                            ? robot.stances.front() == robot.stances.back()
-                            : robot.cells.front() == robot.cells.back();
-      if (!home)
-        return fault(PlanFault::endpoint, plan.makespan, {robot.id},
-                     "does not end at its endpoint");
-    }
+    return {};
   }
 
-  // Conflicts, instant by instant and move by move.
-  for (std::int64_t t = 0; t < steps; ++t) {
-    std::unordered_map<Cell, RobotId, CellHasher> at, during, crawler_at;
-    std::map<std::pair<std::uint64_t, std::uint64_t>, RobotId> crawler_moves;
-    for (const RobotTrajectory& robot : plan.robots) {
-      const auto k = static_cast<std::size_t>(t);
-      if (robot.kind == RobotKind::soll_e) {
-        for (const Cell& c : body(robot.stances[k])) {
-          if (const auto [it, fresh] = at.emplace(c, robot.id); !fresh && it->second != robot.id) {
-            return fault(PlanFault::collision, t, {it->second, robot.id},
-                         "SOLL-E bodies collide in " + geometry::to_string(c));
-          }
-        }
-        if (t + 1 < steps) {
-          CellSet sweep;
-          for (const Cell& c : body(robot.stances[k])) sweep.insert(c);
-          for (const Cell& c : body(robot.stances[k + 1])) sweep.insert(c);
-          for (const Cell& c : sweep) {
-            if (const auto [it, fresh] = during.emplace(c, robot.id);
-                !fresh && it->second != robot.id) {
+  // Every pose valid on the structure of its step, every change of pose a move, every robot home.
+  PlanVerdict poses_and_moves() const {
+    for (const RobotTrajectory& robot : plan_.robots) {
+      for (std::int64_t t = 0; t < steps_; ++t) {
+        const PlanVerdict verdict =
+            robot.kind == RobotKind::soll_e ? solle_pose(robot, t) : crawler_pose(robot, t);
+        if (!verdict) return verdict;
+      }
+      if (robot.steps() > 0) {
+        const bool home = robot.kind == RobotKind::soll_e
+                              ? robot.stances.front() == robot.stances.back()
+                              : robot.cells.front() == robot.cells.back();
+        if (!home)
+          return fault(PlanFault::endpoint, plan_.makespan, {robot.id},
+                       "does not end at its endpoint");
+      }
+    }
+    return {};
+  }
+  PlanVerdict solle_pose(const RobotTrajectory& robot, std::int64_t t) const {
+    const auto k = static_cast<std::size_t>(t);
+    const Stance& s = robot.stances[k];
+    if (s.a == s.b) return fault(PlanFault::pose, t, {robot.id}, "both feet on one face");
+    if (!structure_.foothold(s.a, t) || !structure_.foothold(s.b, t))
+      return fault(PlanFault::pose, t, {robot.id}, "a foot is not on a foothold");
+    if (!edge_adjacent(s.a, s.b, model_))
+      return fault(PlanFault::pose, t, {robot.id}, "the feet are not edge-adjacent");
+    if (t > 0) {
+      const Stance& p = robot.stances[k - 1];
+      const bool kept_a = s.a == p.a || s.a == p.b, kept_b = s.b == p.a || s.b == p.b;
+      if (!(p == s) && !(kept_a || kept_b))
+        return fault(PlanFault::move, t, {robot.id}, "both feet moved at once (a teleport)");
+    }
+    return {};
+  }
+  PlanVerdict crawler_pose(const RobotTrajectory& robot, std::int64_t t) const {
+    const auto k = static_cast<std::size_t>(t);
+    const Cell& c = robot.cells[k];
+    if (!structure_.occupied(c, t))
+      return fault(PlanFault::pose, t, {robot.id},
+                   "an MMIC-I outside the structure at " + geometry::to_string(c));
+    if (t > 0) {
+      const Cell d = c - robot.cells[k - 1];
+      if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1)
+        return fault(PlanFault::move, t, {robot.id}, "an MMIC-I jumped (a teleport)");
+    }
+    return {};
+  }
+
+  // No two SOLL-E bodies in a cell at a step or during a move; no two MMIC-Is in a cell or
+  // swapping. Instant by instant and move by move.
+  PlanVerdict conflicts() const {
+    for (std::int64_t t = 0; t < steps_; ++t) {
+      std::unordered_map<Cell, RobotId, CellHasher> at, during, crawler_at;
+      std::map<std::pair<std::uint64_t, std::uint64_t>, RobotId> crawler_moves;
+      for (const RobotTrajectory& robot : plan_.robots) {
+        const auto k = static_cast<std::size_t>(t);
+        if (robot.kind == RobotKind::soll_e) {
+          for (const Cell& c : body(robot.stances[k])) {
+            if (const auto [it, fresh] = at.emplace(c, robot.id); !fresh && it->second != robot.id)
               return fault(PlanFault::collision, t, {it->second, robot.id},
-                           "SOLL-E bodies collide in " + geometry::to_string(c) + " during a move");
+                           "SOLL-E bodies collide in " + geometry::to_string(c));
+          }
+          if (t + 1 < steps_) {
+            CellSet sweep;
+            for (const Cell& c : body(robot.stances[k])) sweep.insert(c);
+            for (const Cell& c : body(robot.stances[k + 1])) sweep.insert(c);
+            for (const Cell& c : sweep) {
+              if (const auto [it, fresh] = during.emplace(c, robot.id);
+                  !fresh && it->second != robot.id)
+                return fault(
+                    PlanFault::collision, t, {it->second, robot.id},
+                    "SOLL-E bodies collide in " + geometry::to_string(c) + " during a move");
             }
           }
-        }
-      } else {
-        const Cell& c = robot.cells[k];
-        if (const auto [it, fresh] = crawler_at.emplace(c, robot.id); !fresh) {
-          return fault(PlanFault::collision, t, {it->second, robot.id},
-                       "MMIC-Is share " + geometry::to_string(c));
-        }
-        if (t + 1 < steps && !(robot.cells[k + 1] == c)) {
-          const auto edge = std::make_pair(geometry::pack(c), geometry::pack(robot.cells[k + 1]));
-          const auto reverse = std::make_pair(edge.second, edge.first);
-          if (const auto it = crawler_moves.find(reverse); it != crawler_moves.end()) {
-            return fault(PlanFault::collision, t, {it->second, robot.id}, "MMIC-Is swap cells");
+        } else {
+          const Cell& c = robot.cells[k];
+          if (const auto [it, fresh] = crawler_at.emplace(c, robot.id); !fresh)
+            return fault(PlanFault::collision, t, {it->second, robot.id},
+                         "MMIC-Is share " + geometry::to_string(c));
+          if (t + 1 < steps_ && !(robot.cells[k + 1] == c)) {
+            const auto edge = std::make_pair(geometry::pack(c), geometry::pack(robot.cells[k + 1]));
+            const auto reverse = std::make_pair(edge.second, edge.first);
+            if (const auto it = crawler_moves.find(reverse); it != crawler_moves.end())
+              return fault(PlanFault::collision, t, {it->second, robot.id}, "MMIC-Is swap cells");
+            crawler_moves.emplace(edge, robot.id);
           }
-          crawler_moves.emplace(edge, robot.id);
         }
       }
     }
+    return {};
   }
 
-  // Events.
-  auto robot_of = [&](RobotId id) -> const RobotTrajectory* {
-    for (const RobotTrajectory& r : plan.robots)
+  // Loads, hand-offs and placements, in the order of the plan's events.
+  PlanVerdict events() {
+    for (const PlanEvent& e : plan_.events) {
+      if (e.t < 0 || e.t >= steps_)
+        return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
+      PlanVerdict verdict;
+      if (e.type == PlanEvent::place) {
+        verdict = placement(e);
+      } else {
+        const RobotTrajectory* r = robot_of(e.robot);
+        if (!r || r->kind != RobotKind::soll_e)
+          return fault(PlanFault::load, e.t, {e.robot},
+                       "a load or handoff by a robot that is no SOLL-E");
+        verdict = e.type == PlanEvent::load ? load(e, *r) : handoff(e, *r);
+      }
+      if (!verdict) return verdict;
+    }
+    return {};
+  }
+
+  // A placement: with a team, the team's cargo robot handed this voxel to the team's crane at least
+  // hand-off + bolt steps before; the crane held still beside the cell (a body cell face-adjacent
+  // to it, or a foot it could swing the voxel in with) from the hand-off on, and the bolter still
+  // in an occupied cell beside it while bolting.
+  PlanVerdict placement(const PlanEvent& e) {
+    if (!e.cell) return fault(PlanFault::event, e.t, {}, "a place event without a cell");
+    placements_.push_back(*e.cell);
+    if (!e.team) return {};
+    const std::string what =
+        "team " + std::to_string(*e.team) + " places " + geometry::to_string(*e.cell);
+    const auto handed = handed_to_team_.find({*e.team, geometry::pack(*e.cell)});
+    if (handed == handed_to_team_.end())
+      return fault(PlanFault::placement, e.t, {}, what + " without a hand-off by its cargo robot");
+    const std::int64_t from = handed->second;
+    if (from + plan_.timings.handoff + plan_.timings.bolt > e.t)
+      return fault(PlanFault::placement, e.t, {},
+                   what + " before the hand-off and the bolting are done");
+    bool crane = false, bolter = false;
+    for (const RobotTrajectory& r : plan_.robots) {
+      if (r.team != e.team) continue;
+      if (r.role == Role::crane && r.kind == RobotKind::soll_e && still(r, from, e.t)) {
+        const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
+        for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
+        for (const Direction d : geometry::kDirections) {
+          const Face into{geometry::neighbour(*e.cell, geometry::opposite(d)), d};
+          if (!structure_.occupied(into.cell, e.t)) continue;
+          crane = crane || edge_adjacent(s.a, into, model_) || edge_adjacent(s.b, into, model_);
+        }
+      }
+      if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
+          still(r, e.t - plan_.timings.bolt, e.t))
+        bolter = bolter || beside(r.cells[static_cast<std::size_t>(e.t)], *e.cell);
+    }
+    if (!crane)
+      return fault(PlanFault::placement, e.t, {},
+                   what + " without its crane holding still beside it");
+    if (!bolter)
+      return fault(PlanFault::placement, e.t, {}, what + " without its bolter still beside it");
+    handed_to_team_.erase(handed);
+    return {};
+  }
+
+  // A load: at the depot, holding still, into an empty backpack.
+  PlanVerdict load(const PlanEvent& e, const RobotTrajectory& r) {
+    const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
+    const Face depot_top{{plan_.depot.x, plan_.depot.y, 0}, Direction::plus_z};
+    if (!(s.a == depot_top || s.b == depot_top))
+      return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depot");
+    if (!still(r, e.t, e.t + plan_.timings.load))
+      return fault(PlanFault::load, e.t, {e.robot}, "moves while loading");
+    if (loaded_[e.robot])
+      return fault(PlanFault::load, e.t, {e.robot}, "loads a second voxel into a full backpack");
+    loaded_[e.robot] = true;
+    return {};
+  }
+
+  // A hand-off: of a loaded voxel, holding still; a delivery's next to its cell, a construction's
+  // to the team's crane standing still beside the cargo robot.
+  PlanVerdict handoff(const PlanEvent& e, const RobotTrajectory& r) {
+    const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
+    if (!loaded_[e.robot])
+      return fault(PlanFault::handoff, e.t, {e.robot}, "hands off a voxel it never loaded");
+    if (!still(r, e.t, e.t + plan_.timings.handoff))
+      return fault(PlanFault::handoff, e.t, {e.robot}, "moves while handing off");
+    if (e.cell && (plan_.prebuilt || !r.team)) {
+      bool next_to = false;
+      for (const Cell& c : body(s)) {
+        next_to = next_to || beside(c, *e.cell);
+        if (c == *e.cell)
+          return fault(PlanFault::handoff, e.t, {e.robot}, "stands in the cell it delivers to");
+      }
+      if (!next_to)
+        return fault(PlanFault::handoff, e.t, {e.robot},
+                     "hands off away from " + geometry::to_string(*e.cell));
+    } else if (e.cell) {
+      bool to_crane = false;
+      for (const RobotTrajectory& k : plan_.robots) {
+        if (k.team != r.team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
+        if (!still(k, e.t, e.t + plan_.timings.handoff)) continue;
+        for (const Cell& a : body(s))
+          for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
+            to_crane = to_crane || beside(a, b);
+      }
+      if (!to_crane)
+        return fault(PlanFault::handoff, e.t, {e.robot},
+                     "hands off " + geometry::to_string(*e.cell) +
+                         " with no crane of its team holding still beside it");
+      handed_to_team_[{*r.team, geometry::pack(*e.cell)}] = e.t;
+    }
+    loaded_[e.robot] = false;
+    return {};
+  }
+
+  // The placements form a valid order (the graphs' independent order verifier).
+  PlanVerdict order() const {
+    if (plan_.prebuilt) return {};
+    if (const auto verdict = graphs::verify_order(scenario_.target, placements_); !verdict) {
+      PlanVerdict result;
+      result.fault = PlanFault::order;
+      result.message = "placements: " + verdict.message;
+      return result;
+    }
+    return {};
+  }
+
+  const RobotTrajectory* robot_of(RobotId id) const {
+    for (const RobotTrajectory& r : plan_.robots)
       if (r.id == id) return &r;
     return nullptr;
-  };
+  }
   // True if the robot keeps one pose over steps [from, to] (both inside the plan).
-  auto still = [&](const RobotTrajectory& r, std::int64_t from, std::int64_t to) {
-    if (from < 0 || to >= steps) return false;
+  bool still(const RobotTrajectory& r, std::int64_t from, std::int64_t to) const {
+    if (from < 0 || to >= steps_) return false;
     const auto f = static_cast<std::size_t>(from);
     for (auto u = f; u <= static_cast<std::size_t>(to); ++u) {
       const bool same =
@@ -232,116 +390,23 @@ PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleM
       if (!same) return false;
     }
     return true;
-  };
-  const Face depot_top{{plan.depot.x, plan.depot.y, 0}, Direction::plus_z};
+  }
+
+  const Scenario& scenario_;
+  const Plan& plan_;
+  const SolleModel& model_;
+  const Occupancy structure_;
+  const std::int64_t steps_;
   // Construction: hand-offs not yet placed, by (team, packed cell), with their step.
-  std::map<std::pair<int, std::uint64_t>, std::int64_t> handed_to_team;
-  std::map<RobotId, bool> loaded;
-  std::vector<Cell> placements;
-  for (const PlanEvent& e : plan.events) {
-    if (e.t < 0 || e.t >= steps)
-      return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
-    if (e.type == PlanEvent::place) {
-      if (!e.cell) return fault(PlanFault::event, e.t, {}, "a place event without a cell");
-      placements.push_back(*e.cell);
-      if (e.team) {
-        // The team's cargo robot handed this voxel to the team's crane at least hand-off + bolt
-        // steps before; the crane held still beside the cell (a body cell face-adjacent to it)
-        // from the hand-off on and the bolter still in an occupied cell beside it while bolting.
-        const std::string what =
-            "team " + std::to_string(*e.team) + " places " + geometry::to_string(*e.cell);
-        const auto handed = handed_to_team.find({*e.team, geometry::pack(*e.cell)});
-        if (handed == handed_to_team.end())
-          return fault(PlanFault::placement, e.t, {},
-                       what + " without a hand-off by its cargo robot");
-        const std::int64_t from = handed->second;
-        if (from + plan.timings.handoff + plan.timings.bolt > e.t)
-          return fault(PlanFault::placement, e.t, {},
-                       what + " before the hand-off and the bolting are done");
-        bool crane = false, bolter = false;
-        for (const RobotTrajectory& r : plan.robots) {
-          if (r.team != e.team) continue;
-          if (r.role == Role::crane && r.kind == RobotKind::soll_e && still(r, from, e.t)) {
-            const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
-            for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
-            // Or it swings the voxel in like a foot: a foot edge-adjacent to a face of an
-            // occupied neighbour of the cell that faces into the cell.
-            for (const Direction d : geometry::kDirections) {
-              const Face into{geometry::neighbour(*e.cell, geometry::opposite(d)), d};
-              if (!structure.occupied(into.cell, e.t)) continue;
-              crane = crane || edge_adjacent(s.a, into, model) || edge_adjacent(s.b, into, model);
-            }
-          }
-          if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
-              still(r, e.t - plan.timings.bolt, e.t))
-            bolter = bolter || beside(r.cells[static_cast<std::size_t>(e.t)], *e.cell);
-        }
-        if (!crane)
-          return fault(PlanFault::placement, e.t, {},
-                       what + " without its crane holding still beside it");
-        if (!bolter)
-          return fault(PlanFault::placement, e.t, {}, what + " without its bolter still beside it");
-        handed_to_team.erase(handed);
-      }
-      continue;
-    }
-    const RobotTrajectory* r = robot_of(e.robot);
-    if (!r || r->kind != RobotKind::soll_e)
-      return fault(PlanFault::load, e.t, {e.robot},
-                   "a load or handoff by a robot that is no SOLL-E");
-    const Stance& s = r->stances[static_cast<std::size_t>(e.t)];
-    if (e.type == PlanEvent::load) {
-      if (!(s.a == depot_top || s.b == depot_top))
-        return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depot");
-      if (!still(*r, e.t, e.t + plan.timings.load))
-        return fault(PlanFault::load, e.t, {e.robot}, "moves while loading");
-      if (loaded[e.robot])
-        return fault(PlanFault::load, e.t, {e.robot}, "loads a second voxel into a full backpack");
-      loaded[e.robot] = true;
-    } else {
-      if (!loaded[e.robot])
-        return fault(PlanFault::handoff, e.t, {e.robot}, "hands off a voxel it never loaded");
-      if (!still(*r, e.t, e.t + plan.timings.handoff))
-        return fault(PlanFault::handoff, e.t, {e.robot}, "moves while handing off");
-      if (e.cell && (plan.prebuilt || !r->team)) {
-        // A delivery: brought next to the cell.
-        bool next_to = false;
-        for (const Cell& c : body(s)) {
-          next_to = next_to || beside(c, *e.cell);
-          if (c == *e.cell)
-            return fault(PlanFault::handoff, e.t, {e.robot}, "stands in the cell it delivers to");
-        }
-        if (!next_to)
-          return fault(PlanFault::handoff, e.t, {e.robot},
-                       "hands off away from " + geometry::to_string(*e.cell));
-      } else if (e.cell) {
-        // Construction: handed to the team's crane, which stands still next to the cargo robot.
-        bool to_crane = false;
-        for (const RobotTrajectory& k : plan.robots) {
-          if (k.team != r->team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
-          if (!still(k, e.t, e.t + plan.timings.handoff)) continue;
-          for (const Cell& a : body(s))
-            for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
-              to_crane = to_crane || beside(a, b);
-        }
-        if (!to_crane)
-          return fault(PlanFault::handoff, e.t, {e.robot},
-                       "hands off " + geometry::to_string(*e.cell) +
-                           " with no crane of its team holding still beside it");
-        handed_to_team[{*r->team, geometry::pack(*e.cell)}] = e.t;
-      }
-      loaded[e.robot] = false;
-    }
-  }
-  if (!plan.prebuilt) {
-    if (const auto verdict = graphs::verify_order(scenario.target, placements); !verdict) {
-      PlanVerdict order;
-      order.fault = PlanFault::order;
-      order.message = "placements: " + verdict.message;
-      return order;
-    }
-  }
-  return {};
+  std::map<std::pair<int, std::uint64_t>, std::int64_t> handed_to_team_;
+  std::map<RobotId, bool> loaded_;
+  std::vector<Cell> placements_;
+};
+
+}  // namespace
+
+PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleModel& model) {
+  return PlanChecker(scenario, plan, model).check();
 }
 
 }  // namespace voxplan::planning
