@@ -265,10 +265,8 @@ struct OrderCommand {
   MeshOptions mesh;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
-    CLI::App* c = app.add_subcommand(
-        "order",
-        "compute G_C and a build order (§III.A-B); print a summary; write the order JSON "
-        "and the DOT files");
+    CLI::App* c =
+        app.add_subcommand("order", "compute G_C and a build order (§III.A-B); write JSON and DOT");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     c->add_option("--json", json, "write the order JSON (docs/formats.md)");
     c->add_option("--dot", dot, "write G_C as GraphViz DOT");
@@ -325,10 +323,8 @@ struct VerifyOrderCommand {
   MeshOptions mesh;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
-    CLI::App* c = app.add_subcommand(
-        "verify-order",
-        "check an order file with the independent verifier: its full order and, when it lists "
-        "nodes, every interleaving they allow (exactly) plus random ones; exit 1 on a fault");
+    CLI::App* c =
+        app.add_subcommand("verify-order", "check an order file with the independent verifier");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     c->add_option("ORDER_JSON", order, "the order file (voxplan order --json)")->required();
     c->add_option("--samples", samples, "random interleavings to check")
@@ -410,8 +406,8 @@ struct ConvertCommand {
   MeshOptions mesh;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
-    CLI::App* c = app.add_subcommand(
-        "convert", "write the target as a scenario JSON or a voxel file (by OUT's extension)");
+    CLI::App* c =
+        app.add_subcommand("convert", "write the target as a scenario JSON or a voxel file");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     out.add_to(*c);
     mesh.add_to(*c);
@@ -434,10 +430,7 @@ struct VoxelizeCommand {
   bool quiet = false, timings = false;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
-    CLI::App* c = app.add_subcommand(
-        "voxelize",
-        "voxelise a closed mesh exactly: a cell is in iff its centre is inside the "
-        "mesh or on it");
+    CLI::App* c = app.add_subcommand("voxelize", "voxelise a closed mesh exactly into a target");
     c->add_option("MESH", mesh_path, "a closed mesh: .off, .obj, .stl or .ply")->required();
     out.add_to(*c);
     mesh.add_to(*c);
@@ -535,10 +528,7 @@ struct PlanCommand {
 
   void add_to(CLI::App& app, std::function<int()>& run) {
     CLI::App* c = app.add_subcommand(
-        "plan",
-        "build the target with N teams (cargo, crane, bolter) following G_C (paper) or the (z, y, "
-        "x) order (sorted); print the build time, the paper's baseline, a lower bound and per-role "
-        "usage; the plan file passes verify-plan");
+        "plan", "build the target with N teams; print the figures, write the plan");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     c->add_option("--teams", teams, "teams of three robots")
         ->required()
@@ -629,9 +619,7 @@ struct SweepCommand {
 
   void add_to(CLI::App& app, std::function<int()>& run) {
     CLI::App* c = app.add_subcommand(
-        "sweep",
-        "build every scenario with A..B teams in each order on J threads (the same results for "
-        "any J); one CSV row per build; a stalled build is reported and the other rows written");
+        "sweep", "build scenarios for a range of team counts in each order; write a CSV");
     c->add_option("SCENARIO", scenarios, kScenarioHelp)->required();
     c->add_option("--teams", teams, "team counts N or A..B")
         ->capture_default_str()
@@ -712,9 +700,7 @@ struct DeliveriesCommand {
 
   void add_to(CLI::App& app, std::function<int()>& run) {
     CLI::App* c = app.add_subcommand(
-        "deliveries",
-        "K SOLL-Es carry M voxels each from the depot to hand-off stances around the prebuilt "
-        "structure (Multi-Label A*, dedicated endpoints); print the makespan and planning figures");
+        "deliveries", "K SOLL-Es deliver M voxels each around the prebuilt structure");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     c->add_option("--robots", options.robots, "SOLL-Es")
         ->required()
@@ -762,8 +748,7 @@ struct VerifyPlanCommand {
   MeshOptions mesh;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
-    CLI::App* c = app.add_subcommand(
-        "verify-plan", "check a plan with the independent verifier; exit 1 on the first fault");
+    CLI::App* c = app.add_subcommand("verify-plan", "check a plan with the independent verifier");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     c->add_option("PLAN_JSON", plan_path, "the plan (voxplan plan --plan, deliveries --plan)")
         ->required();
@@ -797,15 +782,17 @@ std::string with_flags(const std::exception& e) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "voxplan: plans how teams of robots assemble voxel structures (Peters, Cheung, "
-      "Kostitsyna, Assembly Order Planning for Modular Structures by Autonomous Multi-Robot "
-      "Systems)",
+      "voxplan: the order in which teams of robots assemble a voxel structure, and their paths\n"
+      "(Peters, Cheung, Kostitsyna: Assembly Order Planning for Modular Structures by\n"
+      "Autonomous Multi-Robot Systems)",
       "voxplan"};
   app.set_version_flag("--version", std::string("voxplan ") + VOXPLAN_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success; 1 the verifier found a fault or the planner could not finish a "
-      "build; 2 bad input (one line on stderr). `voxplan COMMAND --help` for a command's options.");
+      "SCENARIO: a scenario JSON, a voxel file (.txt, .binvox, .vox) or a mesh (.off, .obj, .stl,\n"
+      "  .ply) with the mesh grid options. `voxplan COMMAND --help` lists a command's options.\n"
+      "Exit codes: 0 success; 1 the verifier found a fault, or the planner could not finish a\n"
+      "  build; 2 bad input (one line on stderr).");
   std::function<int()> run;
   OrderCommand order;
   VerifyOrderCommand verify_order;
