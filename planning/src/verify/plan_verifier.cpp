@@ -16,12 +16,7 @@ using geometry::Face;
 
 namespace {
 
-struct CellHasher {
-  std::size_t operator()(const Cell& c) const noexcept {
-    return static_cast<std::size_t>(geometry::pack(c) * 0x9E3779B97F4A7C15ULL);
-  }
-};
-using CellSet = std::unordered_set<Cell, CellHasher>;
+using CellSet = std::unordered_set<Cell, geometry::CellHash>;
 
 // The structure as the verifier sees it: base cells, voxels with the step they appear at.
 class Occupancy {
@@ -46,7 +41,7 @@ class Occupancy {
 
  private:
   BaseRectangle base_;
-  std::unordered_map<Cell, std::int64_t, CellHasher> since_;
+  std::unordered_map<Cell, std::int64_t, geometry::CellHash> since_;
 };
 
 // Edge-adjacency of two faces, written out from the definitions.
@@ -210,7 +205,7 @@ class PlanChecker {
   // swapping. Instant by instant and move by move.
   PlanVerdict conflicts() const {
     for (std::int64_t t = 0; t < steps_; ++t) {
-      std::unordered_map<Cell, RobotId, CellHasher> at, during, crawler_at;
+      std::unordered_map<Cell, RobotId, geometry::CellHash> at, during, crawler_at;
       std::map<std::pair<std::uint64_t, std::uint64_t>, RobotId> crawler_moves;
       for (const RobotTrajectory& robot : plan_.robots) {
         const auto k = static_cast<std::size_t>(t);

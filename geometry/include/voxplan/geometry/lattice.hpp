@@ -129,6 +129,14 @@ constexpr std::uint64_t pack(const Cell& c) {
          (((static_cast<std::uint64_t>(c.z) + bias) & mask) << 42);
 }
 
+/// Hash of a cell for unordered containers: its packed form times a 64-bit odd constant
+/// (Fibonacci hashing), so nearby cells spread over the buckets. O(1).
+struct CellHash {
+  std::size_t operator()(const Cell& c) const noexcept {
+    return static_cast<std::size_t>(pack(c) * 0x9E3779B97F4A7C15ULL);
+  }
+};
+
 /// "(x, y, z)", for messages.
 std::string to_string(const Cell& c);
 /// "+x", "-z", ...

@@ -35,11 +35,7 @@ struct SolleSpace {
 /// MMIC-I: occupied cells; each move crawls to a face-adjacent occupied cell.
 struct CrawlerSpace {
   using Pose = geometry::Cell;
-  struct PoseHash {
-    std::size_t operator()(const geometry::Cell& c) const noexcept {
-      return static_cast<std::size_t>(geometry::pack(c) * 0x9E3779B97F4A7C15ULL);
-    }
-  };
+  using PoseHash = geometry::CellHash;
   const Structure& structure;
 
   void neighbours(const geometry::Cell& c, std::vector<geometry::Cell>& out) const {
