@@ -40,8 +40,7 @@ int main(int argc, char** argv) {
   std::vector<planning::Scenario> scenarios;
   for (const char* name : {"block_6x6x6", "four_pillars_3x3x6", "nine_pillars_2x2x6"})
     scenarios.push_back(io::read_target(std::string(VOXPLAN_EXAMPLES_DIR) + "/" + name + ".json"));
-  const auto runs = planning::sweep_runs(
-      scenarios.size(), {planning::OrderKind::paper, planning::OrderKind::sorted}, 1, 16);
+  const auto runs = planning::sweep_runs(scenarios.size(), {.teams_min = 1, .teams_max = 16});
   const auto started = Clock::now();
   const auto results = planning::run_sweep(scenarios, runs, {}, jobs);
   const double wall = std::chrono::duration<double>(Clock::now() - started).count();

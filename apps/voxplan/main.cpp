@@ -253,6 +253,14 @@ auto refusing_as_input_error(const std::string& source, const std::string& robot
   }
 }
 
+/// "[x, y]" or "[x, y], [x, y], ..." for the summaries.
+std::string depots_text(const std::vector<planning::BaseCell>& depots) {
+  std::string text;
+  for (const planning::BaseCell& d : depots)
+    text += (text.empty() ? "[" : ", [") + std::to_string(d.x) + ", " + std::to_string(d.y) + "]";
+  return text;
+}
+
 /// The SCENARIO positional of every command.
 constexpr const char* kScenarioHelp =
     "a scenario JSON, a voxel file (.txt Goxel, .binvox, .vox) or a mesh (.off, .obj, .stl, .ply, "
@@ -493,15 +501,17 @@ struct BuildOptions {
       names.emplace_back(planning::to_string(kind));
     return names;
   }
-  void add_to(CLI::App& command, bool with_order) {
-    if (with_order) {
+  void add_to(CLI::App& command, bool one_build) {
+    if (one_build) {
       command
           .add_option("--order", order, "paper: G_C (§III.C); sorted: the (z, y, x) order (§IV)")
           ->check(CLI::IsMember(order_names()))
           ->capture_default_str();
     }
-    command.add_option("--seed", seed, "draws the robots' endpoints on the rim")
-        ->capture_default_str();
+    if (one_build) {
+      command.add_option("--seed", seed, "draws the robots' endpoints on the rim")
+          ->capture_default_str();
+    }
     command
         .add_option("--depot-lead", depot_lead,
                     "steps ahead of the depot freeing up that a cargo robot may set out")
@@ -520,9 +530,15 @@ struct BuildOptions {
   }
 };
 
+/// --depots D: D default depots spread around the base (docs/robot-model.md, "Several depots").
+constexpr std::size_t kMaxDepots = 64;
+planning::Scenario with_depots(planning::Scenario scenario, std::size_t depots) {
+  return depots == 0 ? scenario : planning::with_default_depots(std::move(scenario), depots);
+}
+
 struct PlanCommand {
   std::string scenario, plan_path, dot;
-  std::size_t teams = 0;
+  std::size_t teams = 0, depots = 0;
   BuildOptions build;
   MeshOptions mesh;
 
@@ -534,6 +550,9 @@ struct PlanCommand {
         ->required()
         ->check(CLI::Range(std::size_t{1}, kMaxTeams));
     build.add_to(*c, true);
+    c->add_option("--depots", depots,
+                  "D default depots spread around the base (default: the scenario's)")
+        ->check(CLI::Range(std::size_t{1}, kMaxDepots));
     c->add_option("--plan", plan_path, "write the plan JSON (docs/robot-model.md)");
     c->add_option("--dot", dot, "write G_C as GraphViz DOT");
     mesh.add_to(*c);
@@ -544,7 +563,7 @@ struct PlanCommand {
     refuse_overwrite("--plan", plan_path, scenario, "scenario");
     refuse_overwrite("--dot", dot, scenario, "scenario");
     const planning::ConstructionOptions options = build.construction(teams);
-    const planning::Scenario target = mesh.read(scenario);
+    const planning::Scenario target = with_depots(mesh.read(scenario), depots);
     const auto [result, baseline] =
         refusing_as_input_error(scenario, std::to_string(teams) + " teams", [&] {
           auto built = planning::plan_construction(target, options);
@@ -573,11 +592,11 @@ struct PlanCommand {
     const auto usage = planning::role_usage(result.plan, result.build_time);
     const std::int64_t bound = result.bounds.lower();
     const auto& site = result.site;
-    std::printf(
-        "scenario %s: %zu voxels, %zu teams, %s order (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
-        target.name.c_str(), target.target.size(), options.teams,
-        std::string(planning::to_string(options.order)).c_str(), site.base.min.x, site.base.min.y,
-        site.base.max.x, site.base.max.y, site.depot.x, site.depot.y);
+    std::printf("scenario %s: %zu voxels, %zu teams, %s order (base [%d, %d] - [%d, %d], %s %s)\n",
+                target.name.c_str(), target.target.size(), options.teams,
+                std::string(planning::to_string(options.order)).c_str(), site.base.min.x,
+                site.base.min.y, site.base.max.x, site.base.max.y,
+                site.depots.size() == 1 ? "depot" : "depots", depots_text(site.depots).c_str());
     std::printf("makespan: %lld steps (last voxel placed; all robots home at %lld)\n",
                 static_cast<long long>(result.build_time),
                 static_cast<long long>(result.plan.makespan));
@@ -613,6 +632,8 @@ struct SweepCommand {
   std::vector<std::string> scenarios;
   std::string teams = "1..16", csv, shard;
   std::vector<std::string> orders{"paper", "sorted"};
+  std::vector<std::size_t> depots;
+  std::vector<std::uint64_t> seeds{1};
   std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
   BuildOptions build;
   MeshOptions mesh;
@@ -635,6 +656,13 @@ struct SweepCommand {
         ->delimiter(',')
         ->check(CLI::IsMember(BuildOptions::order_names()))
         ->default_str("paper,sorted");
+    c->add_option("--depots", depots,
+                  "default depot counts, comma-separated (default: the scenarios' own depots)")
+        ->delimiter(',')
+        ->check(CLI::Range(std::size_t{1}, kMaxDepots));
+    c->add_option("--seeds", seeds, "seeds, comma-separated (each build is repeated per seed)")
+        ->delimiter(',')
+        ->capture_default_str();
     c->add_option("--jobs", jobs, "worker threads (default: the cores)")
         ->check(CLI::Range(std::size_t{1}, kMaxJobs));
     c->add_option("--shard", shard,
@@ -661,8 +689,9 @@ struct SweepCommand {
     const planning::ConstructionOptions options = build.construction(1);
     std::vector<planning::Scenario> targets;
     for (const std::string& input : scenarios) targets.push_back(mesh.read(input));
-    const auto runs =
-        planning::sweep_runs(targets.size(), kinds, teams_min, teams_max, shard_index, shard_count);
+    planning::SweepAxes axes{kinds, teams_min, teams_max, {0}, seeds};
+    if (!depots.empty()) axes.depots = depots;
+    const auto runs = planning::sweep_runs(targets.size(), axes, shard_index, shard_count);
     const auto started = Clock::now();
     std::vector<planning::SweepResult> results;
     {
@@ -694,6 +723,7 @@ struct SweepCommand {
 
 struct DeliveriesCommand {
   std::string scenario, plan_path;
+  std::size_t depots = 0;
   planning::DeliveryOptions options;
   ModelOption model;
   MeshOptions mesh;
@@ -713,6 +743,9 @@ struct DeliveriesCommand {
                   "steps ahead of the depot freeing up that a robot may set out")
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+    c->add_option("--depots", depots,
+                  "D default depots spread around the base (default: the scenario's)")
+        ->check(CLI::Range(std::size_t{1}, kMaxDepots));
     c->add_option("--plan", plan_path, "write the plan JSON");
     model.add_to(*c);
     mesh.add_to(*c);
@@ -722,15 +755,15 @@ struct DeliveriesCommand {
   int run() {
     refuse_overwrite("--plan", plan_path, scenario, "scenario");
     options.model = model.read();
-    const planning::Scenario target = mesh.read(scenario);
+    const planning::Scenario target = with_depots(mesh.read(scenario), depots);
     planning::DeliveryStats stats;
     const planning::Plan plan =
         refusing_as_input_error(scenario, std::to_string(options.robots) + " robots",
                                 [&] { return planning::plan_deliveries(target, options, &stats); });
-    std::printf(
-        "deliveries: %zu robots x %zu tasks on %s (base [%d, %d] - [%d, %d], depot [%d, %d])\n",
-        options.robots, options.tasks_per_robot, target.name.c_str(), plan.base.min.x,
-        plan.base.min.y, plan.base.max.x, plan.base.max.y, plan.depot.x, plan.depot.y);
+    std::printf("deliveries: %zu robots x %zu tasks on %s (base [%d, %d] - [%d, %d], %s %s)\n",
+                options.robots, options.tasks_per_robot, target.name.c_str(), plan.base.min.x,
+                plan.base.min.y, plan.base.max.x, plan.base.max.y,
+                plan.depots.size() == 1 ? "depot" : "depots", depots_text(plan.depots).c_str());
     std::printf("makespan: %lld steps\nplanning: %.3f s, %zu A* expansions (%.0f expansions/s)\n",
                 static_cast<long long>(plan.makespan), stats.planning_seconds, stats.expansions,
                 static_cast<double>(stats.expansions) / std::max(stats.planning_seconds, 1e-9));

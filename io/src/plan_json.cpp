@@ -41,7 +41,10 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
   doc["makespan"] = plan.makespan;
   doc["base"] = {{"min", {plan.base.min.x, plan.base.min.y}},
                  {"max", {plan.base.max.x, plan.base.max.y}}};
-  doc["depot"] = {plan.depot.x, plan.depot.y};
+  if (!plan.depots.empty()) doc["depot"] = {plan.depots.front().x, plan.depots.front().y};
+  Json depots = Json::array();
+  for (const planning::BaseCell& d : plan.depots) depots.push_back({d.x, d.y});
+  doc["depots"] = std::move(depots);
   doc["timings"] = {{"move", plan.timings.move},
                     {"load", plan.timings.load},
                     {"handoff", plan.timings.handoff},
@@ -91,9 +94,18 @@ planning::Plan parse_plan(const std::string& text, const std::string& source) {
   const auto hi =
       detail::coordinates<2>(detail::member(base, "max", "base", source), "base.max", source);
   plan.base = {{lo[0], lo[1]}, {hi[0], hi[1]}};
-  const auto depot =
-      detail::coordinates<2>(detail::member(doc, "depot", "the plan", source), "depot", source);
-  plan.depot = {depot[0], depot[1]};
+  if (const auto it = doc.find("depots"); it != doc.end()) {
+    detail::array(*it, "\"depots\"", source);
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const auto d = detail::coordinates<2>((*it)[i], "depots[" + std::to_string(i) + "]", source);
+      plan.depots.push_back({d[0], d[1]});
+    }
+  } else {
+    const auto d =
+        detail::coordinates<2>(detail::member(doc, "depot", "the plan", source), "depot", source);
+    plan.depots.push_back({d[0], d[1]});
+  }
+  if (plan.depots.empty()) throw FormatError(source, "the plan has no depot");
   if (const auto it = doc.find("timings"); it != doc.end()) {
     plan.timings.move = static_cast<int>(
         integer(detail::member(*it, "move", "timings", source), "timings.move", source));

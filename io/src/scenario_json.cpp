@@ -40,8 +40,17 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
         base_cell(detail::member(*it, "min", "\"base\"", source), "base.min", source),
         base_cell(detail::member(*it, "max", "\"base\"", source), "base.max", source)};
   }
-  std::optional<planning::BaseCell> depot;
-  if (const auto it = doc.find("depot"); it != doc.end()) depot = base_cell(*it, "depot", source);
+  // "depots": a list of base cells; "depot": one (the paper's single depot). Not both.
+  std::vector<planning::BaseCell> depots;
+  if (const auto it = doc.find("depot"); it != doc.end())
+    depots.push_back(base_cell(*it, "depot", source));
+  if (const auto it = doc.find("depots"); it != doc.end()) {
+    if (!depots.empty()) throw FormatError(source, "give \"depot\" or \"depots\", not both");
+    detail::array(*it, "\"depots\"", source);
+    if (it->empty()) throw FormatError(source, "\"depots\" is empty");
+    for (std::size_t i = 0; i < it->size(); ++i)
+      depots.push_back(base_cell((*it)[i], "depots[" + std::to_string(i) + "]", source));
+  }
   std::vector<planning::BaseCell> endpoints;
   if (const auto it = doc.find("endpoints"); it != doc.end()) {
     detail::array(*it, "\"endpoints\"", source);
@@ -72,7 +81,7 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
   try {
     planning::Scenario scenario =
         planning::make_scenario(std::move(name), geometry::Configuration(std::move(cells)), base,
-                                depot, std::move(endpoints));
+                                std::move(depots), std::move(endpoints));
     scenario.grid = grid;
     return scenario;
   } catch (const Error& e) {  // InvalidConfiguration, InvalidScenario
@@ -92,7 +101,13 @@ void write_scenario_json(std::ostream& out, const planning::Scenario& scenario) 
   doc["voxels"] = std::move(voxels);
   doc["base"] = {{"min", {scenario.base.min.x, scenario.base.min.y}},
                  {"max", {scenario.base.max.x, scenario.base.max.y}}};
-  doc["depot"] = {scenario.depot.x, scenario.depot.y};
+  if (scenario.depots.size() == 1) {
+    doc["depot"] = {scenario.depots.front().x, scenario.depots.front().y};
+  } else {
+    Json depots = Json::array();
+    for (const planning::BaseCell& d : scenario.depots) depots.push_back({d.x, d.y});
+    doc["depots"] = std::move(depots);
+  }
   Json endpoints = Json::array();
   for (const planning::BaseCell& e : scenario.endpoints) endpoints.push_back({e.x, e.y});
   doc["endpoints"] = std::move(endpoints);

@@ -338,6 +338,24 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
   EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
 }
 
+TEST(Cli, PlanAndDeliveriesWithSeveralDepots) {
+  const std::string plan = temp("depots.plan.json");
+  const std::string scenario = example("block_6x6x6.json");
+  const CommandResult r = voxplan("plan " + scenario + " --teams 4 --depots 4 --plan " + plan);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("depots ["), std::string::npos) << r.out;
+  EXPECT_NE(slurp(plan).find("\"depots\":[["), std::string::npos);
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  const CommandResult d =
+      voxplan("deliveries " + scenario + " --robots 6 --tasks 2 --depots 2 --plan " + plan);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  const std::string listed =
+      write_temp("listed.json", R"({"voxels": [[0,0,1]], "depots": [[-4, 0], [4, 0]]})");
+  expect_bad_input("plan " + listed + " --teams 1 --depots 3", "lists its own depots");
+  expect_bad_input("plan " + scenario + " --teams 1 --depots 0", "--depots: Value 0 not in range");
+}
+
 TEST(Cli, PlanBadInput) {
   const std::string scenario = example("block_6x6x6.json");
   expect_bad_input("plan " + scenario, "--teams is required");
@@ -354,7 +372,8 @@ TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
   const std::string whole = temp("whole.csv");
   const CommandResult r = voxplan("sweep " + scenario + " --teams 1..3 --csv " + whole + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string header = "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds\n";
+  const std::string header =
+      "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds,depots,seed\n";
   const std::string all = slurp(whole);
   ASSERT_EQ(all.rfind(header, 0), 0u) << all;
   EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 7);  // header + 2 orders x 3 team counts
@@ -363,7 +382,12 @@ TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
     std::istringstream in(csv);
     std::string line;
     std::getline(in, line);  // header
-    while (std::getline(in, line)) to.insert(line.substr(0, line.rfind(',')));  // minus seconds
+    while (std::getline(in, line)) {  // every column but planning_seconds (the 7th)
+      std::size_t at = 0;
+      for (int comma = 0; comma < 6; ++comma) at = line.find(',', at) + 1;
+      const std::size_t end = line.find(',', at);
+      to.insert(line.substr(0, at) + line.substr(end + 1));
+    }
   };
   add_rows(all, rows);
   for (int i = 0; i < 2; ++i) {

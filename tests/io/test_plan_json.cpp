@@ -21,7 +21,7 @@ void expect_same(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.makespan, b.makespan);
   EXPECT_EQ(a.base.min, b.base.min);
   EXPECT_EQ(a.base.max, b.base.max);
-  EXPECT_EQ(a.depot, b.depot);
+  EXPECT_EQ(a.depots, b.depots);
   EXPECT_EQ(a.prebuilt, b.prebuilt);
   EXPECT_EQ(a.timings.load, b.timings.load);
   EXPECT_EQ(a.timings.handoff, b.timings.handoff);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "voxplan/io/scenario_json.hpp"
 
 namespace voxplan::io {
@@ -31,8 +33,23 @@ TEST(ScenarioJson, ParsesAllFields) {
   EXPECT_EQ(s.target.size(), 3u);
   EXPECT_TRUE(s.target.contains({-1, 0, 2}));
   EXPECT_EQ(s.base.min, (planning::BaseCell{-3, -3}));
-  EXPECT_EQ(s.depot, (planning::BaseCell{3, 0}));
+  EXPECT_EQ(s.depots, (std::vector<planning::BaseCell>{{3, 0}}));
   EXPECT_EQ(s.endpoints.size(), 2u);
+}
+
+TEST(ScenarioJson, TakesSeveralDepotsAndWritesThemBack) {
+  const planning::Scenario s =
+      parse_scenario(R"({"voxels": [[0,0,1]], "depots": [[-4, 0], [4, 0], [0, 4]]})", "x.json");
+  EXPECT_EQ(s.depots, (std::vector<planning::BaseCell>{{-4, 0}, {4, 0}, {0, 4}}));
+  EXPECT_TRUE(s.depots_given);
+  std::ostringstream out;
+  write_scenario_json(out, s);
+  EXPECT_EQ(parse_scenario(out.str(), "y.json").depots, s.depots);
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]], "depot": [4, 0], "depots": [[4, 0]]})"),
+                       "not both"));
+  EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]], "depots": []})"), "empty"));
+  EXPECT_TRUE(
+      mentions(error_of(R"({"voxels": [[0,0,1]], "depots": [[4, 0], [4, 0]]})"), "listed twice"));
 }
 
 TEST(ScenarioJson, DefaultsNameFromTheFileAndSiteFromTheFootprint) {

@@ -115,7 +115,7 @@ TEST(VoxelFormats, ImportedCellsStandOnTheBaseAndRecordTheShift) {
   ASSERT_TRUE(back.grid.has_value());
   EXPECT_EQ(back.grid->offset, (Cell{0, 0, 3}));
   EXPECT_EQ(back.target.size(), 2u);
-  EXPECT_EQ(back.depot, s.depot);
+  EXPECT_EQ(back.depots, s.depots);
 }
 
 }  // namespace

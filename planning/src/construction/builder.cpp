@@ -47,14 +47,14 @@ template <class Pose>
 struct Leg {
   SearchOutcome outcome = SearchOutcome::no_path;
   MultiLabelPath<Pose> path;
+  std::int64_t start = 0;  // the step of path.poses[0]
   explicit operator bool() const { return outcome == SearchOutcome::solved; }
+  const Pose& at(std::int64_t t) const { return path.poses[static_cast<std::size_t>(t - start)]; }
   /// Failed for good with the current reservations, not only for lack of expansions.
   bool is_blocked() const {
     return outcome == SearchOutcome::walled_in || outcome == SearchOutcome::no_path;
   }
-  std::int64_t arrival(std::int64_t start) const {
-    return start + static_cast<std::int64_t>(path.poses.size()) - 1;
-  }
+  std::int64_t arrival() const { return start + static_cast<std::int64_t>(path.poses.size()) - 1; }
 };
 
 /// One robot of a team: its trajectory so far and when it is next free.
@@ -104,6 +104,7 @@ struct PlacementSite {
 
 /// The bolter's and the crane's paths to the site and the cargo robot's trip: one placement.
 struct Delivery {
+  Stance loaded_from;  // the loading stance, which says at which depot
   std::int64_t loaded_at = 0;
   std::int64_t handed_at = 0;
 };
@@ -121,7 +122,7 @@ class Builder {
         crawl_(structure_.bounds().first, structure_.bounds().second),
         solle_space_{structure_, options.model.soll_e},
         crawler_space_{structure_},
-        depot_({}, options.depot_lead) {}
+        depot_() {}
 
   ConstructionResult run();
 
@@ -176,7 +177,7 @@ class Builder {
   ReservationTable crawl_;  // MMIC-Is (occupied cells); the two kinds never share a cell
   SolleSpace solle_space_;
   CrawlerSpace crawler_space_;
-  DepotPacer depot_;
+  DepotPacers depot_;
   Plan plan_;
   std::vector<Team> teams_;
   std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
@@ -212,13 +213,12 @@ void Builder::set_up_teams() {
     std::mt19937_64 rng(options_.seed);
     std::shuffle(endpoints.begin(), endpoints.end(), rng);
   }
-  std::vector<Stance> loading = depot_stances(structure_, site_.depot, options_.model.soll_e);
-  if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
-  depot_ = DepotPacer(std::move(loading), options_.depot_lead);
+  depot_ = DepotPacers(site_loading_stances(site_, structure_, options_.model.soll_e),
+                       options_.depot_lead);
 
   plan_.scenario = site_.name;
   plan_.base = site_.base;
-  plan_.depot = site_.depot;
+  plan_.depots = site_.depots;
   plan_.timings = timings();
   plan_.prebuilt = false;
   plan_.robots.resize(3 * options_.teams);
@@ -386,11 +386,14 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
       site.bolter_cells.push_back(c);
   }
   if (site.bolter_cells.empty()) return std::nullopt;
-  // Robots park at these stances: never on the voxel's cell, the partner's cells or the depot.
-  const Cell depot{site_.depot.x, site_.depot.y, 1};
+  // Robots park at these stances: never on the voxel's cell, the partner's cells or a depot.
+  auto on_a_depot = [&](const Cell& c) {
+    return c.z == 1 && std::find(site_.depots.begin(), site_.depots.end(), BaseCell{c.x, c.y}) !=
+                           site_.depots.end();
+  };
   auto usable = [&](const Stance& s, RobotId owner, const std::vector<Cell>& avoid) {
     for (const Cell& c : stance_cells(s)) {
-      if (c == cell || c == depot || std::find(avoid.begin(), avoid.end(), c) != avoid.end())
+      if (c == cell || on_a_depot(c) || std::find(avoid.begin(), avoid.end(), c) != avoid.end())
         return false;
       if (!eventually_free(soll_, c, owner)) return false;
     }
@@ -449,8 +452,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
   const Leg<Cell> bolter = send_bolter(team, site, bolter_start);
   std::optional<Delivery> delivery;
   if (bolter) {
-    delivery = send_crane_and_cargo(team, site, bolter.arrival(bolter_start), cell_ready, now,
-                                    crane_before);
+    delivery = send_crane_and_cargo(team, site, bolter.arrival(), cell_ready, now, crane_before);
   }
   if (!delivery) {
     if (bolter) restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
@@ -505,9 +507,12 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
           site.crane_stances.begin());
       // The cargo robot hands off once crane and bolter are in place.
       const std::int64_t ready =
-          std::max({crane.arrival(crane_before.start), bolter_arrival - time.handoff, cell_ready});
+          std::max({crane.arrival(), bolter_arrival - time.handoff, cell_ready});
       const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now);
-      if (cargo) return Delivery{cargo.path.goal_times[0], cargo.path.goal_times[1]};
+      if (cargo) {
+        const std::int64_t loaded_at = cargo.path.goal_times[0];
+        return Delivery{cargo.at(loaded_at), loaded_at, cargo.path.goal_times[1]};
+      }
       restore<SolleSpace>(soll_, team.crane, crane_before);
       // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that only
       // ran out of search (late, or held up in traffic) will not do better with the crane
@@ -544,7 +549,7 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
   Team& team = teams_[k];
   const Cell cell = cells_[voxel];
   const Timings& time = timings();
-  depot_.record_load(delivery.loaded_at, time.load);
+  depot_.record_load(delivery.loaded_from, delivery.loaded_at, time.load);
   const std::int64_t placed_at = delivery.handed_at + time.handoff + time.bolt;
   team.crane.available = team.bolter.available = placed_at;
   team.cargo.available = delivery.handed_at + time.handoff;
@@ -608,6 +613,7 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
   line.resize(static_cast<std::size_t>(start) + 1);
   table.release_from(robot.id, move_after(start));
   Leg<Pose> leg = search(space, table, robot, request, park);
+  leg.start = start;
   if (!leg) {
     ++failed_searches_;
     restore<Space>(table, robot, before);
@@ -615,7 +621,7 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
   }
   reserve_path<Space>(table, leg.path.poses, start, robot.id);
   robot.parked = park;
-  if (park) park_at(table, robot, leg.path.poses.back(), leg.arrival(start));
+  if (park) park_at(table, robot, leg.path.poses.back(), leg.arrival());
   line.insert(line.end(), leg.path.poses.begin() + 1, leg.path.poses.end());
   return leg;
 }

@@ -19,20 +19,29 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   BuildTimeBounds bounds;
   const auto cells = site.target.cells();
   if (cells.empty() || teams == 0) return bounds;
-  const Cell depot{site.depot.x, site.depot.y, 1};  // the cell a loading robot's foot faces into
-  // Moves from a loading stance to a hand-off stance for v: a loading robot has a cell at `depot`
+  // The cells a loading robot's foot faces into, one per depot.
+  std::vector<Cell> depots;
+  for (const BaseCell& d : site.depots) depots.push_back({d.x, d.y, 1});
+  auto to_nearest_depot = [&](const Cell& v) {
+    int best = std::numeric_limits<int>::max();
+    for (const Cell& d : depots) best = std::min(best, geometry::manhattan_distance(d, v));
+    return best;
+  };
+  // Moves from a loading stance to a hand-off stance for v: a loading robot has a cell at a depot
   // and its other cell within 2 of it; a hand-off stance has a cell within 2 of v (next to the
   // crane, next to v); a move keeps one cell and puts the other within 2 of it, so the nearest
   // cell to v gets at most 2 closer per move.
   auto trip = [&](const Cell& v) -> std::int64_t {
-    return std::max(0, (geometry::manhattan_distance(depot, v) - 4 + 1) / 2);
+    return std::max(0, (to_nearest_depot(v) - 4 + 1) / 2);
   };
   // First arrival at a loading stance.
   std::int64_t first = kNever;
-  const Face depot_top{{site.depot.x, site.depot.y, 0}, Direction::plus_z};
-  for (const Stance& s : cargo_endpoints) {
-    const int d = std::min(face_distance(s.a, depot_top), face_distance(s.b, depot_top));
-    first = std::min<std::int64_t>(first, (d + 3) / 4);
+  for (const BaseCell& depot : site.depots) {
+    const Face depot_top{{depot.x, depot.y, 0}, Direction::plus_z};
+    for (const Stance& s : cargo_endpoints) {
+      const int d = std::min(face_distance(s.a, depot_top), face_distance(s.b, depot_top));
+      first = std::min<std::int64_t>(first, (d + 3) / 4);
+    }
   }
   if (first == kNever) first = 0;
   std::int64_t nearest = kNever, farthest = 0, total = 0;
@@ -42,15 +51,18 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
     nearest = std::min(nearest, m);
     farthest = std::max(farthest, m);
     total += timings.load + timings.handoff + 2 * m;
-    closest_to_depot = std::min(closest_to_depot, geometry::manhattan_distance(depot, v));
+    closest_to_depot = std::min(closest_to_depot, to_nearest_depot(v));
   }
   // A loading robot holds the depot cell from the move in to the move out: load + 2 steps between
   // consecutive loads, unless a robot could hand off without leaving the depot cell (only when a
-  // voxel lies within 2 of it), then load + hand-off.
+  // voxel lies within 2 of it), then load + hand-off. Some depot loads ceil(n / D) voxels.
   const std::int64_t gap =
       timings.load + (closest_to_depot > 2 ? 2 : std::min(2, std::max(1, timings.handoff)));
   const auto n = static_cast<std::int64_t>(cells.size());
-  bounds.depot = first + (n - 1) * gap + timings.load + nearest + timings.handoff + timings.bolt;
+  const auto depot_count = static_cast<std::int64_t>(std::max<std::size_t>(1, site.depots.size()));
+  const std::int64_t per_depot = (n + depot_count - 1) / depot_count;
+  bounds.depot =
+      first + (per_depot - 1) * gap + timings.load + nearest + timings.handoff + timings.bolt;
   const auto k = static_cast<std::int64_t>(teams);
   const std::int64_t shared = total - k * farthest;
   bounds.work = first + timings.bolt + std::max<std::int64_t>(0, (shared + k - 1) / k);

@@ -11,42 +11,48 @@
 
 namespace voxplan::planning {
 
-std::vector<SweepRun> sweep_runs(std::size_t scenarios, const std::vector<OrderKind>& orders,
-                                 std::size_t teams_min, std::size_t teams_max,
+std::vector<SweepRun> sweep_runs(std::size_t scenarios, const SweepAxes& axes,
                                  std::size_t shard_index, std::size_t shard_count) {
   if (shard_count == 0 || shard_index >= shard_count)
     throw std::invalid_argument("a shard i/n needs 0 <= i < n");
-  if (teams_min == 0 || teams_min > teams_max)
+  if (axes.teams_min == 0 || axes.teams_min > axes.teams_max)
     throw std::invalid_argument("a team range needs 1 <= min <= max");
   std::vector<SweepRun> runs;
   std::size_t k = 0;
-  for (std::size_t s = 0; s < scenarios; ++s) {
-    for (const OrderKind order : orders) {
-      for (std::size_t teams = teams_min; teams <= teams_max; ++teams, ++k) {
-        if (k % shard_count == shard_index) runs.push_back({s, order, teams});
-      }
-    }
-  }
+  for (std::size_t s = 0; s < scenarios; ++s)
+    for (const std::size_t depots : axes.depots)
+      for (const std::uint64_t seed : axes.seeds)
+        for (const OrderKind order : axes.orders)
+          for (std::size_t teams = axes.teams_min; teams <= axes.teams_max; ++teams, ++k)
+            if (k % shard_count == shard_index) runs.push_back({s, order, teams, depots, seed});
   return runs;
 }
+
+namespace {
+
+// The single-team sorted build a run's baseline comes from.
+SweepRun baseline_run(const SweepRun& run) {
+  SweepRun single = run;
+  single.order = OrderKind::sorted;
+  single.teams = 1;
+  return single;
+}
+
+}  // namespace
 
 std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
                                    const std::vector<SweepRun>& runs,
                                    const ConstructionOptions& options, std::size_t jobs,
                                    const std::function<void(std::size_t, std::size_t)>& progress) {
-  // Builds: every run, plus each scenario's single-team sorted build for its baselines (shared
-  // with the run itself when the sweep has it).
+  // Builds: every run, plus the single-team sorted build of each scenario, depots and seed for
+  // the baselines (shared with the run itself when the sweep has it).
   std::vector<SweepRun> builds = runs;
-  std::vector<std::optional<std::size_t>> single_sorted(scenarios.size());
+  std::vector<std::size_t> single_sorted(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (runs[i].order == OrderKind::sorted && runs[i].teams == 1)
-      single_sorted[runs[i].scenario] = i;
-  }
-  for (const SweepRun& run : runs) {
-    if (!single_sorted[run.scenario]) {
-      single_sorted[run.scenario] = builds.size();
-      builds.push_back({run.scenario, OrderKind::sorted, 1});
-    }
+    const SweepRun single = baseline_run(runs[i]);
+    const auto found = std::find(builds.begin(), builds.end(), single);
+    single_sorted[i] = static_cast<std::size_t>(found - builds.begin());
+    if (found == builds.end()) builds.push_back(single);
   }
   std::vector<SweepResult> results(builds.size());
   std::mutex progress_lock;
@@ -63,16 +69,23 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
     ConstructionOptions o = options;
     o.teams = r.run.teams;
     o.order = r.run.order;
+    o.seed = r.run.seed;
     const auto started = std::chrono::steady_clock::now();
     try {
-      const ConstructionResult built = plan_construction(scenarios.at(r.run.scenario), o);
+      const Scenario& given = scenarios.at(r.run.scenario);
+      const Scenario scenario =
+          r.run.depots == 0 ? given : with_default_depots(given, r.run.depots);
+      const ConstructionResult built = plan_construction(scenario, o);
       r.makespan = built.build_time;
       r.lower_bound = built.bounds.lower();
+      r.depots = built.site.depots.size();
     } catch (const SortedOrderCannotBuild& e) {
       r.error = e.what();
     } catch (const graphs::UnbuildableConfiguration& e) {
       r.error = e.what();
     } catch (const IllFormedScenario& e) {
+      r.error = e.what();
+    } catch (const InvalidScenario& e) {
       r.error = e.what();
     } catch (const BuildStalled& e) {
       r.error = e.what();
@@ -86,7 +99,7 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
     }
   });
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const SweepResult& single = results[*single_sorted[runs[i].scenario]];
+    const SweepResult& single = results[single_sorted[i]];
     if (single.makespan)
       results[i].baseline = paper_baseline_steps(*single.makespan, runs[i].teams);
   }

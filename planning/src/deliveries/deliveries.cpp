@@ -62,13 +62,12 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
   const SolleSpace space{structure, model};
 
   const std::vector<Stance> endpoints = robot_endpoints(scenario, structure, options.robots);
-  const std::vector<Stance> loading = depot_stances(structure, scenario.depot, model);
-  if (loading.empty()) throw IllFormedScenario("no SOLL-E can stand on the depot");
+  DepotPacers depot(site_loading_stances(scenario, structure, model), options.depot_lead);
   const DeliveryTasks tasks = delivery_tasks(scenario, structure, model);
   Plan plan;
   plan.scenario = scenario.name;
   plan.base = scenario.base;
-  plan.depot = scenario.depot;
+  plan.depots = scenario.depots;
   plan.timings = timings;
   plan.prebuilt = true;
   ReservationTable table(structure.bounds().first, structure.bounds().second);
@@ -88,7 +87,6 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
   std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
   for (RobotId r = 0; r < options.robots; ++r) free_at.emplace(0, r);
   std::size_t expansions = 0;
-  DepotPacer depot(loading, options.depot_lead);
   while (!free_at.empty()) {
     const auto [free_time, r] = free_at.top();
     free_at.pop();
@@ -119,7 +117,8 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
     while (static_cast<std::int64_t>(timeline.size()) < t + 1) timeline.push_back(endpoints[r]);
     timeline.insert(timeline.end(), path.poses.begin() + 1, path.poses.end());
     plan.events.push_back({path.goal_times[0], PlanEvent::load, r, std::nullopt, std::nullopt});
-    depot.record_load(path.goal_times[0], timings.load);
+    depot.record_load(path.poses[static_cast<std::size_t>(path.goal_times[0] - t)],
+                      path.goal_times[0], timings.load);
     plan.events.push_back({path.goal_times[1], PlanEvent::handoff, r, std::nullopt, target});
     ++done[r];
     free_at.emplace(t + static_cast<std::int64_t>(path.poses.size()) - 1, r);

@@ -23,8 +23,54 @@ BaseCell default_depot(const BaseRectangle& base) {
   return {base.min.x, static_cast<std::int32_t>(sum >= 0 ? sum / 2 : (sum - 1) / 2)};
 }
 
+std::vector<BaseCell> rim_cells(const BaseRectangle& b) {
+  std::vector<BaseCell> cells;
+  for (std::int32_t x = b.min.x; x <= b.max.x; ++x) cells.push_back({x, b.min.y});
+  for (std::int32_t y = b.min.y + 1; y <= b.max.y; ++y) cells.push_back({b.max.x, y});
+  for (std::int32_t x = b.max.x - 1; x >= b.min.x && b.max.y > b.min.y; --x)
+    cells.push_back({x, b.max.y});
+  for (std::int32_t y = b.max.y - 1; y > b.min.y && b.max.x > b.min.x; --y)
+    cells.push_back({b.min.x, y});
+  return cells;
+}
+
+std::vector<BaseCell> default_depots(const BaseRectangle& base, std::size_t count) {
+  const BaseCell first = default_depot(base);
+  if (count <= 1) return {first};
+  const std::vector<BaseCell> rim = rim_cells(base);
+  if (rim.size() < count) {
+    throw InvalidScenario("the base's rim has " + std::to_string(rim.size()) +
+                          " cells, too few for " + std::to_string(count) + " depots");
+  }
+  const auto at = static_cast<std::size_t>(std::find(rim.begin(), rim.end(), first) - rim.begin());
+  std::vector<BaseCell> depots;
+  for (std::size_t k = 0; k < count; ++k) {
+    BaseCell d = rim[(at + k * rim.size() / count) % rim.size()];
+    // One cell inside the rim, so that the rim keeps its endpoint slots.
+    if (base.max.x - base.min.x >= 2 && base.max.y - base.min.y >= 2) {
+      d.x = std::clamp(d.x, base.min.x + 1, base.max.x - 1);
+      d.y = std::clamp(d.y, base.min.y + 1, base.max.y - 1);
+    }
+    depots.push_back(d);
+  }
+  return depots;
+}
+
+Scenario with_default_depots(Scenario scenario, std::size_t count) {
+  if (scenario.depots_given)
+    throw InvalidScenario(
+        "the scenario lists its own depots; default depots are for those that do not");
+  if (count == 0) throw InvalidScenario("a site needs at least one depot");
+  scenario.depots = default_depots(scenario.base, count);
+  for (const BaseCell& d : scenario.depots) {
+    if (scenario.target.contains({d.x, d.y, 1}))
+      throw InvalidScenario("default depot " + name_of(d) + " is covered by a voxel");
+  }
+  return scenario;
+}
+
 Scenario make_scenario(std::string name, geometry::Configuration target,
-                       std::optional<BaseRectangle> base, std::optional<BaseCell> depot,
+                       std::optional<BaseRectangle> base, std::vector<BaseCell> depots,
                        std::vector<BaseCell> endpoints) {
   Scenario scenario;
   scenario.name = std::move(name);
@@ -39,9 +85,9 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
                             " stands at z = 1 outside the base");
     }
   }
-  scenario.depot = depot ? *depot : default_depot(scenario.base);
+  scenario.depots_given = !depots.empty();
+  scenario.depots = depots.empty() ? std::vector<BaseCell>{default_depot(scenario.base)} : depots;
   scenario.base_given = base.has_value();
-  scenario.depot_given = depot.has_value();
   auto check_site = [&](const BaseCell& cell, const std::string& what) {
     if (!scenario.base.contains(cell.x, cell.y)) {
       throw InvalidScenario(what + " " + name_of(cell) + " is not on the base");
@@ -50,11 +96,19 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
       throw InvalidScenario(what + " " + name_of(cell) + " is covered by a voxel");
     }
   };
-  check_site(scenario.depot, "depot");
+  for (std::size_t i = 0; i < scenario.depots.size(); ++i) {
+    const BaseCell& d = scenario.depots[i];
+    check_site(d, "depot");
+    if (std::find(scenario.depots.begin(), scenario.depots.begin() + static_cast<std::ptrdiff_t>(i),
+                  d) != scenario.depots.begin() + static_cast<std::ptrdiff_t>(i)) {
+      throw InvalidScenario("depot " + name_of(d) + " is listed twice");
+    }
+  }
   for (std::size_t i = 0; i < endpoints.size(); ++i) {
     check_site(endpoints[i], "endpoint");
-    if (endpoints[i] == scenario.depot) {
-      throw InvalidScenario("endpoint " + name_of(endpoints[i]) + " is the depot");
+    if (std::find(scenario.depots.begin(), scenario.depots.end(), endpoints[i]) !=
+        scenario.depots.end()) {
+      throw InvalidScenario("endpoint " + name_of(endpoints[i]) + " is a depot");
     }
     if (std::find(endpoints.begin(), endpoints.begin() + static_cast<std::ptrdiff_t>(i),
                   endpoints[i]) != endpoints.begin() + static_cast<std::ptrdiff_t>(i)) {

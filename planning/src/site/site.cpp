@@ -17,12 +17,7 @@ constexpr Direction kUp = Direction::plus_z;
 // The base cells of the outermost ring, in order around the rectangle.
 std::vector<Cell> ring(const BaseRectangle& b) {
   std::vector<Cell> cells;
-  for (std::int32_t x = b.min.x; x <= b.max.x; ++x) cells.push_back({x, b.min.y, 0});
-  for (std::int32_t y = b.min.y + 1; y <= b.max.y; ++y) cells.push_back({b.max.x, y, 0});
-  for (std::int32_t x = b.max.x - 1; x >= b.min.x && b.max.y > b.min.y; --x)
-    cells.push_back({x, b.max.y, 0});
-  for (std::int32_t y = b.max.y - 1; y > b.min.y && b.max.x > b.min.x; --y)
-    cells.push_back({b.min.x, y, 0});
+  for (const BaseCell& c : rim_cells(b)) cells.push_back({c.x, c.y, 0});
   return cells;
 }
 
@@ -33,8 +28,10 @@ std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& str
   const std::vector<Cell> cells = ring(scenario.base);
   std::vector<Stance> endpoints;
   auto usable = [&](const Cell& c) {
-    const int to_depot = std::abs(c.x - scenario.depot.x) + std::abs(c.y - scenario.depot.y);
-    return to_depot > 2 && structure.is_foothold({c, kUp});
+    const bool off_depots = std::all_of(
+        scenario.depots.begin(), scenario.depots.end(),
+        [&](const BaseCell& d) { return std::abs(c.x - d.x) + std::abs(c.y - d.y) > 2; });
+    return off_depots && structure.is_foothold({c, kUp});
   };
   // Two ring cells per endpoint, then one left free.
   for (std::size_t i = 0; i + 1 < cells.size() && endpoints.size() < count;) {
@@ -62,7 +59,7 @@ std::vector<Stance> given_endpoints(const Scenario& scenario, const Structure& s
   }
   // Cells no second foot may take: the depot, every listed endpoint, partners already chosen.
   std::vector<BaseCell> taken(given.begin(), given.end());
-  taken.push_back(scenario.depot);
+  taken.insert(taken.end(), scenario.depots.begin(), scenario.depots.end());
   const auto footprint = scenario.target.bounding_box();
   // Twice the distance of a base cell's centre from the footprint's centre (L1, in half cells).
   auto outwards = [&](const BaseCell& c) {
@@ -113,7 +110,7 @@ Scenario site_for_robots(const Scenario& scenario, std::size_t robots) {
     Scenario site = scenario;
     if (!scenario.base_given) {
       site.base = default_base(scenario.target, margin);
-      if (!scenario.depot_given) site.depot = default_depot(site.base);
+      if (!scenario.depots_given) site.depots = default_depots(site.base, scenario.depots.size());
     }
     Structure structure(site);
     for (const Cell& c : site.target.cells()) structure.place(c);
@@ -134,6 +131,22 @@ std::vector<Stance> depot_stances(const Structure& structure, const BaseCell& de
   for (const auto& [g, kind] : adjacent_footholds(structure, top, model))
     result.push_back(Stance::of(top, g));
   return result;
+}
+
+std::vector<std::vector<Stance>> site_loading_stances(const Scenario& site,
+                                                      const Structure& structure,
+                                                      const SolleModel& model) {
+  std::vector<std::vector<Stance>> loading;
+  for (const BaseCell& d : site.depots) {
+    loading.push_back(depot_stances(structure, d, model));
+    if (loading.back().empty()) {
+      throw IllFormedScenario(site.depots.size() == 1
+                                  ? std::string("no SOLL-E can stand on the depot")
+                                  : "no SOLL-E can stand on depot [" + std::to_string(d.x) + ", " +
+                                        std::to_string(d.y) + "]");
+    }
+  }
+  return loading;
 }
 
 std::vector<Stance> handoff_stances(const Structure& structure, const Cell& cell,

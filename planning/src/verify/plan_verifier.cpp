@@ -307,12 +307,15 @@ class PlanChecker {
     return {};
   }
 
-  // A load: at the depot, holding still, into an empty backpack.
+  // A load: at a depot, holding still, into an empty backpack.
   PlanVerdict load(const PlanEvent& e, const RobotTrajectory& r) {
     const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
-    const Face depot_top{{plan_.depot.x, plan_.depot.y, 0}, Direction::plus_z};
-    if (!(s.a == depot_top || s.b == depot_top))
-      return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depot");
+    const bool at_a_depot =
+        std::any_of(plan_.depots.begin(), plan_.depots.end(), [&](const BaseCell& d) {
+          const Face top{{d.x, d.y, 0}, Direction::plus_z};
+          return s.a == top || s.b == top;
+        });
+    if (!at_a_depot) return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depots");
     if (!still(r, e.t, e.t + plan_.timings.load))
       return fault(PlanFault::load, e.t, {e.robot}, "moves while loading");
     if (loaded_[e.robot])

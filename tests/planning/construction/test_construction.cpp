@@ -14,6 +14,8 @@
 namespace voxplan::planning {
 
 using geometry::Cell;
+using geometry::Direction;
+using geometry::Face;
 namespace {
 
 Scenario scenario_of(const std::string& name, const std::vector<Cell>& cells) {
@@ -165,10 +167,39 @@ TEST(Construction, TeamsAreACargoACraneAndABolterEachAtItsOwnEndpoint) {
 
 // Endpoints the scenario lists are used in the order listed: team k's cargo robot at the 2k-th,
 // its crane at the (2k + 1)-th with the bolter in the base cell under it; too few are refused.
+// Several depots: every plan passes the verifier (which accepts a load at any depot), the cargo
+// robots load at more than one of them, and no build beats the per-depot bound.
+TEST(Construction, SeveralDepotsServeTheBuild) {
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 4, 4, 3));
+  for (const std::size_t depots : {2u, 4u}) {
+    const Scenario s = with_default_depots(block, depots);
+    for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+      const auto r = build(s, 4, order);
+      expect_valid(s, r, std::to_string(depots) + " depots");
+      ASSERT_EQ(r.plan.depots.size(), depots);
+      std::set<std::pair<int, int>> used;
+      for (const PlanEvent& e : r.plan.events) {
+        if (e.type != PlanEvent::load) continue;
+        const Stance& at = r.plan.robots[e.robot].stances[static_cast<std::size_t>(e.t)];
+        for (const Face& foot : {at.a, at.b})
+          if (foot.normal == Direction::plus_z && foot.cell.z == 0)
+            used.insert({foot.cell.x, foot.cell.y});
+      }
+      std::size_t at_depots = 0;
+      for (const BaseCell& d : r.plan.depots) at_depots += used.count({d.x, d.y});
+      EXPECT_GE(at_depots, 2u) << depots << " depots, " << to_string(order);
+    }
+  }
+  // The depot bound shrinks with the depots.
+  const auto one = build(block, 4, OrderKind::paper),
+             four = build(with_default_depots(block, 4), 4, OrderKind::paper);
+  EXPECT_LT(four.bounds.depot, one.bounds.depot);
+}
+
 TEST(Construction, UsesTheEndpointsTheScenarioLists) {
   const std::vector<BaseCell> listed{{0, -4}, {2, -4}, {0, 6}, {2, 6}};
   const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)),
-                                   std::nullopt, std::nullopt, listed);
+                                   std::nullopt, {}, listed);
   const auto r = build(s, 2, OrderKind::paper);
   expect_valid(s, r, "listed endpoints");
   EXPECT_EQ(r.site.base.min.x, s.base.min.x);  // the site is not grown

@@ -16,24 +16,26 @@ Scenario scenario_of(const std::string& name, const std::vector<Cell>& cells) {
 
 TEST(Sweep, ShardsPartitionTheRuns) {
   const std::vector<OrderKind> orders{OrderKind::paper, OrderKind::sorted};
-  const auto all = sweep_runs(3, orders, 1, 16);
+  const auto all = sweep_runs(3, {.orders = orders, .teams_min = 1, .teams_max = 16});
   EXPECT_EQ(all.size(), 96u);
   std::multiset<std::tuple<std::size_t, int, std::size_t>> seen;
   for (std::size_t i = 0; i < 5; ++i) {
-    for (const SweepRun& r : sweep_runs(3, orders, 1, 16, i, 5))
+    for (const SweepRun& r :
+         sweep_runs(3, {.orders = orders, .teams_min = 1, .teams_max = 16}, i, 5))
       seen.emplace(r.scenario, static_cast<int>(r.order), r.teams);
   }
   EXPECT_EQ(seen.size(), all.size());
   for (const SweepRun& r : all)
     EXPECT_EQ(seen.count({r.scenario, static_cast<int>(r.order), r.teams}), 1u);
-  EXPECT_THROW(sweep_runs(3, orders, 1, 16, 5, 5), std::invalid_argument);
+  EXPECT_THROW(sweep_runs(3, {.orders = orders, .teams_min = 1, .teams_max = 16}, 5, 5),
+               std::invalid_argument);
 }
 
 TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
   const std::vector<Scenario> scenarios = {
       scenario_of("block", testing::box(0, 0, 1, 3, 3, 2)),
       scenario_of("overhang", {{1, 0, 1}, {1, 0, 2}, {0, 0, 2}})};
-  const auto runs = sweep_runs(2, {OrderKind::paper, OrderKind::sorted}, 1, 3);
+  const auto runs = sweep_runs(2, {.teams_min = 1, .teams_max = 3});
   const auto one = run_sweep(scenarios, runs, {}, 1), two = run_sweep(scenarios, runs, {}, 2);
   ASSERT_EQ(one.size(), runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -58,8 +60,7 @@ TEST(Sweep, AStalledBuildIsRecordedNotThrown) {
   ConstructionOptions starved;
   starved.limits.max_expansions = starved.trip_limits.max_expansions = 1;
   EXPECT_THROW(plan_construction(s, starved), BuildStalled);
-  const auto results =
-      run_sweep({s}, sweep_runs(1, {OrderKind::paper, OrderKind::sorted}, 1, 2), starved, 2);
+  const auto results = run_sweep({s}, sweep_runs(1, {.teams_min = 1, .teams_max = 2}), starved, 2);
   ASSERT_EQ(results.size(), 4u);
   for (const SweepResult& r : results) {
     EXPECT_FALSE(r.makespan);

@@ -54,7 +54,7 @@ TEST(Deliveries, ADefaultBaseGrowsForManyRobotsAGivenOneDoesNot) {
 TEST(Deliveries, UsesTheEndpointsTheScenarioLists) {
   const std::vector<BaseCell> listed{{-4, -4}, {9, -4}, {9, 9}};
   const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)),
-                                   std::nullopt, std::nullopt, listed);
+                                   std::nullopt, {}, listed);
   const Plan plan = plan_deliveries(s, {3, 2, 1, {}, {}});
   ASSERT_TRUE(verify_plan(s, plan));
   for (std::size_t r = 0; r < 3; ++r) {
@@ -66,7 +66,7 @@ TEST(Deliveries, UsesTheEndpointsTheScenarioLists) {
   // A listed cell boxed in by the depot and other listed cells has nowhere for a second foot.
   const Scenario boxed =
       make_scenario("boxed", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)), std::nullopt,
-                    BaseCell{-4, -3}, {{-4, -4}, {-3, -4}});
+                    {{-4, -3}}, {{-4, -4}, {-3, -4}});
   EXPECT_THROW(plan_deliveries(boxed, {1, 1, 1, {}, {}}), IllFormedScenario);
 }
 

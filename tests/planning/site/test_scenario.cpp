@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "voxplan/planning/site/scenario.hpp"
 
 namespace voxplan::planning {
@@ -11,7 +13,7 @@ TEST(Scenario, DefaultsGrowTheFootprintAndPutTheDepotOnTheRim) {
   const Scenario s = make_scenario("s", Configuration({{0, 0, 1}, {5, 2, 1}, {5, 2, 2}}));
   EXPECT_EQ(s.base.min, (BaseCell{-kDefaultBaseMargin, -kDefaultBaseMargin}));
   EXPECT_EQ(s.base.max, (BaseCell{5 + kDefaultBaseMargin, 2 + kDefaultBaseMargin}));
-  EXPECT_EQ(s.depot, (BaseCell{-kDefaultBaseMargin, 1}));
+  EXPECT_EQ(s.depots.front(), (BaseCell{-kDefaultBaseMargin, 1}));
   EXPECT_TRUE(s.endpoints.empty());
   EXPECT_EQ(default_depot({{0, -3}, {4, 0}}), (BaseCell{0, -2}));  // floor of -1.5
 }
@@ -21,14 +23,44 @@ TEST(Scenario, RejectsInconsistentSites) {
   EXPECT_THROW(make_scenario("s", c, BaseRectangle{{1, 0}, {0, 0}}), InvalidScenario);
   EXPECT_THROW(make_scenario("s", c, BaseRectangle{{1, 0}, {3, 3}}),
                InvalidScenario);  // (0,0,1) off the base
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{0, 0}),
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, {{0, 0}}),
                InvalidScenario);  // depot covered
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{99, 0}),
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, {{99, 0}}),
                InvalidScenario);  // depot off the base
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{2, 2}, {2, 2}}),
-               InvalidScenario);
-  EXPECT_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{3, 3}}), InvalidScenario);
-  EXPECT_NO_THROW(make_scenario("s", c, std::nullopt, BaseCell{3, 3}, {{2, 2}, {-1, -1}}));
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, {{3, 3}}, {{2, 2}, {2, 2}}), InvalidScenario);
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, {{3, 3}}, {{3, 3}}), InvalidScenario);
+  EXPECT_NO_THROW(make_scenario("s", c, std::nullopt, {{3, 3}}, {{2, 2}, {-1, -1}}));
+}
+
+TEST(Scenario, DefaultDepotsSpreadAroundTheBaseOneCellInsideTheRim) {
+  const BaseRectangle base{{-4, -4}, {9, 9}};
+  EXPECT_EQ(default_depots(base, 1), (std::vector<BaseCell>{default_depot(base)}));
+  const auto two = default_depots(base, 2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0], (BaseCell{-3, 2}));  // the default depot's edge, one cell in
+  EXPECT_EQ(two[1].x, 8);                // the opposite edge
+  const auto four = default_depots(base, 4);
+  ASSERT_EQ(four.size(), 4u);
+  // One on each side of the square base, each one cell inside the rim, all distinct.
+  std::set<std::pair<int, int>> sides;
+  for (const BaseCell& d : four) {
+    EXPECT_TRUE(d.x == -3 || d.x == 8 || d.y == -3 || d.y == 8) << d.x << ", " << d.y;
+    sides.insert({d.x, d.y});
+  }
+  EXPECT_EQ(sides.size(), 4u);
+  EXPECT_THROW(default_depots({{0, 0}, {1, 0}}, 5), InvalidScenario);
+}
+
+TEST(Scenario, DepotsAreListedOnceOffTheEndpointsAndDefaultsOnlyReplaceDefaults) {
+  const Configuration c({{0, 0, 1}, {1, 0, 1}});
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, {{3, 3}, {3, 3}}), InvalidScenario);
+  EXPECT_THROW(make_scenario("s", c, std::nullopt, {{3, 3}, {-2, 0}}, {{-2, 0}}), InvalidScenario);
+  const Scenario listed = make_scenario("s", c, std::nullopt, {{3, 3}, {-2, 0}});
+  EXPECT_TRUE(listed.depots_given);
+  EXPECT_THROW(with_default_depots(listed, 2), InvalidScenario);
+  const Scenario defaulted = with_default_depots(make_scenario("s", c), 3);
+  EXPECT_EQ(defaulted.depots.size(), 3u);
+  EXPECT_FALSE(defaulted.depots_given);
 }
 
 }  // namespace

@@ -62,6 +62,12 @@ TEST_F(BrokenPlans, FootOnACoveredFace) {
   expect_refused(broken, PlanFault::pose, "not on a foothold");
 }
 
+TEST_F(BrokenPlans, LoadAwayFromEveryDepot) {
+  Plan broken = plan;
+  broken.depots = {{broken.base.max.x, broken.base.max.y}};  // a corner no robot loads at
+  expect_refused(broken, PlanFault::load, "loads away from the depots");
+}
+
 TEST_F(BrokenPlans, MissingLoad) {
   Plan broken = plan;
   for (auto it = broken.events.begin(); it != broken.events.end(); ++it) {
@@ -92,7 +98,7 @@ TEST_F(BrokenPlans, VoxelPushedIntoAGap) {
       make_scenario("row", geometry::Configuration({{0, 0, 1}, {1, 0, 1}, {2, 0, 1}}));
   Plan broken;
   broken.base = row.base;
-  broken.depot = row.depot;
+  broken.depots = row.depots;
   broken.makespan = 3;
   broken.events = {{0, PlanEvent::place, 0, std::nullopt, Cell{0, 0, 1}},
                    {1, PlanEvent::place, 0, std::nullopt, Cell{2, 0, 1}},
@@ -108,7 +114,7 @@ TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
   const Scenario one = make_scenario("one", geometry::Configuration({{3, 3, 1}}));
   Plan plan;
   plan.base = one.base;
-  plan.depot = one.depot;
+  plan.depots = one.depots;
   plan.makespan = 1;
   RobotTrajectory crane{0, RobotKind::soll_e, Role::crane, 0, {}, {}};
   const Stance beside = Stance::of({{4, 3, 0}, Direction::plus_z}, {{5, 3, 0}, Direction::plus_z});

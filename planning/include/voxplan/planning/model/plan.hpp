@@ -52,7 +52,8 @@ struct Plan {
   std::string scenario;
   std::int64_t makespan = 0;
   BaseRectangle base;
-  BaseCell depot;
+  /// The depots (at least one; plan JSON also writes the first as "depot").
+  std::vector<BaseCell> depots;
   Timings timings;
   /// True when the scenario's voxels stand from the start (the stand-alone delivery mode); else the
   /// structure grows by the place events.

@@ -1,19 +1,21 @@
-// Pacing the depot (docs/robot-model.md, "Pacing the depot"): the single depot serves one cargo
-// robot at a time, so a robot sets out for it only about when it frees up — earlier, it would
-// wait at the depot in everyone's way, and its search would have to plan the wait.
+// Pacing the depots (docs/robot-model.md, "Pacing the depots"): a depot serves one cargo robot at
+// a time, so a robot sets out for one only about when it frees up — earlier, it would wait at the
+// depot in everyone's way, and its search would have to plan the wait.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "voxplan/planning/model/pose_graph.hpp"
+#include "voxplan/planning/site/scenario.hpp"
 
 namespace voxplan::planning {
 
-/// The depot's loading stances and when it is next free. Deliveries and construction both pace
-/// their cargo robots with it.
+/// One depot's loading stances and when it is next free.
 class DepotPacer {
  public:
   /// Steps a robot is assumed to need to clear the depot after loading, for pacing the next one.
@@ -46,6 +48,48 @@ class DepotPacer {
   std::vector<Stance> loading_;
   std::int64_t lead_ = 0;
   std::int64_t free_from_ = 0;
+};
+
+/// A site's depots, each paced on its own. A cargo robot may load at any of them: its search is
+/// given all their loading stances and takes the one that serves it soonest, and the load is
+/// recorded at the depot it used.
+class DepotPacers {
+ public:
+  DepotPacers() = default;
+  /// `loading[d]`: the loading stances of depot d (none empty).
+  DepotPacers(const std::vector<std::vector<Stance>>& loading, std::int64_t lead) {
+    for (const auto& stances : loading) {
+      pacers_.emplace_back(stances, lead);
+      all_.insert(all_.end(), stances.begin(), stances.end());
+    }
+  }
+
+  /// Every loading stance of every depot (a cargo robot's first goal).
+  const std::vector<Stance>& loading_stances() const { return all_; }
+  const std::vector<DepotPacer>& depots() const { return pacers_; }
+
+  /// The earliest step a robot standing at `from` should set out for the depot that can serve it
+  /// first. O(loading stances).
+  std::int64_t earliest_departure(const Stance& from) const {
+    std::int64_t best = std::numeric_limits<std::int64_t>::max();
+    for (const DepotPacer& d : pacers_) best = std::min(best, d.earliest_departure(from));
+    return best;
+  }
+
+  /// Records a load from `stance` starting at `t`, at the depot the stance loads from.
+  void record_load(const Stance& stance, std::int64_t t, int load_steps) {
+    for (DepotPacer& d : pacers_) {
+      const auto& own = d.loading_stances();
+      if (std::find(own.begin(), own.end(), stance) != own.end()) {
+        d.record_load(t, load_steps);
+        return;
+      }
+    }
+  }
+
+ private:
+  std::vector<DepotPacer> pacers_;
+  std::vector<Stance> all_;
 };
 
 }  // namespace voxplan::planning

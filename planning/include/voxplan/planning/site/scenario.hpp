@@ -54,17 +54,18 @@ struct Scenario {
   std::string name;
   geometry::Configuration target;
   BaseRectangle base;
-  /// The single spot where cargo robots get a voxel loaded (a base cell).
-  BaseCell depot;
+  /// The spots where cargo robots get a voxel loaded (base cells, at least one, pairwise distinct);
+  /// the paper has one (§I), real sites may feed voxels at several.
+  std::vector<BaseCell> depots;
   /// Robot endpoints given by the user (base cells), used in this order (given_endpoints); empty
   /// means "choose them" along the base's rim (rim_endpoints).
   std::vector<BaseCell> endpoints;
   /// Set when the target was imported from a voxel file or a mesh.
   std::optional<GridMapping> grid;
-  /// True when the base and the depot were given rather than defaulted (planners may then grow a
-  /// default site to make room for more robots, never a given one).
+  /// True when the base and the depots were given rather than defaulted (planners may then grow a
+  /// default site to make room for more robots, never a given one; default depots move with it).
   bool base_given = false;
-  bool depot_given = false;
+  bool depots_given = false;
 };
 
 /// Places imported grid cells on the base: translates them along z so the lowest layer is z = 1,
@@ -82,13 +83,27 @@ BaseRectangle default_base(const geometry::Configuration& target,
 /// The default depot: the middle cell of the base's -x edge, (min.x, floor((min.y + max.y) / 2)).
 BaseCell default_depot(const BaseRectangle& base);
 
-/// Builds a scenario, filling the defaults for what is not given, and checks the site:
-/// min <= max on the base; every voxel at z = 1 stands on the base; the depot and the endpoints lie
-/// on the base, are not covered by a voxel at z = 1, and are pairwise distinct.
-/// @throws InvalidScenario naming the first problem. O(n + k^2) for k endpoints.
+/// The base cells of the base's outermost ring, in order around it: along min.y from min.x, up
+/// max.x, back along max.y, down min.x. O(perimeter).
+std::vector<BaseCell> rim_cells(const BaseRectangle& base);
+
+/// `count` default depots spread around the rim: the default depot, then every perimeter / count
+/// ring cells on from it (two depots face each other across the base, four sit on four sides of a
+/// square one). @throws InvalidScenario if the rim has fewer than `count` cells. O(perimeter).
+std::vector<BaseCell> default_depots(const BaseRectangle& base, std::size_t count);
+
+/// The scenario with `count` default depots instead of its defaulted one (docs/robot-model.md,
+/// "Several depots"). @throws InvalidScenario if the scenario lists its own depots, or a default
+/// depot would stand under a voxel. O(perimeter).
+Scenario with_default_depots(Scenario scenario, std::size_t count);
+
+/// Builds a scenario, filling the defaults for what is not given (no depots: the default depot),
+/// and checks the site: min <= max on the base; every voxel at z = 1 stands on the base; the depots
+/// and the endpoints lie on the base, are not covered by a voxel at z = 1, and are pairwise
+/// distinct. @throws InvalidScenario naming the first problem. O(n + k^2) for k depots and
+/// endpoints.
 Scenario make_scenario(std::string name, geometry::Configuration target,
                        std::optional<BaseRectangle> base = std::nullopt,
-                       std::optional<BaseCell> depot = std::nullopt,
-                       std::vector<BaseCell> endpoints = {});
+                       std::vector<BaseCell> depots = {}, std::vector<BaseCell> endpoints = {});
 
 }  // namespace voxplan::planning

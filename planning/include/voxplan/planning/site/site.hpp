@@ -48,6 +48,12 @@ Scenario site_for_robots(const Scenario& scenario, std::size_t robots);
 std::vector<Stance> depot_stances(const Structure& structure, const BaseCell& depot,
                                   const SolleModel& model);
 
+/// The loading stances of every depot of `site`, by depot.
+/// @throws IllFormedScenario naming a depot no SOLL-E can stand on. O(depots).
+std::vector<std::vector<Stance>> site_loading_stances(const Scenario& site,
+                                                      const Structure& structure,
+                                                      const SolleModel& model);
+
 /// The hand-off stances next to `cell`: stances with an outside cell face-adjacent to it (and not
 /// covering it). O(1).
 std::vector<Stance> handoff_stances(const Structure& structure, const geometry::Cell& cell,
