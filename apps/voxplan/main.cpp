@@ -490,6 +490,7 @@ struct VoxelizeCommand {
 /// The options every build shares: order, seed, depot lead, robot model.
 struct BuildOptions {
   std::string order = "paper";
+  std::string claims = "ready";
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
   ModelOption model;
@@ -501,8 +502,21 @@ struct BuildOptions {
       names.emplace_back(planning::to_string(kind));
     return names;
   }
+  static std::vector<std::string> claim_names() {
+    std::vector<std::string> names;
+    for (const planning::ClaimRule rule : planning::kClaimRules)
+      names.emplace_back(planning::to_string(rule));
+    return names;
+  }
   void add_to(CLI::App& command, bool one_build) {
     if (one_build) {
+      command
+          .add_option("--claims", claims,
+                      "ready: a team claims the first voxel whose earlier neighbours are placed; "
+                      "in-order: strictly the next one, its hand-off waiting for them (the paper's "
+                      "evaluation)")
+          ->check(CLI::IsMember(claim_names()))
+          ->capture_default_str();
       command
           .add_option("--order", order, "paper: G_C (§III.C); sorted: the (z, y, x) order (§IV)")
           ->check(CLI::IsMember(order_names()))
@@ -523,6 +537,7 @@ struct BuildOptions {
     planning::ConstructionOptions o;
     o.teams = teams;
     o.order = *planning::order_kind_named(order);
+    o.claims = *planning::claim_rule_named(claims);
     o.seed = seed;
     o.depot_lead = depot_lead;
     o.model = model.read();
@@ -634,6 +649,7 @@ struct SweepCommand {
   std::vector<std::string> orders{"paper", "sorted"};
   std::vector<std::size_t> depots;
   std::vector<std::uint64_t> seeds{1};
+  std::vector<std::string> claims{"ready"};
   std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
   BuildOptions build;
   MeshOptions mesh;
@@ -663,6 +679,10 @@ struct SweepCommand {
     c->add_option("--seeds", seeds, "seeds, comma-separated (each build is repeated per seed)")
         ->delimiter(',')
         ->capture_default_str();
+    c->add_option("--claims", claims, "claim rules, comma-separated (ready, in-order)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(BuildOptions::claim_names()))
+        ->default_str("ready");
     c->add_option("--jobs", jobs, "worker threads (default: the cores)")
         ->check(CLI::Range(std::size_t{1}, kMaxJobs));
     c->add_option("--shard", shard,
@@ -689,7 +709,8 @@ struct SweepCommand {
     const planning::ConstructionOptions options = build.construction(1);
     std::vector<planning::Scenario> targets;
     for (const std::string& input : scenarios) targets.push_back(mesh.read(input));
-    planning::SweepAxes axes{kinds, teams_min, teams_max, {0}, seeds};
+    planning::SweepAxes axes{kinds, teams_min, teams_max, {0}, seeds, {}};
+    for (const std::string& name : claims) axes.claims.push_back(*planning::claim_rule_named(name));
     if (!depots.empty()) axes.depots = depots;
     const auto runs = planning::sweep_runs(targets.size(), axes, shard_index, shard_count);
     const auto started = Clock::now();

@@ -336,6 +336,11 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
   const CommandResult sorted = voxplan("plan " + scenario + " --teams 1 --order sorted --plan " + plan);
   ASSERT_EQ(sorted.exit_code, 0) << sorted.err;
   EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  // So does claiming strictly in order.
+  const CommandResult strict =
+      voxplan("plan " + scenario + " --teams 2 --claims in-order --plan " + plan);
+  ASSERT_EQ(strict.exit_code, 0) << strict.err;
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
 }
 
 TEST(Cli, PlanAndDeliveriesWithSeveralDepots) {
@@ -373,7 +378,7 @@ TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
   const CommandResult r = voxplan("sweep " + scenario + " --teams 1..3 --csv " + whole + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string header =
-      "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds,depots,seed\n";
+      "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds,depots,seed,claims\n";
   const std::string all = slurp(whole);
   ASSERT_EQ(all.rfind(header, 0), 0u) << all;
   EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 7);  // header + 2 orders x 3 team counts

@@ -141,15 +141,18 @@ class Builder {
   // One claim: choose a voxel (try_claim, claim_first_ready), find its site, place it.
   bool try_claim(std::size_t team, std::int64_t now);
   bool claim_first_ready(std::size_t team, std::int64_t now, const ClaimList& list);
+  bool claim_next_in_order(std::size_t team, std::int64_t now, const ClaimList& list);
   std::optional<PlacementSite> find_site(const Cell& cell, const Team& team) const;
 
   // One placement, step by step (the steps of docs/robot-model.md).
-  bool place(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now);
+  bool place(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now,
+             std::int64_t handoff_after);
   std::int64_t close_cell(const Cell& cell);
   Leg<Cell> send_bolter(Team& team, const PlacementSite& site, std::int64_t start);
   std::optional<Delivery> send_crane_and_cargo(Team& team, const PlacementSite& site,
                                                std::int64_t bolter_arrival, std::int64_t cell_ready,
                                                std::int64_t now, const Saved<Stance>& crane_before);
+  std::int64_t placed_after(VoxelId voxel) const;
   Leg<Stance> send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
                          std::int64_t now);
   void record_bolting(std::size_t team, VoxelId voxel, const Delivery& delivery);
@@ -186,6 +189,7 @@ class Builder {
   std::vector<Cell> cells_;    // by VoxelId
   std::vector<char> placed_;   // by VoxelId: part of the structure
   std::vector<char> claimed_;  // by VoxelId
+  std::vector<std::int64_t> placed_at_;  // by VoxelId: the step it is placed at, once claimed
   std::unique_ptr<OrderPolicy> order_;
   // Something changed — a placement, a claim, robots sent home — since epoch_ began; a voxel
   // whose claim was undone in the current epoch is not tried again in it.
@@ -203,6 +207,7 @@ void Builder::set_up_order() {
   cells_.assign(target.cells().begin(), target.cells().end());
   placed_.assign(cells_.size(), 0);
   claimed_.assign(cells_.size(), 0);
+  placed_at_.assign(cells_.size(), kNever);
   failed_in_epoch_.assign(cells_.size(), std::numeric_limits<std::uint64_t>::max());
   order_ = make_order_policy(options_.order, target, options_.teams, placed_);
 }
@@ -346,7 +351,10 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
 
 bool Builder::try_claim(std::size_t k, std::int64_t now) {
   const std::optional<ClaimList> list = order_->claimable(k);
-  if (!list || !claim_first_ready(k, now, *list)) return false;
+  if (!list) return false;
+  const bool claimed = options_.claims == ClaimRule::in_order ? claim_next_in_order(k, now, *list)
+                                                              : claim_first_ready(k, now, *list);
+  if (!claimed) return false;
   order_->claimed(k);
   return true;
 }
@@ -360,7 +368,7 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
     const VoxelId v = list.voxels[i];
     if (claimed_[v] || failed_in_epoch_[v] == epoch_ || !order_->is_ready(v)) continue;
     if (const auto site = find_site(cells_[v], teams_[k])) {
-      if (place(k, v, *site, now)) return true;
+      if (place(k, v, *site, now, std::numeric_limits<std::int64_t>::min())) return true;
       // Undone: no team is likely to do better until something changes (a placement, a robot
       // leaving a park), so no one tries this voxel again before that.
       failed_in_epoch_[v] = epoch_;
@@ -368,6 +376,33 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
     }
   }
   return false;
+}
+
+// Claims the first unclaimed voxel of the list, or nothing (ClaimRule::in_order): its hand-off
+// waits until its earlier face-neighbours, all claimed before it, are placed.
+bool Builder::claim_next_in_order(std::size_t k, std::int64_t now, const ClaimList& list) {
+  std::size_t& first = *list.first_unclaimed;
+  while (first < list.voxels.size() && claimed_[list.voxels[first]]) ++first;
+  if (first == list.voxels.size()) return false;
+  const VoxelId v = list.voxels[first];
+  if (failed_in_epoch_[v] == epoch_) return false;
+  const std::int64_t after = placed_after(v);
+  if (after == kNever) return false;  // an earlier neighbour is not claimed yet
+  const auto site = find_site(cells_[v], teams_[k]);
+  if (!site) return false;
+  if (place(k, v, *site, now, after)) return true;
+  failed_in_epoch_[v] = epoch_;
+  return false;
+}
+
+// The step the last of `voxel`'s earlier face-neighbours is placed at; kNever if one is not
+// claimed.
+std::int64_t Builder::placed_after(VoxelId voxel) const {
+  std::vector<VoxelId> earlier;
+  order_->earlier_neighbours(voxel, earlier);
+  std::int64_t last = std::numeric_limits<std::int64_t>::min();
+  for (const VoxelId u : earlier) last = std::max(last, placed_at_[u]);
+  return last;
 }
 
 namespace {
@@ -442,7 +477,8 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
 
 // Claim, bolter, crane, cargo, bolting — or, if a robot cannot be served for now, the claim is
 // given up and every reservation it made is undone.
-bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std::int64_t now) {
+bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std::int64_t now,
+                    std::int64_t handoff_after) {
   Team& team = teams_[k];
   const Cell cell = cells_[voxel];
   const std::int64_t cell_ready = close_cell(cell);
@@ -452,7 +488,8 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
   const Leg<Cell> bolter = send_bolter(team, site, bolter_start);
   std::optional<Delivery> delivery;
   if (bolter) {
-    delivery = send_crane_and_cargo(team, site, bolter.arrival(), cell_ready, now, crane_before);
+    delivery = send_crane_and_cargo(team, site, bolter.arrival(),
+                                    std::max(cell_ready, handoff_after), now, crane_before);
   }
   if (!delivery) {
     if (bolter) restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
@@ -558,6 +595,7 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
       {delivery.handed_at, PlanEvent::handoff, team.cargo.id, std::nullopt, cell});
   plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
   pending_.emplace(placed_at, voxel);
+  placed_at_[voxel] = placed_at;
   ++epoch_;
   build_time_ = std::max(build_time_, placed_at);
   claimed_[voxel] = 1;

@@ -15,24 +15,21 @@ using geometry::VoxelId;
 class SortedOrder final : public OrderPolicy {
  public:
   SortedOrder(const geometry::Configuration& target, const std::vector<char>& placed)
-      : target_(target), placed_(placed) {
+      : OrderPolicy(placed), target_(target) {
     for (const geometry::Cell& c : sorted_build_order(target)) order_.push_back(target.find(c));
   }
   std::optional<ClaimList> claimable(std::size_t) override {
     return ClaimList{order_, &first_unclaimed_};
   }
-  bool is_ready(VoxelId v) const override {
-    static constexpr std::array kEarlier{Direction::minus_z, Direction::minus_y,
-                                         Direction::minus_x};
-    return std::all_of(kEarlier.begin(), kEarlier.end(), [&](Direction d) {
+  void earlier_neighbours(VoxelId v, std::vector<VoxelId>& out) const override {
+    for (const Direction d : {Direction::minus_z, Direction::minus_y, Direction::minus_x}) {
       const VoxelId u = target_.find(geometry::neighbour(target_.cell(v), d));
-      return u == geometry::kNoVoxel || placed_[u];
-    });
+      if (u != geometry::kNoVoxel) out.push_back(u);
+    }
   }
 
  private:
   const geometry::Configuration& target_;
-  const std::vector<char>& placed_;
   std::vector<VoxelId> order_;
   std::size_t first_unclaimed_ = 0;
 };
@@ -46,8 +43,8 @@ class PaperOrder final : public OrderPolicy {
  public:
   PaperOrder(const geometry::Configuration& target, std::size_t teams,
              const std::vector<char>& placed)
-      : target_(target),
-        placed_(placed),
+      : OrderPolicy(placed),
+        target_(target),
         order_(graphs::compute_build_order(target)),
         node_of_team_(teams) {
     const auto nodes = boost::num_vertices(order_.graph);
@@ -80,15 +77,14 @@ class PaperOrder final : public OrderPolicy {
     return ClaimList{order_.graph[*node].voxels, &first_unclaimed_in_node_[*node]};
   }
 
-  bool is_ready(VoxelId v) const override {
+  void earlier_neighbours(VoxelId v, std::vector<VoxelId>& out) const override {
     const graphs::NodeId node = node_of_voxel_[v];
     for (const Direction d : geometry::kDirections) {
       const VoxelId u = target_.find(geometry::neighbour(target_.cell(v), d));
       if (u != geometry::kNoVoxel && node_of_voxel_[u] == node &&
-          rank_in_node_[u] < rank_in_node_[v] && !placed_[u])
-        return false;
+          rank_in_node_[u] < rank_in_node_[v])
+        out.push_back(u);
     }
-    return true;
   }
 
   void claimed(std::size_t team) override { --progress_[*node_of_team_[team]].unclaimed; }
@@ -103,7 +99,6 @@ class PaperOrder final : public OrderPolicy {
 
  private:
   const geometry::Configuration& target_;
-  const std::vector<char>& placed_;
   graphs::BuildOrder order_;
   std::vector<NodeProgress> progress_;
   std::vector<std::optional<graphs::NodeId>> node_of_team_;

@@ -3,6 +3,7 @@
 // a case in make_order_policy (docs/robot-model.md, "Orders").
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <span>
@@ -25,17 +26,33 @@ struct ClaimList {
 /// voxels that are part of the structure; the policy reads it, never writes it.
 class OrderPolicy {
  public:
+  explicit OrderPolicy(const std::vector<char>& placed) : placed_(placed) {}
   virtual ~OrderPolicy() = default;
   /// The voxels team `team` may claim now, or nullopt if there are none for it.
   virtual std::optional<ClaimList> claimable(std::size_t team) = 0;
-  /// True if `voxel` may be claimed: every voxel the order requires before it is placed.
-  virtual bool is_ready(geometry::VoxelId voxel) const = 0;
+  /// Appends the face-neighbours of `voxel` the order places before it (in other nodes of G_C they
+  /// are complete already, so only those of its own node count).
+  virtual void earlier_neighbours(geometry::VoxelId voxel,
+                                  std::vector<geometry::VoxelId>& out) const = 0;
+  /// True if every earlier face-neighbour of `voxel` is placed.
+  bool is_ready(geometry::VoxelId voxel) const {
+    scratch_.clear();
+    earlier_neighbours(voxel, scratch_);
+    return std::all_of(scratch_.begin(), scratch_.end(),
+                       [&](geometry::VoxelId u) { return placed_[u] != 0; });
+  }
   /// Team `team` claimed a voxel of its last claimable() list.
   virtual void claimed(std::size_t /*team*/) {}
   /// `voxel` became part of the structure.
   virtual void placed(geometry::VoxelId /*voxel*/) {}
   /// The paper's order has G_C; others have none.
   virtual const graphs::BuildOrder* build_order() const { return nullptr; }
+
+ protected:
+  const std::vector<char>& placed_;
+
+ private:
+  mutable std::vector<geometry::VoxelId> scratch_;
 };
 
 /// The policy of `kind` for building `target` with `teams` teams.

@@ -26,6 +26,17 @@ std::optional<OrderKind> order_kind_named(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view to_string(ClaimRule rule) {
+  return rule == ClaimRule::in_order ? "in-order" : "ready";
+}
+
+std::optional<ClaimRule> claim_rule_named(std::string_view name) {
+  for (const ClaimRule rule : kClaimRules) {
+    if (to_string(rule) == name) return rule;
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 bool before_in_sorted_order(const Cell& a, const Cell& b) {

@@ -22,9 +22,11 @@ std::vector<SweepRun> sweep_runs(std::size_t scenarios, const SweepAxes& axes,
   for (std::size_t s = 0; s < scenarios; ++s)
     for (const std::size_t depots : axes.depots)
       for (const std::uint64_t seed : axes.seeds)
-        for (const OrderKind order : axes.orders)
-          for (std::size_t teams = axes.teams_min; teams <= axes.teams_max; ++teams, ++k)
-            if (k % shard_count == shard_index) runs.push_back({s, order, teams, depots, seed});
+        for (const ClaimRule claims : axes.claims)
+          for (const OrderKind order : axes.orders)
+            for (std::size_t teams = axes.teams_min; teams <= axes.teams_max; ++teams, ++k)
+              if (k % shard_count == shard_index)
+                runs.push_back({s, order, teams, depots, seed, claims});
   return runs;
 }
 
@@ -70,6 +72,7 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
     o.teams = r.run.teams;
     o.order = r.run.order;
     o.seed = r.run.seed;
+    o.claims = r.run.claims;
     const auto started = std::chrono::steady_clock::now();
     try {
       const Scenario& given = scenarios.at(r.run.scenario);

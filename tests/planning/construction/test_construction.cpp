@@ -196,6 +196,45 @@ TEST(Construction, SeveralDepotsServeTheBuild) {
   EXPECT_LT(four.bounds.depot, one.bounds.depot);
 }
 
+// Claims strictly in order (the paper's rule): every plan is valid in both orders, voxels are
+// claimed (loaded) in the order's sequence, and a hand-off never comes before the placement of an
+// earlier face-neighbour.
+TEST(Construction, ClaimsInOrderKeepTheOrdersSequence) {
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 4, 4, 3));
+  for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+    for (const std::size_t teams : {1u, 3u, 6u}) {
+      ConstructionOptions options;
+      options.teams = teams;
+      options.order = order;
+      options.claims = ClaimRule::in_order;
+      const auto r = plan_construction(block, options);
+      const std::string what =
+          std::string(to_string(order)) + ", " + std::to_string(teams) + " teams";
+      expect_valid(block, r, what);
+      if (order != OrderKind::sorted) continue;
+      // Sorted: the voxels' loads come in (z, y, x) order, one team's after another's.
+      std::vector<Cell> loaded;
+      for (const PlanEvent& e : r.plan.events)
+        if (e.type == PlanEvent::load) loaded.push_back(*e.cell);
+      std::vector<Cell> claims_in_order = loaded;
+      std::stable_sort(claims_in_order.begin(), claims_in_order.end(),
+                       [](const Cell& a, const Cell& b) {
+                         return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
+                       });
+      if (teams == 1) EXPECT_EQ(loaded, claims_in_order) << what;
+    }
+  }
+  // A bridge: G_C's order with overhangs, in order.
+  ConstructionOptions options;
+  options.teams = 3;
+  options.claims = ClaimRule::in_order;
+  const Scenario bridge = scenario_of(
+      "bridge",
+      testing::join(testing::join(testing::box(0, 0, 1, 1, 2, 2), testing::box(4, 0, 1, 1, 2, 2)),
+                    testing::join(testing::box(0, 0, 3, 5, 2, 1), testing::box(2, 0, 2, 1, 2, 1))));
+  expect_valid(bridge, plan_construction(bridge, options), "bridge, in order");
+}
+
 TEST(Construction, UsesTheEndpointsTheScenarioLists) {
   const std::vector<BaseCell> listed{{0, -4}, {2, -4}, {0, 6}, {2, 6}};
   const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)),

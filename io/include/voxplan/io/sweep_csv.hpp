@@ -9,7 +9,7 @@
 namespace voxplan::io {
 
 /// Writes the header `scenario,order,teams,makespan,baseline,lower_bound,planning_seconds,depots,
-/// seed` and one row per result that was built (runs that could not be built have no row).
+/// seed,claims` and one row per result that was built (runs that could not be built have no row).
 /// `scenarios` are the sweep's, indexed by SweepRun::scenario. @returns the rows written.
 /// O(results).
 std::size_t write_sweep_csv(std::ostream& out, const std::vector<planning::Scenario>& scenarios,

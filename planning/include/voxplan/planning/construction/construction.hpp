@@ -37,6 +37,7 @@ class BuildStalled : public Error {
 struct ConstructionOptions {
   std::size_t teams = 1;
   OrderKind order = OrderKind::paper;
+  ClaimRule claims = ClaimRule::ready;
   /// Draws which rim endpoints each team gets; the plan is a function of the scenario, the options
   /// and this seed only.
   std::uint64_t seed = 1;

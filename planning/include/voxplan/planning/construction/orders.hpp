@@ -28,6 +28,24 @@ std::string_view to_string(OrderKind kind);
 /// The kind named `name` ("paper", "sorted"), or nullopt.
 std::optional<OrderKind> order_kind_named(std::string_view name);
 
+/// When a team may claim a voxel of its order (docs/robot-model.md, "Orders").
+enum class ClaimRule : std::uint8_t {
+  /// The first unclaimed voxel whose earlier face-neighbours in the order are all placed (ours, the
+  /// default: a team skips voxels that must wait).
+  ready,
+  /// Strictly in the order: the first unclaimed voxel, whose hand-off waits until its earlier
+  /// face-neighbours are placed (what the paper's evaluation measured, §IV).
+  in_order
+};
+
+inline constexpr std::array kClaimRules{ClaimRule::ready, ClaimRule::in_order};
+
+/// "ready" or "in-order".
+std::string_view to_string(ClaimRule rule);
+
+/// The rule named `name`, or nullopt.
+std::optional<ClaimRule> claim_rule_named(std::string_view name);
+
 /// Thrown when the sorted order cannot build a configuration: some voxel above the first layer
 /// has no face-neighbour before it in (z, y, x) order, so it could never be attached (an overhang).
 class SortedOrderCannotBuild : public Error {

@@ -20,6 +20,7 @@ struct SweepRun {
   /// Default depots to place (with_default_depots); 0 keeps the scenario's own.
   std::size_t depots = 0;
   std::uint64_t seed = 1;
+  ClaimRule claims = ClaimRule::ready;
   friend bool operator==(const SweepRun&, const SweepRun&) = default;
 };
 
@@ -30,9 +31,10 @@ struct SweepAxes {
   std::size_t teams_max = 16;
   std::vector<std::size_t> depots{0};  ///< 0: the scenario's own depots
   std::vector<std::uint64_t> seeds{1};
+  std::vector<ClaimRule> claims{ClaimRule::ready};
 };
 
-/// Every run of a sweep, in a fixed order (scenario, depots, seed, order, then teams ascending,
+/// Every run of a sweep, in a fixed order (scenario, depots, seed, claims, order, then teams,
 /// each as given), keeping every n-th one from the i-th on (`shard` = i of n, 0-based): shards
 /// 0..n-1 together hold each run exactly once, so their CSVs concatenate into the full sweep.
 /// @throws std::invalid_argument unless shard_count >= 1, shard_index < shard_count and
