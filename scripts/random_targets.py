@@ -45,13 +45,14 @@ def write_targets(directory, targets):
     return paths
 
 
-def plan_and_verify(voxplan, scenario, order, teams):
-    """Plans SCENARIO with `voxplan plan` and checks the plan with `voxplan verify-plan`.
-    Returns (plan's stdout, None) for a valid plan, (None, None) when the sorted order refuses an
-    overhang, and (None, reason) for anything else: a failed build or a refused plan."""
+def plan_and_verify(voxplan, scenario, order, teams, extra=()):
+    """Plans SCENARIO with `voxplan plan` (and the EXTRA arguments) and checks the plan with
+    `voxplan verify-plan`. Returns (plan's stdout, None) for a valid plan, (None, None) when the
+    sorted order refuses an overhang, and (None, reason) for anything else: a failed build or a
+    refused plan."""
     plan = f"{scenario}.{order}.plan.json"
     built = subprocess.run([voxplan, "plan", scenario, "--teams", str(teams), "--order", order,
-                            "--plan", plan], capture_output=True, text=True)
+                            "--plan", plan, *extra], capture_output=True, text=True)
     if built.returncode != 0:
         if order == "sorted" and "overhang" in built.stderr:
             return None, None

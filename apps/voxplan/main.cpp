@@ -624,9 +624,10 @@ struct PlanCommand {
       std::printf("baseline: none (%s)\n", baseline.unavailable.c_str());
     }
     std::printf(
-        "lower bound: %lld steps (depot %lld, work %lld); makespan / bound %.3f\n",
+        "lower bound: %lld steps (depot %lld, work %lld: the %s binds); makespan / bound %.3f\n",
         static_cast<long long>(bound), static_cast<long long>(result.bounds.depot),
         static_cast<long long>(result.bounds.work),
+        result.bounds.depot >= result.bounds.work ? "depot" : "work",
         bound > 0 ? static_cast<double>(result.build_time) / static_cast<double>(bound) : 1.0);
     for (const planning::Role role :
          {planning::Role::cargo, planning::Role::crane, planning::Role::bolter}) {

@@ -235,6 +235,22 @@ TEST(Construction, ClaimsInOrderKeepTheOrdersSequence) {
   expect_valid(bridge, plan_construction(bridge, options), "bridge, in order");
 }
 
+// On a bare base a SOLL-E's cells advance one face step per move (no voxel to swing round), so a
+// trip of 20 cells takes at least 17 moves (one cell of the loading stance and two of the hand-off
+// stance's reach aside); the build cannot beat the bound.
+TEST(Construction, TheTripBoundCountsOneCellPerMoveOnABareBase) {
+  const Scenario far =
+      make_scenario("far", geometry::Configuration({{0, 0, 1}}), BaseRectangle{{-20, -3}, {2, 3}},
+                    {{-20, 0}}, {{-14, 3}, {-12, 3}});
+  const Timings timings;
+  const std::vector<Stance> cargo{
+      Stance::of({{-14, 3, 0}, Direction::plus_z}, {{-14, 2, 0}, Direction::plus_z})};
+  const BuildTimeBounds bounds = build_time_bounds(far, cargo, 1, timings);
+  EXPECT_GE(bounds.work, 17 + timings.load + timings.handoff + timings.bolt);
+  const auto r = build(far, 1, OrderKind::paper);
+  expect_valid(far, r, "one voxel far from the depot");
+}
+
 TEST(Construction, UsesTheEndpointsTheScenarioLists) {
   const std::vector<BaseCell> listed{{0, -4}, {2, -4}, {0, 6}, {2, 6}};
   const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)),
