@@ -7,7 +7,7 @@
 #   verify/       the independent plan verifier
 voxplan_add_library(planning
   SOURCES src/model/structure.cpp src/model/pose_graph.cpp src/model/plan.cpp
-          src/site/scenario.cpp src/site/site.cpp
+          src/site/scenario.cpp src/site/site.cpp src/site/lattice_distance.cpp
           src/search/reservation_table.cpp
           src/construction/orders.cpp src/construction/figures.cpp src/construction/team_assignment.cpp
           src/construction/order_policy.cpp src/construction/builder.cpp src/construction/construction.cpp

@@ -4,6 +4,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "voxplan/planning/site/lattice_distance.hpp"
+
 namespace voxplan::planning {
 
 using geometry::Cell;
@@ -13,74 +15,6 @@ using geometry::Face;
 namespace {
 
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
-
-// Lattice distances from one cell to every cell of a box above the base, for the trip bound
-// (docs/algorithms.md, "Bounds"): the cells a SOLL-E occupies are the outside cells of its feet,
-// and a move puts the swung foot's cell one lattice step from the kept foot's — a face step (flat
-// move), a diagonal step around the edge of an occupied cell (convex), or no step (concave). So
-// the distance of a robot's nearest cell to a place falls by at most one per move. Every cell with
-// z >= 1 counts as passable (it is empty at some time) and every cell of the finished structure
-// as occupied (occupancy only grows), so the distances are lower bounds at every step of a build.
-class LatticeDistances {
- public:
-  LatticeDistances(const Scenario& site) {
-    const geometry::BoundingBox box = site.target.empty()
-                                          ? geometry::BoundingBox{{0, 0, 1}, {0, 0, 1}}
-                                          : site.target.bounding_box();
-    lo_ = {std::min(box.min.x, site.base.min.x) - 1, std::min(box.min.y, site.base.min.y) - 1, 1};
-    hi_ = {std::max(box.max.x, site.base.max.x) + 1, std::max(box.max.y, site.base.max.y) + 1,
-           box.max.z + 1};
-    nx_ = hi_.x - lo_.x + 1;
-    ny_ = hi_.y - lo_.y + 1;
-    nz_ = hi_.z - lo_.z + 1;
-    site_ = &site;
-  }
-
-  // Distances from `from` (a cell in the box) to every cell; -1 where none.
-  std::vector<int> from(const Cell& source) const {
-    std::vector<int> distance(static_cast<std::size_t>(nx_ * ny_ * nz_), -1);
-    std::vector<Cell> frontier{source}, next;
-    distance[index(source)] = 0;
-    for (int d = 1; !frontier.empty(); ++d) {
-      next.clear();
-      for (const Cell& a : frontier) {
-        auto visit = [&](const Cell& b) {
-          if (!inside(b) || distance[index(b)] >= 0) return;
-          distance[index(b)] = d;
-          next.push_back(b);
-        };
-        for (const Direction d1 : geometry::kDirections) {
-          visit(geometry::neighbour(a, d1));
-          for (const Direction d2 : geometry::kDirections) {
-            if (geometry::axis_of(d2) <= geometry::axis_of(d1)) continue;  // each pair once
-            const Cell c1 = geometry::neighbour(a, d1), c2 = geometry::neighbour(a, d2);
-            if (occupied(c1) || occupied(c2)) visit(geometry::neighbour(c1, d2));
-          }
-        }
-      }
-      frontier.swap(next);
-    }
-    return distance;
-  }
-  int at(const std::vector<int>& distance, const Cell& c) const {
-    return inside(c) ? distance[index(c)] : -1;
-  }
-
- private:
-  bool inside(const Cell& c) const {
-    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-           c.z <= hi_.z;
-  }
-  std::size_t index(const Cell& c) const {
-    return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
-  }
-  bool occupied(const Cell& c) const {
-    return c.z == 0 ? site_->base.contains(c.x, c.y) : site_->target.contains(c);
-  }
-  Cell lo_, hi_;
-  std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;
-  const Scenario* site_ = nullptr;
-};
 
 }  // namespace
 
@@ -104,14 +38,13 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   // And by lattice steps: a loading stance has its other cell within one step of the depot cell,
   // a hand-off stance a cell within two of v (face-adjacent to a crane cell, which is within one
   // step of v), and the nearest cell moves at most one step per move: L - 3 moves at least.
-  const LatticeDistances lattice(site);
-  std::vector<std::vector<int>> from_depot;
-  for (const Cell& d : depots) from_depot.push_back(lattice.from(d));
+  std::vector<LatticeDistances> from_depot;
+  for (const Cell& d : depots) from_depot.emplace_back(site, d);
   auto trip = [&](const Cell& v) -> std::int64_t {
     std::int64_t moves = std::max(0, (to_nearest_depot(v) - 4 + 1) / 2);
     int steps = std::numeric_limits<int>::max();
-    for (const auto& distance : from_depot) {
-      const int l = lattice.at(distance, v);
+    for (const LatticeDistances& distance : from_depot) {
+      const int l = distance.to(v);
       if (l >= 0) steps = std::min(steps, l);
     }
     if (steps != std::numeric_limits<int>::max()) moves = std::max<std::int64_t>(moves, steps - 3);
