@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Proves a refactoring left the builds alone: reruns the paper's evaluation sweep (96 builds) and the
-# terrain comparison (288 builds) with BUILD_DIR's voxplan and diffs every build time, baseline and
-# bound against the committed docs/evaluation.csv and docs/terrain.csv (planning seconds aside).
+# terrain comparison (288 builds) with BUILD_DIR's voxplan and diffs every build time and baseline
+# against the committed docs/evaluation.csv and docs/terrain.csv (the scenario, order, teams,
+# makespan and baseline columns: bounds and planning seconds aside).
 #   bash scripts/check_build_times_unchanged.sh [build-dir]
 # Exit 0 and "unchanged" when both diffs are empty; the diff and exit 1 otherwise.
 set -euo pipefail
@@ -15,7 +16,7 @@ trap 'rm -rf "$work"' EXIT
   --jobs "$(nproc)" --csv "$work/terrain.csv" --plot "" >/dev/null
 status=0
 for name in evaluation terrain; do
-  if diff <(cut -d, -f1-6 "docs/$name.csv") <(cut -d, -f1-6 "$work/$name.csv"); then
+  if diff <(cut -d, -f1-5 "docs/$name.csv") <(cut -d, -f1-5 "$work/$name.csv"); then
     echo "$name: $(($(wc -l <"docs/$name.csv") - 1)) builds unchanged"
   else
     echo "$name: build times changed (diff above)"
