@@ -547,13 +547,29 @@ struct BuildOptions {
 
 /// --depots D: D default depots spread around the base (docs/robot-model.md, "Several depots").
 constexpr std::size_t kMaxDepots = 64;
-planning::Scenario with_depots(planning::Scenario scenario, std::size_t depots) {
-  return depots == 0 ? scenario : planning::with_default_depots(std::move(scenario), depots);
-}
+struct DepotsOption {
+  std::size_t count = 0;  ///< 0: the scenario's own depots
+  void add_to(CLI::App& command) {
+    command
+        .add_option("--depots", count,
+                    "D default depots spread around the base (default: the scenario's)")
+        ->check(CLI::Range(std::size_t{1}, kMaxDepots));
+  }
+  /// The scenario read from `path`, with the depots asked for.
+  planning::Scenario apply(const std::string& path, planning::Scenario scenario) const {
+    if (count == 0) return scenario;
+    try {
+      return planning::with_default_depots(std::move(scenario), count);
+    } catch (const planning::InvalidScenario& e) {
+      throw io::FormatError(path, std::string(e.what()) + " (--depots)");
+    }
+  }
+};
 
 struct PlanCommand {
   std::string scenario, plan_path, dot;
-  std::size_t teams = 0, depots = 0;
+  std::size_t teams = 0;
+  DepotsOption depots;
   BuildOptions build;
   MeshOptions mesh;
 
@@ -565,9 +581,7 @@ struct PlanCommand {
         ->required()
         ->check(CLI::Range(std::size_t{1}, kMaxTeams));
     build.add_to(*c, true);
-    c->add_option("--depots", depots,
-                  "D default depots spread around the base (default: the scenario's)")
-        ->check(CLI::Range(std::size_t{1}, kMaxDepots));
+    depots.add_to(*c);
     c->add_option("--plan", plan_path, "write the plan JSON (docs/robot-model.md)");
     c->add_option("--dot", dot, "write G_C as GraphViz DOT");
     mesh.add_to(*c);
@@ -578,7 +592,7 @@ struct PlanCommand {
     refuse_overwrite("--plan", plan_path, scenario, "scenario");
     refuse_overwrite("--dot", dot, scenario, "scenario");
     const planning::ConstructionOptions options = build.construction(teams);
-    const planning::Scenario target = with_depots(mesh.read(scenario), depots);
+    const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
     const auto [result, baseline] =
         refusing_as_input_error(scenario, std::to_string(teams) + " teams", [&] {
           auto built = planning::plan_construction(target, options);
@@ -745,7 +759,7 @@ struct SweepCommand {
 
 struct DeliveriesCommand {
   std::string scenario, plan_path;
-  std::size_t depots = 0;
+  DepotsOption depots;
   planning::DeliveryOptions options;
   ModelOption model;
   MeshOptions mesh;
@@ -765,9 +779,7 @@ struct DeliveriesCommand {
                   "steps ahead of the depot freeing up that a robot may set out")
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
-    c->add_option("--depots", depots,
-                  "D default depots spread around the base (default: the scenario's)")
-        ->check(CLI::Range(std::size_t{1}, kMaxDepots));
+    depots.add_to(*c);
     c->add_option("--plan", plan_path, "write the plan JSON");
     model.add_to(*c);
     mesh.add_to(*c);
@@ -777,7 +789,7 @@ struct DeliveriesCommand {
   int run() {
     refuse_overwrite("--plan", plan_path, scenario, "scenario");
     options.model = model.read();
-    const planning::Scenario target = with_depots(mesh.read(scenario), depots);
+    const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
     planning::DeliveryStats stats;
     const planning::Plan plan =
         refusing_as_input_error(scenario, std::to_string(options.robots) + " robots",
