@@ -26,6 +26,8 @@ using geometry::Direction;
 using geometry::VoxelId;
 
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+/// A hand-off that need wait for no other placement.
+constexpr std::int64_t kAnyTime = std::numeric_limits<std::int64_t>::min();
 /// Expansions a search may take before its request is checked for reachability.
 constexpr std::size_t kQuickSearch = 10'000;
 /// Crane stances of each group (preferred, fallback) a placement tries before the claim is undone
@@ -368,7 +370,7 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
     const VoxelId v = list.voxels[i];
     if (claimed_[v] || failed_in_epoch_[v] == epoch_ || !order_->is_ready(v)) continue;
     if (const auto site = find_site(cells_[v], teams_[k])) {
-      if (place(k, v, *site, now, std::numeric_limits<std::int64_t>::min())) return true;
+      if (place(k, v, *site, now, kAnyTime)) return true;
       // Undone: no team is likely to do better until something changes (a placement, a robot
       // leaving a park), so no one tries this voxel again before that.
       failed_in_epoch_[v] = epoch_;
@@ -400,7 +402,7 @@ bool Builder::claim_next_in_order(std::size_t k, std::int64_t now, const ClaimLi
 std::int64_t Builder::placed_after(VoxelId voxel) const {
   std::vector<VoxelId> earlier;
   order_->earlier_neighbours(voxel, earlier);
-  std::int64_t last = std::numeric_limits<std::int64_t>::min();
+  std::int64_t last = kAnyTime;
   for (const VoxelId u : earlier) last = std::max(last, placed_at_[u]);
   return last;
 }
