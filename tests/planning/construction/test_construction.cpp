@@ -221,7 +221,9 @@ TEST(Construction, ClaimsInOrderKeepTheOrdersSequence) {
                        [](const Cell& a, const Cell& b) {
                          return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
                        });
-      if (teams == 1) EXPECT_EQ(loaded, claims_in_order) << what;
+      if (teams == 1) {
+        EXPECT_EQ(loaded, claims_in_order) << what;
+      }
     }
   }
   // A bridge: G_C's order with overhangs, in order.
