@@ -231,8 +231,12 @@ void expect_respects_reservations(const Space& space,
     const std::int64_t t = request.start_time + static_cast<std::int64_t>(i);
     for (const Cell& c : cells_of(path.poses[i])) {
       EXPECT_TRUE(table.is_free(c, instant(t), robot)) << "at t = " << t;
-      if (i + 1 < path.poses.size()) EXPECT_TRUE(table.is_free(c, move_after(t), robot));
-      if (i > 0) EXPECT_TRUE(table.is_free(c, move_after(t - 1), robot));
+      if (i + 1 < path.poses.size()) {
+        EXPECT_TRUE(table.is_free(c, move_after(t), robot));
+      }
+      if (i > 0) {
+        EXPECT_TRUE(table.is_free(c, move_after(t - 1), robot));
+      }
     }
   }
   ASSERT_EQ(path.goal_times.size(), request.goals.size());
