@@ -654,6 +654,12 @@ struct PlanCommand {
         "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions, %zu claims undone\n",
         result.planning_seconds, result.searches, result.failed_searches, result.expansions,
         result.undone_claims);
+    if (result.relaxed_claims > 0) {
+      std::printf(
+          "claims in order: %zu relaxed (no team could serve its next voxel and nothing "
+          "would change)\n",
+          result.relaxed_claims);
+    }
     std::fflush(stdout);
   }
 };

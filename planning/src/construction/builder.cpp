@@ -144,6 +144,8 @@ class Builder {
   bool try_claim(std::size_t team, std::int64_t now);
   bool claim_first_ready(std::size_t team, std::int64_t now, const ClaimList& list);
   bool claim_next_in_order(std::size_t team, std::int64_t now, const ClaimList& list);
+  std::optional<std::size_t> relax_one_claim(const std::vector<std::size_t>& idle,
+                                             std::int64_t now);
   std::optional<PlacementSite> find_site(const Cell& cell, const Team& team) const;
 
   // One placement, step by step (the steps of docs/robot-model.md).
@@ -186,11 +188,12 @@ class Builder {
   Plan plan_;
   std::vector<Team> teams_;
   std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
+  std::size_t relaxed_claims_ = 0;
 
   // The target and the progress of the build.
-  std::vector<Cell> cells_;    // by VoxelId
-  std::vector<char> placed_;   // by VoxelId: part of the structure
-  std::vector<char> claimed_;  // by VoxelId
+  std::vector<Cell> cells_;              // by VoxelId
+  std::vector<char> placed_;             // by VoxelId: part of the structure
+  std::vector<char> claimed_;            // by VoxelId
   std::vector<std::int64_t> placed_at_;  // by VoxelId: the step it is placed at, once claimed
   std::unique_ptr<OrderPolicy> order_;
   // Something changed — a placement, a claim, robots sent home — since epoch_ began; a voxel
@@ -278,7 +281,20 @@ void Builder::claim_every_voxel() {
   for (std::size_t k = 0; k < teams_.size(); ++k) free_at.emplace(0, k);
   std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
   std::size_t claimed = 0;
+  std::int64_t last = 0;  // the latest step a team was free at
   while (claimed < cells_.size()) {
+    if (free_at.empty() && options_.claims == ClaimRule::in_order) {
+      // Strictly in order, every team waits for a next voxel nobody can serve, and nothing will
+      // change: instead of stalling, one team takes a later ready voxel (relaxed_claims).
+      if (const auto k = relax_one_claim(idle, last)) {
+        ++claimed;
+        free_at.emplace(teams_[*k].cargo.available, *k);
+        for (const std::size_t waiting : idle)
+          if (waiting != *k) free_at.emplace(pending_.top().first, waiting);
+        idle.clear();
+        continue;
+      }
+    }
     if (free_at.empty()) {
       throw BuildStalled("the build stalled with " + std::to_string(cells_.size() - claimed) +
                              " voxels unclaimed: no team can place any of them",
@@ -286,6 +302,7 @@ void Builder::claim_every_voxel() {
     }
     const auto [now, k] = free_at.top();
     free_at.pop();
+    last = std::max(last, now);
     // The depot serves one cargo robot at a time: a team claims its next voxel only when its
     // cargo robot could reach the depot about when it frees up — claiming earlier would only
     // park its crane and bolter at the site, in everyone's way, for the length of the queue.
@@ -343,6 +360,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.expansions = expansions_;
   result.failed_searches = failed_searches_;
   result.undone_claims = undone_claims_;
+  result.relaxed_claims = relaxed_claims_;
   if (const graphs::BuildOrder* order = order_->build_order()) result.build_order = *order;
   result.planning_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -395,6 +413,22 @@ bool Builder::claim_next_in_order(std::size_t k, std::int64_t now, const ClaimLi
   if (place(k, v, *site, now, after)) return true;
   failed_in_epoch_[v] = epoch_;
   return false;
+}
+
+// The first idle team that can claim a ready voxel of its order (as ClaimRule::ready would) claims
+// it; nullopt if none can.
+std::optional<std::size_t> Builder::relax_one_claim(const std::vector<std::size_t>& idle,
+                                                    std::int64_t now) {
+  ++epoch_;  // a fresh look: voxels undone earlier may be tried again
+  for (const std::size_t k : idle) {
+    const std::optional<ClaimList> list = order_->claimable(k);
+    if (list && claim_first_ready(k, now, *list)) {
+      order_->claimed(k);
+      ++relaxed_claims_;
+      return k;
+    }
+  }
+  return std::nullopt;
 }
 
 // The step the last of `voxel`'s earlier face-neighbours is placed at; kNever if one is not

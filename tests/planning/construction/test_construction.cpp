@@ -253,6 +253,26 @@ TEST(Construction, TheTripBoundCountsOneCellPerMoveOnABareBase) {
   expect_valid(far, r, "one voxel far from the depot");
 }
 
+// Strictly in the sorted order, one team reached a voxel between two one-wide pits that its robots
+// could not serve with everything before it placed, and nothing else could change: the build
+// stalled. Now one claim takes a later ready voxel instead, and says so.
+TEST(Construction, ClaimsInOrderRelaxRatherThanStall) {
+  const Scenario s = heightmap({{5, 5, 4, 2, 6, 0},
+                                {2, 5, 0, 3, 3, 0},
+                                {2, 4, 6, 6, 4, 0},
+                                {6, 4, 0, 6, 2, 0},
+                                {2, 0, 0, 4, 0, 0},
+                                {0, 0, 0, 0, 0, 0}});
+  ConstructionOptions options;
+  options.order = OrderKind::sorted;
+  options.claims = ClaimRule::in_order;
+  const auto r = plan_construction(s, options);
+  expect_valid(s, r, "in order, one team");
+  EXPECT_GE(r.relaxed_claims, 1u);
+  options.claims = ClaimRule::ready;
+  EXPECT_EQ(plan_construction(s, options).relaxed_claims, 0u);
+}
+
 TEST(Construction, UsesTheEndpointsTheScenarioLists) {
   const std::vector<BaseCell> listed{{0, -4}, {2, -4}, {0, 6}, {2, 6}};
   const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)),

@@ -67,6 +67,9 @@ struct ConstructionResult {
   /// robot could not be served for now (docs/robot-model.md).
   std::size_t failed_searches = 0;
   std::size_t undone_claims = 0;
+  /// With ClaimRule::in_order: claims that took a later ready voxel because no team could serve
+  /// its next one and nothing would change (the strict rule would have stalled).
+  std::size_t relaxed_claims = 0;
   double planning_seconds = 0;
   /// The paper's order: G_C and the order inside its nodes that the teams followed.
   std::optional<graphs::BuildOrder> build_order;
