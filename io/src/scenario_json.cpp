@@ -101,12 +101,16 @@ void write_scenario_json(std::ostream& out, const planning::Scenario& scenario) 
   doc["voxels"] = std::move(voxels);
   doc["base"] = {{"min", {scenario.base.min.x, scenario.base.min.y}},
                  {"max", {scenario.base.max.x, scenario.base.max.y}}};
-  if (scenario.depots.size() == 1) {
-    doc["depot"] = {scenario.depots.front().x, scenario.depots.front().y};
-  } else {
+  // Defaulted depots are left out, so they stay defaults (they follow the base, and --depots may
+  // replace them) when the file is read back.
+  if (scenario.depots_given) {
     Json depots = Json::array();
     for (const planning::BaseCell& d : scenario.depots) depots.push_back({d.x, d.y});
-    doc["depots"] = std::move(depots);
+    if (scenario.depots.size() == 1) {
+      doc["depot"] = depots.front();
+    } else {
+      doc["depots"] = std::move(depots);
+    }
   }
   Json endpoints = Json::array();
   for (const planning::BaseCell& e : scenario.endpoints) endpoints.push_back({e.x, e.y});

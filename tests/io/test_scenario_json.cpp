@@ -45,6 +45,13 @@ TEST(ScenarioJson, TakesSeveralDepotsAndWritesThemBack) {
   std::ostringstream out;
   write_scenario_json(out, s);
   EXPECT_EQ(parse_scenario(out.str(), "y.json").depots, s.depots);
+  // A defaulted depot is not written, so it stays a default (and --depots may replace it).
+  const planning::Scenario defaulted = parse_scenario(R"({"voxels": [[0,0,1]]})", "z.json");
+  std::ostringstream again;
+  write_scenario_json(again, defaulted);
+  const planning::Scenario back = parse_scenario(again.str(), "z.json");
+  EXPECT_FALSE(back.depots_given);
+  EXPECT_EQ(back.depots, defaulted.depots);
   EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]], "depot": [4, 0], "depots": [[4, 0]]})"),
                        "not both"));
   EXPECT_TRUE(mentions(error_of(R"({"voxels": [[0,0,1]], "depots": []})"), "empty"));
