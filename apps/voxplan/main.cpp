@@ -487,6 +487,14 @@ struct VoxelizeCommand {
   }
 };
 
+/// The names (to_string) of every value in `values`, for CLI11's IsMember.
+template <class Values>
+std::vector<std::string> names_of(const Values& values) {
+  std::vector<std::string> names;
+  for (const auto value : values) names.emplace_back(planning::to_string(value));
+  return names;
+}
+
 /// The options every build shares: order, seed, depot lead, robot model.
 struct BuildOptions {
   std::string order = "paper";
@@ -495,19 +503,9 @@ struct BuildOptions {
   std::int64_t depot_lead = 8;
   ModelOption model;
 
-  /// The order names, from the library's table.
-  static std::vector<std::string> order_names() {
-    std::vector<std::string> names;
-    for (const planning::OrderKind kind : planning::kOrderKinds)
-      names.emplace_back(planning::to_string(kind));
-    return names;
-  }
-  static std::vector<std::string> claim_names() {
-    std::vector<std::string> names;
-    for (const planning::ClaimRule rule : planning::kClaimRules)
-      names.emplace_back(planning::to_string(rule));
-    return names;
-  }
+  /// The order and claim-rule names, from the library's tables.
+  static std::vector<std::string> order_names() { return names_of(planning::kOrderKinds); }
+  static std::vector<std::string> claim_names() { return names_of(planning::kClaimRules); }
   void add_to(CLI::App& command, bool one_build) {
     if (one_build) {
       command

@@ -3,38 +3,31 @@
 #include <algorithm>
 #include <array>
 #include <tuple>
+#include <utility>
+
+#include "../detail/names.hpp"
 
 namespace voxplan::planning {
 
 using geometry::Cell;
 using geometry::Direction;
 
-std::string_view to_string(OrderKind kind) {
-  switch (kind) {
-    case OrderKind::paper:
-      return "paper";
-    case OrderKind::sorted:
-      return "sorted";
-  }
-  return "paper";
-}
+namespace {
 
+constexpr std::array<std::pair<OrderKind, std::string_view>, 2> kOrderNames{
+    {{OrderKind::paper, "paper"}, {OrderKind::sorted, "sorted"}}};
+constexpr std::array<std::pair<ClaimRule, std::string_view>, 2> kClaimNames{
+    {{ClaimRule::ready, "ready"}, {ClaimRule::in_order, "in-order"}}};
+
+}  // namespace
+
+std::string_view to_string(OrderKind kind) { return detail::name_in(kOrderNames, kind); }
 std::optional<OrderKind> order_kind_named(std::string_view name) {
-  for (const OrderKind kind : kOrderKinds) {
-    if (to_string(kind) == name) return kind;
-  }
-  return std::nullopt;
+  return detail::value_in(kOrderNames, name);
 }
-
-std::string_view to_string(ClaimRule rule) {
-  return rule == ClaimRule::in_order ? "in-order" : "ready";
-}
-
+std::string_view to_string(ClaimRule rule) { return detail::name_in(kClaimNames, rule); }
 std::optional<ClaimRule> claim_rule_named(std::string_view name) {
-  for (const ClaimRule rule : kClaimRules) {
-    if (to_string(rule) == name) return rule;
-  }
-  return std::nullopt;
+  return detail::value_in(kClaimNames, name);
 }
 
 namespace {

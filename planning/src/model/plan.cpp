@@ -4,7 +4,12 @@
 #include <array>
 #include <utility>
 
+#include "../detail/names.hpp"
+
 namespace voxplan::planning {
+
+using detail::name_in;
+using detail::value_in;
 
 namespace {
 
@@ -17,22 +22,6 @@ constexpr std::array<std::pair<Role, std::string_view>, 4> kRoleNames{{{Role::ca
                                                                        {Role::free, "free"}}};
 constexpr std::array<std::pair<PlanEvent::Type, std::string_view>, 3> kEventNames{
     {{PlanEvent::load, "load"}, {PlanEvent::handoff, "handoff"}, {PlanEvent::place, "place"}}};
-
-template <class Table, class Value>
-std::string_view name_in(const Table& table, Value value) {
-  for (const auto& [v, name] : table) {
-    if (v == value) return name;
-  }
-  return table.front().second;
-}
-template <class Table>
-auto value_in(const Table& table, std::string_view name)
-    -> std::optional<typename Table::value_type::first_type> {
-  for (const auto& [v, n] : table) {
-    if (n == name) return v;
-  }
-  return std::nullopt;
-}
 
 }  // namespace
 

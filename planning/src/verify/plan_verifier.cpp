@@ -1,11 +1,15 @@
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <set>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
+#include "../detail/names.hpp"
 #include "voxplan/graphs/order_verifier.hpp"
 
 namespace voxplan::planning {
@@ -87,35 +91,23 @@ PlanVerdict fault(PlanFault kind, std::int64_t t, std::initializer_list<RobotId>
   return verdict;
 }
 
+constexpr std::array<std::pair<PlanFault, std::string_view>, 11> kFaultNames{{
+    {PlanFault::none, "none"},
+    {PlanFault::malformed, "malformed"},
+    {PlanFault::pose, "pose"},
+    {PlanFault::move, "move"},
+    {PlanFault::collision, "collision"},
+    {PlanFault::endpoint, "endpoint"},
+    {PlanFault::event, "event"},
+    {PlanFault::load, "load"},
+    {PlanFault::handoff, "handoff"},
+    {PlanFault::placement, "placement"},
+    {PlanFault::order, "order"},
+}};
+
 }  // namespace
 
-std::string to_string(PlanFault fault) {
-  switch (fault) {
-    case PlanFault::none:
-      return "none";
-    case PlanFault::malformed:
-      return "malformed";
-    case PlanFault::pose:
-      return "pose";
-    case PlanFault::move:
-      return "move";
-    case PlanFault::collision:
-      return "collision";
-    case PlanFault::endpoint:
-      return "endpoint";
-    case PlanFault::event:
-      return "event";
-    case PlanFault::load:
-      return "load";
-    case PlanFault::handoff:
-      return "handoff";
-    case PlanFault::placement:
-      return "placement";
-    case PlanFault::order:
-      return "order";
-  }
-  return "none";
-}
+std::string to_string(PlanFault fault) { return std::string(detail::name_in(kFaultNames, fault)); }
 
 namespace {
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -66,7 +67,6 @@ class DepotPacers {
 
   /// Every loading stance of every depot (a cargo robot's first goal).
   const std::vector<Stance>& loading_stances() const { return all_; }
-  const std::vector<DepotPacer>& depots() const { return pacers_; }
 
   /// The earliest step a robot standing at `from` should set out for the depot that can serve it
   /// first. O(loading stances).
@@ -77,6 +77,7 @@ class DepotPacers {
   }
 
   /// Records a load from `stance` starting at `t`, at the depot the stance loads from.
+  /// @throws std::logic_error if `stance` loads at none of them (a planner bug).
   void record_load(const Stance& stance, std::int64_t t, int load_steps) {
     for (DepotPacer& d : pacers_) {
       const auto& own = d.loading_stances();
@@ -85,6 +86,7 @@ class DepotPacers {
         return;
       }
     }
+    throw std::logic_error("a load recorded at a stance of no depot");
   }
 
  private:
