@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "voxplan/geometry/detail/parallel_for.hpp"
 #include "voxplan/graphs/unbuildable.hpp"
@@ -49,12 +51,18 @@ std::vector<SweepResult> run_sweep(const std::vector<Scenario>& scenarios,
   // Builds: every run, plus the single-team sorted build of each scenario, depots and seed for
   // the baselines (shared with the run itself when the sweep has it).
   std::vector<SweepRun> builds = runs;
+  // Builds by what makes them distinct, to find each baseline's build in O(log runs).
+  auto key = [](const SweepRun& r) {
+    return std::tuple(r.scenario, r.depots, r.seed, r.claims, r.order, r.teams);
+  };
+  std::map<decltype(key(runs.front())), std::size_t> index;
+  for (std::size_t i = 0; i < builds.size(); ++i) index.emplace(key(builds[i]), i);
   std::vector<std::size_t> single_sorted(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SweepRun single = baseline_run(runs[i]);
-    const auto found = std::find(builds.begin(), builds.end(), single);
-    single_sorted[i] = static_cast<std::size_t>(found - builds.begin());
-    if (found == builds.end()) builds.push_back(single);
+    const auto [at, fresh] = index.emplace(key(single), builds.size());
+    if (fresh) builds.push_back(single);
+    single_sorted[i] = at->second;
   }
   std::vector<SweepResult> results(builds.size());
   std::mutex progress_lock;
