@@ -43,6 +43,8 @@ voxplan_add_test(test_io
   io/test_mesh_io.cpp io/test_robot_model_json.cpp io/test_plan_json.cpp
   LIBS voxplan::io)
 target_compile_definitions(test_io PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
+voxplan_add_test(test_real_targets planning/construction/test_real_targets.cpp LIBS voxplan::io)
+target_compile_definitions(test_real_targets PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)
 

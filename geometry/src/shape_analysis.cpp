@@ -85,6 +85,119 @@ EulerCounts euler_counts(const Configuration& configuration) {
   return result;
 }
 
+// The empty space of a configuration above the base, as maximal empty z-intervals per occupied
+// (x, y) column, joined into components by a union-find; every column beside an unoccupied column
+// or open to the sky belongs to the outside. With `connectivity` faces, intervals of the four
+// face-neighbouring columns join when they overlap in z; with faces_edges_corners, those of the
+// eight neighbouring columns join when they overlap or touch.
+class EmptySpace {
+ public:
+  EmptySpace(const Configuration& configuration, EmptyConnectivity connectivity);
+
+  /// Calls visit(column, interval, low, high) for every interval inside a cavity, with a number
+  /// naming its cavity (dense, in the order first met).
+  template <class Visit>
+  std::size_t for_each_cavity_interval(Visit&& visit) {
+    const std::size_t outside_root = sets_.find(outside());
+    std::vector<std::size_t> cavity_of_root(intervals_.size() + 1, SIZE_MAX);
+    std::size_t cavities = 0;
+    for (const Column& column : columns_) {
+      for (std::size_t i = column.first_interval;
+           i < column.first_interval + column.interval_count; ++i) {
+        const std::size_t root = sets_.find(i);
+        if (root == outside_root) continue;
+        if (cavity_of_root[root] == SIZE_MAX) cavity_of_root[root] = cavities++;
+        visit(column, intervals_[i], cavity_of_root[root]);
+      }
+    }
+    return cavities;
+  }
+
+ private:
+  std::size_t outside() const { return intervals_.size(); }
+
+  std::vector<Column> columns_;
+  std::vector<EmptyInterval> intervals_;
+  DisjointSets sets_{0};
+};
+
+EmptySpace::EmptySpace(const Configuration& configuration, EmptyConnectivity connectivity) {
+  const std::size_t n = configuration.size();
+  // Columns of the footprint: voxels bucketed by (x, y) with a counting pass, each bucket sorted by
+  // z (already sorted when the input is in (z, y, x) order). Then the empty intervals of each
+  // column.
+  detail::CellIndex column_index;
+  {
+    std::vector<Cell> footprint;
+    footprint.reserve(n);
+    for (const Cell& c : configuration.cells()) footprint.push_back({c.x, c.y, 0});
+    column_index.prepare(footprint);
+  }
+  std::vector<std::uint32_t> column_of(n);
+  for (VoxelId v = 0; v < n; ++v) {
+    const Cell& c = configuration.cell(v);
+    const auto next = static_cast<std::uint32_t>(columns_.size());
+    column_of[v] = column_index.insert({c.x, c.y, 0}, next);
+    if (column_of[v] == next) columns_.push_back({c.x, c.y, 0, 0});
+  }
+  std::vector<std::size_t> bucket_start(columns_.size() + 1, 0);
+  for (VoxelId v = 0; v < n; ++v) ++bucket_start[column_of[v] + 1];
+  for (std::size_t k = 0; k < columns_.size(); ++k) bucket_start[k + 1] += bucket_start[k];
+  std::vector<std::int32_t> heights(n);
+  {
+    std::vector<std::size_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (VoxelId v = 0; v < n; ++v) heights[fill[column_of[v]]++] = configuration.cell(v).z;
+  }
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    const auto first = heights.begin() + static_cast<std::ptrdiff_t>(bucket_start[k]);
+    const auto last = heights.begin() + static_cast<std::ptrdiff_t>(bucket_start[k + 1]);
+    if (!std::is_sorted(first, last)) std::sort(first, last);
+    columns_[k].first_interval = intervals_.size();
+    std::int32_t next_empty = 1;
+    for (auto it = first; it != last; ++it) {
+      if (*it > next_empty) intervals_.push_back({next_empty, *it - 1});
+      next_empty = *it + 1;
+    }
+    intervals_.push_back({next_empty, kSky});
+    columns_[k].interval_count = intervals_.size() - columns_[k].first_interval;
+  }
+
+  const bool diagonal = connectivity == EmptyConnectivity::faces_edges_corners;
+  // Intervals touching in z (low <= high + 1) are edge- or corner-adjacent; face-adjacent ones
+  // overlap.
+  const std::int32_t reach = diagonal ? 1 : 0;
+  sets_ = DisjointSets(intervals_.size() + 1);
+  for (const Column& column : columns_) {
+    const std::size_t top = column.first_interval + column.interval_count - 1;
+    sets_.unite(top, outside());
+    bool beside_open_column = false;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        if ((dx == 0 && dy == 0) || (!diagonal && dx != 0 && dy != 0)) continue;
+        const std::uint32_t other = column_index.find({column.x + dx, column.y + dy, 0});
+        if (other == detail::CellIndex::kAbsent) {
+          beside_open_column = true;
+          continue;
+        }
+        // Each unordered pair of neighbouring columns is scanned once.
+        if (std::make_pair(dx, dy) < std::make_pair(0, 0)) continue;
+        const Column& b = columns_[other];
+        std::size_t j = b.first_interval;
+        const std::size_t b_end = b.first_interval + b.interval_count;
+        for (std::size_t i = column.first_interval; i <= top; ++i) {
+          const EmptyInterval& ia = intervals_[i];
+          while (j < b_end && intervals_[j].high < ia.low - reach) ++j;
+          for (std::size_t k = j; k < b_end && intervals_[k].low <= ia.high + reach; ++k)
+            sets_.unite(i, k);
+        }
+      }
+    }
+    if (beside_open_column) {
+      for (std::size_t i = column.first_interval; i <= top; ++i) sets_.unite(i, outside());
+    }
+  }
+}
+
 }  // namespace
 
 ShapeAnalysis analyse_shape(const Configuration& configuration) {
@@ -100,99 +213,19 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
   std::sort(result.overhangs.begin(), result.overhangs.end(),
             [&](VoxelId a, VoxelId b) { return configuration.cell(a) < configuration.cell(b); });
 
-  // Columns of the footprint: voxels bucketed by (x, y) with a counting pass, each bucket sorted by
-  // z (already sorted when the input is in (z, y, x) order). Then the empty intervals of each
-  // column.
-  detail::CellIndex column_index;
-  {
-    std::vector<Cell> footprint;
-    footprint.reserve(n);
-    for (const Cell& c : configuration.cells()) footprint.push_back({c.x, c.y, 0});
-    column_index.prepare(footprint);
-  }
-  std::vector<std::uint32_t> column_of(n);
-  std::vector<Column> columns;
-  for (VoxelId v = 0; v < n; ++v) {
-    const Cell& c = configuration.cell(v);
-    const auto next = static_cast<std::uint32_t>(columns.size());
-    column_of[v] = column_index.insert({c.x, c.y, 0}, next);
-    if (column_of[v] == next) columns.push_back({c.x, c.y, 0, 0});
-  }
-  std::vector<std::size_t> bucket_start(columns.size() + 1, 0);
-  for (VoxelId v = 0; v < n; ++v) ++bucket_start[column_of[v] + 1];
-  for (std::size_t k = 0; k < columns.size(); ++k) bucket_start[k + 1] += bucket_start[k];
-  std::vector<std::int32_t> heights(n);
-  {
-    std::vector<std::size_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-    for (VoxelId v = 0; v < n; ++v) heights[fill[column_of[v]]++] = configuration.cell(v).z;
-  }
-  std::vector<EmptyInterval> intervals;
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    const auto first = heights.begin() + static_cast<std::ptrdiff_t>(bucket_start[k]);
-    const auto last = heights.begin() + static_cast<std::ptrdiff_t>(bucket_start[k + 1]);
-    if (!std::is_sorted(first, last)) std::sort(first, last);
-    columns[k].first_interval = intervals.size();
-    std::int32_t next_empty = 1;
-    for (auto it = first; it != last; ++it) {
-      if (*it > next_empty) intervals.push_back({next_empty, *it - 1});
-      next_empty = *it + 1;
-    }
-    intervals.push_back({next_empty, kSky});
-    columns[k].interval_count = intervals.size() - columns[k].first_interval;
-  }
-
-  const std::size_t outside = intervals.size();
-  DisjointSets sets(intervals.size() + 1);
-  for (const Column& column : columns) {
-    const std::size_t top = column.first_interval + column.interval_count - 1;
-    sets.unite(top, outside);
-    bool beside_open_column = false;
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        if (dx == 0 && dy == 0) continue;
-        const std::uint32_t other = column_index.find({column.x + dx, column.y + dy, 0});
-        if (other == detail::CellIndex::kAbsent) {
-          beside_open_column = true;
-          continue;
-        }
-        // Each unordered pair of neighbouring columns is scanned once.
-        if (std::make_pair(dx, dy) < std::make_pair(0, 0)) continue;
-        const Column& b = columns[other];
-        std::size_t j = b.first_interval;
-        const std::size_t b_end = b.first_interval + b.interval_count;
-        for (std::size_t i = column.first_interval; i <= top; ++i) {
-          const EmptyInterval& ia = intervals[i];
-          while (j < b_end && intervals[j].high < ia.low - 1) ++j;
-          for (std::size_t k = j; k < b_end && intervals[k].low <= ia.high + 1; ++k)
-            sets.unite(i, k);
-        }
-      }
-    }
-    if (beside_open_column) {
-      for (std::size_t i = column.first_interval; i <= top; ++i) sets.unite(i, outside);
-    }
-  }
-
   // Cavities: interval components not joined to the outside.
-  const std::size_t outside_root = sets.find(outside);
-  std::vector<std::size_t> cavity_of_root(intervals.size() + 1, SIZE_MAX);
+  EmptySpace space(configuration, EmptyConnectivity::faces_edges_corners);
   std::vector<Cell> representatives;
-  for (const Column& column : columns) {
-    for (std::size_t i = column.first_interval; i < column.first_interval + column.interval_count;
-         ++i) {
-      const std::size_t root = sets.find(i);
-      if (root == outside_root) continue;
-      const Cell lowest{column.x, column.y, intervals[i].low};
-      if (cavity_of_root[root] == SIZE_MAX) {
-        cavity_of_root[root] = representatives.size();
-        representatives.push_back(lowest);
-      } else {
-        Cell& r = representatives[cavity_of_root[root]];
-        r = std::min(r, lowest);
-      }
-      result.cavity_cells += static_cast<std::uint64_t>(intervals[i].high - intervals[i].low + 1);
-    }
-  }
+  space.for_each_cavity_interval(
+      [&](const Column& column, const EmptyInterval& interval, std::size_t cavity) {
+        const Cell lowest{column.x, column.y, interval.low};
+        if (cavity == representatives.size()) {
+          representatives.push_back(lowest);
+        } else {
+          representatives[cavity] = std::min(representatives[cavity], lowest);
+        }
+        result.cavity_cells += static_cast<std::uint64_t>(interval.high - interval.low + 1);
+      });
   std::sort(representatives.begin(), representatives.end());
   result.sealed_cavities = representatives.size();
   result.cavity_representatives = std::move(representatives);
@@ -206,6 +239,18 @@ ShapeAnalysis analyse_shape(const Configuration& configuration) {
   result.through_holes =
       components + static_cast<std::int64_t>(result.sealed_cavities) - result.euler_characteristic;
   return result;
+}
+
+std::vector<Cell> enclosed_cells(const Configuration& configuration,
+                                 EmptyConnectivity connectivity) {
+  std::vector<Cell> cells;
+  EmptySpace space(configuration, connectivity);
+  space.for_each_cavity_interval([&](const Column& column, const EmptyInterval& interval,
+                                     std::size_t) {
+    for (std::int32_t z = interval.low; z <= interval.high; ++z) cells.push_back({column.x, column.y, z});
+  });
+  std::sort(cells.begin(), cells.end());
+  return cells;
 }
 
 }  // namespace voxplan::geometry

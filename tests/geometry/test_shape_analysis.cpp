@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "support/configurations.hpp"
@@ -16,9 +17,16 @@ ShapeAnalysis analyse(const std::vector<Cell>& cells) {
   return analyse_shape(Configuration(cells));
 }
 
-// Reference: flood the 26-connected empty space of the bounding box grown by one (z from 1 up),
-// from its boundary; count the empty cells and components the flood does not reach.
-std::pair<std::size_t, std::size_t> brute_force_cavities(const std::vector<Cell>& cells) {
+struct BruteForceCavities {
+  std::size_t cavities = 0;
+  std::vector<Cell> cells;  // sorted
+};
+
+// Reference: flood the empty space of the bounding box grown by one (z from 1 up), 26- or
+// 6-connected, from its boundary; the empty cells and components the flood does not reach.
+BruteForceCavities brute_force_cavities(
+    const std::vector<Cell>& cells,
+    EmptyConnectivity connectivity = EmptyConnectivity::faces_edges_corners) {
   const std::set<Cell> solid(cells.begin(), cells.end());
   Cell lo = cells[0], hi = cells[0];
   for (const Cell& c : cells) {
@@ -40,24 +48,29 @@ std::pair<std::size_t, std::size_t> brute_force_cavities(const std::vector<Cell>
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz) {
+            if (connectivity == EmptyConnectivity::faces &&
+                std::abs(dx) + std::abs(dy) + std::abs(dz) != 1)
+              continue;
             const Cell n{c.x + dx, c.y + dy, c.z + dz};
             if (inside(n) && !solid.count(n) && seen.insert(n).second) stack.push_back(n);
           }
     }
   };
   flood(hi);  // a corner of the grown box is always empty and outside
-  std::size_t cavities = 0, cells_inside = 0;
+  const std::set<Cell> outside = seen;
+  BruteForceCavities result;
   for (int z = lo.z; z <= hi.z; ++z)
     for (int y = lo.y; y <= hi.y; ++y)
       for (int x = lo.x; x <= hi.x; ++x) {
         const Cell c{x, y, z};
-        if (solid.count(c) || seen.count(c)) continue;
-        const std::size_t before = seen.size();
+        if (solid.count(c) || outside.count(c)) continue;
+        result.cells.push_back(c);
+        if (seen.count(c)) continue;
         flood(c);
-        ++cavities;
-        cells_inside += seen.size() - before;
+        ++result.cavities;
       }
-  return {cavities, cells_inside};
+  std::sort(result.cells.begin(), result.cells.end());
+  return result;
 }
 
 TEST(ShapeAnalysis, SolidBlockHasNoHoles) {
@@ -144,14 +157,41 @@ TEST(ShapeAnalysis, CavitiesAgreeWithABruteForceFloodOnRandomConfigurations) {
   int with_cavities = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const auto cells = testing::random_grounded_cells(rng, 20 + rng() % 120, 6);
-    const auto [cavities, inside] = brute_force_cavities(cells);
+    const BruteForceCavities expected = brute_force_cavities(cells);
     const ShapeAnalysis s = analyse(cells);
-    EXPECT_EQ(s.sealed_cavities, cavities) << "trial " << trial;
-    EXPECT_EQ(s.cavity_cells, inside) << "trial " << trial;
+    EXPECT_EQ(s.sealed_cavities, expected.cavities) << "trial " << trial;
+    EXPECT_EQ(s.cavity_cells, expected.cells.size()) << "trial " << trial;
+    EXPECT_EQ(enclosed_cells(Configuration(cells), EmptyConnectivity::faces_edges_corners),
+              expected.cells)
+        << "trial " << trial;
     EXPECT_GE(s.through_holes, 0);
-    with_cavities += cavities > 0;
+    with_cavities += expected.cavities > 0;
   }
   EXPECT_GT(with_cavities, 10);  // the sample does exercise cavities
+}
+
+TEST(EnclosedCells, ALeakThroughACornerLetsAirOutButNotARobot) {
+  const Configuration leaky(minus(box(0, 0, 1, 3, 3, 3), {{1, 1, 2}, {0, 0, 1}}));
+  EXPECT_TRUE(enclosed_cells(leaky, EmptyConnectivity::faces_edges_corners).empty());
+  EXPECT_EQ(enclosed_cells(leaky), (std::vector<Cell>{{1, 1, 2}}));
+}
+
+TEST(EnclosedCells, UnderAnArchOnTheBaseNothingIsEnclosed) {
+  const std::vector<Cell> arch = {{0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {1, 0, 3},
+                                  {2, 0, 3}, {2, 0, 2}, {2, 0, 1}};
+  EXPECT_TRUE(enclosed_cells(Configuration(arch)).empty());
+}
+
+TEST(EnclosedCells, AgreeWithAFaceConnectedBruteForceFloodOnRandomConfigurations) {
+  std::mt19937_64 rng(12);
+  int with_cavities = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto cells = testing::random_grounded_cells(rng, 20 + rng() % 120, 6);
+    const BruteForceCavities expected = brute_force_cavities(cells, EmptyConnectivity::faces);
+    EXPECT_EQ(enclosed_cells(Configuration(cells)), expected.cells) << "trial " << trial;
+    with_cavities += expected.cavities > 0;
+  }
+  EXPECT_GT(with_cavities, 10);
 }
 
 }  // namespace

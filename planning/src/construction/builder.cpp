@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "order_policy.hpp"
+#include "voxplan/geometry/shape_analysis.hpp"
 #include "voxplan/planning/search/reachability.hpp"
 #include "voxplan/planning/search/reserve_path.hpp"
 #include "voxplan/planning/search/robot_spaces.hpp"
@@ -195,6 +196,8 @@ class Builder {
   std::vector<char> placed_;             // by VoxelId: part of the structure
   std::vector<char> claimed_;            // by VoxelId
   std::vector<std::int64_t> placed_at_;  // by VoxelId: the step it is placed at, once claimed
+  // The empty cells the finished target shuts in: a crane parked there could be sealed in.
+  geometry::Configuration enclosed_;
   std::unique_ptr<OrderPolicy> order_;
   // Something changed — a placement, a claim, robots sent home — since epoch_ began; a voxel
   // whose claim was undone in the current epoch is not tried again in it.
@@ -214,6 +217,7 @@ void Builder::set_up_order() {
   claimed_.assign(cells_.size(), 0);
   placed_at_.assign(cells_.size(), kNever);
   failed_in_epoch_.assign(cells_.size(), std::numeric_limits<std::uint64_t>::max());
+  enclosed_ = geometry::Configuration(geometry::enclosed_cells(target));
   order_ = make_order_policy(options_.order, target, options_.teams, placed_);
 }
 
@@ -479,6 +483,13 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
     return false;
   };
   std::vector<Stance> candidates = crane_stances(structure_, cell, options_.model.soll_e);
+  // A crane parks at its stance until its team's next placement: never in a cavity of the target,
+  // which a later voxel may seal with the crane inside (a cargo robot only passes through).
+  std::erase_if(candidates, [&](const Stance& s) {
+    const std::vector<Cell> cells = stance_cells(s);
+    return std::any_of(cells.begin(), cells.end(),
+                       [&](const Cell& c) { return enclosed_.contains(c); });
+  });
   std::stable_partition(candidates.begin(), candidates.end(),
                         [&](const Stance& s) { return !in_the_way(s); });
   for (const Stance& crane : candidates) {

@@ -8,6 +8,10 @@
 
 namespace voxplan::geometry {
 
+/// How empty cells connect: through faces only (6-connectivity, the way a robot's body moves from
+/// cell to cell) or through faces, edges and corners (26-connectivity, the way air passes).
+enum class EmptyConnectivity : std::uint8_t { faces, faces_edges_corners };
+
 /// Result of `analyse_shape`.
 struct ShapeAnalysis {
   /// Bounded components of empty space (26-connected) enclosed by the voxels and the base.
@@ -39,5 +43,14 @@ struct ShapeAnalysis {
 /// b1 = b0 + b2 - chi. Complexity: expected O(n) for n voxels (plus sorting each column by z,
 /// skipped when the input is in (z, y, x) order); independent of the bounding-box volume.
 ShapeAnalysis analyse_shape(const Configuration& configuration);
+
+/// The empty cells (z >= 1) of the sealed cavities of `configuration` standing on the base plane:
+/// those not connected to the outside through empty cells with `connectivity`, sorted by cell
+/// (z, y, x). With faces, these are the cells a robot inside would be shut in once the whole
+/// configuration is built; every other empty cell stays connected to the outside at every stage of
+/// the build, since a stage holds a subset of the voxels. Method as `analyse_shape`; O(n + cavity
+/// cells) expected.
+std::vector<Cell> enclosed_cells(const Configuration& configuration,
+                                 EmptyConnectivity connectivity = EmptyConnectivity::faces);
 
 }  // namespace voxplan::geometry
