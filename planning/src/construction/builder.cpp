@@ -171,7 +171,7 @@ class Builder {
                  std::int64_t start, MultiLabelRequest<Pose> request, bool park);
   template <class Space, class Pose>
   Leg<Pose> search(const Space& space, const ReservationTable& table, const Member<Pose>& robot,
-                   const MultiLabelRequest<Pose>& request, bool park);
+                   const MultiLabelRequest<Pose>& request);
   template <class Pose>
   void park_at(ReservationTable& table, const Member<Pose>& robot, const Pose& pose,
                std::int64_t from);
@@ -697,7 +697,7 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
   while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
   line.resize(static_cast<std::size_t>(start) + 1);
   table.release_from(robot.id, move_after(start));
-  Leg<Pose> leg = search(space, table, robot, request, park);
+  Leg<Pose> leg = search(space, table, robot, request);
   leg.start = start;
   if (!leg) {
     ++failed_searches_;
@@ -713,19 +713,15 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
 
 // Most searches need few expansions. One that needs more may be hopeless — robots parked for ever
 // (for now) can wall a goal off, and the search would wait in vain until its limit — so that is
-// checked first (a search of the pose graph without time), then the search goes on. A robot going
-// to park next to a voxel is the one most often walled in (by parked robots around the voxels being
-// built), so its request is checked before any search.
+// checked then (a search of the pose graph without time), and the search goes on. The check is
+// O(poses of the structure), so it is not made before every search: more than 99 % of the searches
+// succeed within the quick budget, and a walled-in goal whose region is small is found exhausted
+// within it.
 template <class Space, class Pose>
 Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
-                          const Member<Pose>& robot, const MultiLabelRequest<Pose>& request,
-                          bool park) {
+                          const Member<Pose>& robot, const MultiLabelRequest<Pose>& request) {
   Leg<Pose> leg;
   ++searches_;
-  if (park && !reachable_eventually(space, request, table, robot.id)) {
-    leg.outcome = SearchOutcome::walled_in;
-    return leg;
-  }
   const SearchLimits& limits = request.goals.empty() ? options_.limits : options_.trip_limits;
   SearchLimits quick = limits;
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
@@ -733,7 +729,7 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   expansions_ += leg.path.expansions;
   if (leg.path.status.code == PlannerStatus::expansion_limit &&
       limits.max_expansions > kQuickSearch) {
-    if (!park && !reachable_eventually(space, request, table, robot.id)) {
+    if (!reachable_eventually(space, request, table, robot.id)) {
       leg.outcome = SearchOutcome::walled_in;
       return leg;
     }
