@@ -564,9 +564,13 @@ struct DepotsOption {
   }
 };
 
+/// choose_teams' factor for `plan`: at most about 3 k* teams unless --all-teams.
+constexpr double kUsefulTeamsFactor = 3.0;
+
 struct PlanCommand {
   std::string scenario, plan_path, dot;
   std::size_t teams = 0;
+  bool all_teams = false, no_baseline = false;
   DepotsOption depots;
   BuildOptions build;
   MeshOptions mesh;
@@ -578,6 +582,12 @@ struct PlanCommand {
     c->add_option("--teams", teams, "teams of three robots")
         ->required()
         ->check(CLI::Range(std::size_t{1}, kMaxTeams));
+    c->add_flag("--all-teams", all_teams,
+                "use every team asked for, even beyond about 3 k* (docs/robot-model.md, \"How many "
+                "teams\"); a given base still holds only as many as its rim has endpoints for");
+    c->add_flag("--no-baseline", no_baseline,
+                "skip the paper's baseline (a one-team build in the sorted order, run after the "
+                "plan)");
     build.add_to(*c, true);
     depots.add_to(*c);
     c->add_option("--plan", plan_path, "write the plan JSON (docs/robot-model.md)");
@@ -589,12 +599,26 @@ struct PlanCommand {
   int run() const {
     refuse_overwrite("--plan", plan_path, scenario, "scenario");
     refuse_overwrite("--dot", dot, scenario, "scenario");
-    const planning::ConstructionOptions options = build.construction(teams);
+    planning::ConstructionOptions options = build.construction(teams);
     const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
+    const planning::TeamChoice choice = planning::choose_teams(
+        target, teams, options.model.timings, all_teams ? 0.0 : kUsefulTeamsFactor);
+    if (choice.teams < teams) {
+      std::printf("teams: %zu of the %zu asked for: %s%s\n", choice.teams, teams,
+                  choice.held_back.c_str(),
+                  choice.limit == planning::TeamChoice::Limit::depots ? " (--all-teams uses more)"
+                                                                      : "");
+      options.teams = choice.teams;
+    }
     const auto [result, baseline] =
-        refusing_as_input_error(scenario, std::to_string(teams) + " teams", [&] {
+        refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
           auto built = planning::plan_construction(target, options);
-          auto base = planning::paper_baseline(target, options, built);
+          planning::PaperBaseline base;
+          if (no_baseline) {
+            base.unavailable = "--no-baseline";
+          } else {
+            base = planning::paper_baseline(target, options, built);
+          }
           return std::pair{std::move(built), std::move(base)};
         });
     print_summary(target, options, result, baseline);

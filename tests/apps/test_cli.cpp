@@ -361,6 +361,28 @@ TEST(Cli, PlanAndDeliveriesWithSeveralDepots) {
   expect_bad_input("plan " + scenario + " --teams 1 --depots 0", "--depots: Value 0 not in range");
 }
 
+TEST(Cli, PlanHoldsBackTeamsTheSiteCannotUse) {
+  const std::string scenario = example("block_6x6x6.json");
+  const CommandResult r = voxplan("plan " + scenario + " --teams 16 --no-baseline");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("teams: 9 of the 16 asked for: beyond about 9 teams the depot binds"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("216 voxels, 9 teams"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("baseline: none (--no-baseline)"), std::string::npos) << r.out;
+  const CommandResult all = voxplan("plan " + scenario + " --teams 12 --all-teams --no-baseline");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_EQ(all.out.find("teams: "), std::string::npos) << all.out;
+  EXPECT_NE(all.out.find("216 voxels, 12 teams"), std::string::npos) << all.out;
+  // A scenario with its own base: no more teams than its rim has endpoints for, even --all-teams.
+  const std::string based = write_temp(
+      "based.json", R"({"name": "b", "voxels": [[0,0,1]], "base": {"min": [-2,-2], "max": [2,2]}})");
+  const CommandResult rim = voxplan("plan " + based + " --teams 20 --all-teams --no-baseline");
+  ASSERT_EQ(rim.exit_code, 0) << rim.err;
+  EXPECT_NE(rim.out.find("the given base's rim holds endpoints for"), std::string::npos) << rim.out;
+  EXPECT_EQ(rim.out.find("--all-teams uses more"), std::string::npos) << rim.out;
+}
+
 TEST(Cli, PlanBadInput) {
   const std::string scenario = example("block_6x6x6.json");
   expect_bad_input("plan " + scenario, "--teams is required");

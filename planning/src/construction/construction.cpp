@@ -1,5 +1,8 @@
 #include "voxplan/planning/construction/construction.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "builder.hpp"
@@ -10,6 +13,37 @@ ConstructionResult plan_construction(const Scenario& scenario, const Constructio
   if (options.teams == 0) throw std::invalid_argument("a build needs at least one team");
   if (options.order == OrderKind::sorted) sorted_build_order(scenario.target);  // refuse early
   return detail::build_with_teams(scenario, options);
+}
+
+TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timings& timings,
+                        double useful_factor) {
+  TeamChoice choice;
+  choice.teams = std::max<std::size_t>(1, asked);
+  if (const std::optional<std::size_t> robots = endpoint_capacity(scenario)) {
+    const std::size_t room = std::max<std::size_t>(1, *robots / 2);  // two SOLL-Es a team
+    if (room < choice.teams) {
+      choice.teams = room;
+      choice.limit = TeamChoice::Limit::endpoints;
+      choice.held_back = (scenario.endpoints.empty() ? "the given base's rim holds endpoints for "
+                                                     : "the scenario lists endpoints for ") +
+                         std::to_string(room) + (room == 1 ? " team" : " teams");
+    }
+  }
+  if (useful_factor > 0 && !scenario.target.empty()) {
+    const BuildTimeBounds one = build_time_bounds(scenario, {}, 1, timings);
+    const double k_star = static_cast<double>(one.work) / static_cast<double>(std::max<std::int64_t>(1, one.depot));
+    const auto useful = static_cast<std::size_t>(std::max(1.0, std::ceil(useful_factor * k_star)));
+    if (useful < choice.teams) {
+      choice.teams = useful;
+      choice.limit = TeamChoice::Limit::depots;
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "beyond about %zu teams the %s the build, not the teams (k* = %.1f)", useful,
+                    scenario.depots.size() == 1 ? "depot binds" : "depots bind", k_star);
+      choice.held_back = text;
+    }
+  }
+  return choice;
 }
 
 double paper_baseline_steps(std::int64_t single_team_sorted, std::size_t teams) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
+#include <optional>
 #include <tuple>
 
 namespace voxplan::planning {
@@ -23,8 +25,11 @@ std::vector<Cell> ring(const BaseRectangle& b) {
 
 }  // namespace
 
-std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& structure,
-                                  std::size_t count) {
+namespace {
+
+// Up to `count` rim endpoints, in order around the ring.
+std::vector<Stance> rim_slots(const Scenario& scenario, const Structure& structure,
+                              std::size_t count) {
   const std::vector<Cell> cells = ring(scenario.base);
   std::vector<Stance> endpoints;
   auto usable = [&](const Cell& c) {
@@ -42,12 +47,33 @@ std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& str
       ++i;
     }
   }
+  return endpoints;
+}
+
+// The structure of the finished target on the scenario's base.
+Structure finished(const Scenario& scenario) {
+  Structure structure(scenario);
+  for (const Cell& c : scenario.target.cells()) structure.place(c);
+  return structure;
+}
+
+}  // namespace
+
+std::vector<Stance> rim_endpoints(const Scenario& scenario, const Structure& structure,
+                                  std::size_t count) {
+  std::vector<Stance> endpoints = rim_slots(scenario, structure, count);
   if (endpoints.size() < count) {
     throw IllFormedScenario("the base's rim holds " + std::to_string(endpoints.size()) +
                             " robot endpoints, " + std::to_string(count) +
                             " robots need a larger base");
   }
   return endpoints;
+}
+
+std::optional<std::size_t> endpoint_capacity(const Scenario& scenario) {
+  if (!scenario.endpoints.empty()) return scenario.endpoints.size();
+  if (!scenario.base_given) return std::nullopt;
+  return rim_slots(scenario, finished(scenario), std::numeric_limits<std::size_t>::max()).size();
 }
 
 std::vector<Stance> given_endpoints(const Scenario& scenario, const Structure& structure,
@@ -101,9 +127,7 @@ std::vector<Stance> robot_endpoints(const Scenario& scenario, const Structure& s
 
 Scenario site_for_robots(const Scenario& scenario, std::size_t robots) {
   if (!scenario.endpoints.empty()) {  // the user placed the robots: the site stays as given
-    Structure structure(scenario);
-    for (const Cell& c : scenario.target.cells()) structure.place(c);
-    given_endpoints(scenario, structure, robots);
+    given_endpoints(scenario, finished(scenario), robots);
     return scenario;
   }
   for (std::int32_t margin = kDefaultBaseMargin;; ++margin) {
@@ -112,10 +136,8 @@ Scenario site_for_robots(const Scenario& scenario, std::size_t robots) {
       site.base = default_base(scenario.target, margin);
       if (!scenario.depots_given) site.depots = default_depots(site.base, scenario.depots.size());
     }
-    Structure structure(site);
-    for (const Cell& c : site.target.cells()) structure.place(c);
     try {
-      rim_endpoints(site, structure, robots);
+      rim_endpoints(site, finished(site), robots);
       return site;
     } catch (const IllFormedScenario&) {
       if (scenario.base_given || margin > 4096) throw;

@@ -3,6 +3,7 @@
 // parallelise without changing a result.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -128,6 +129,39 @@ TEST(Construction, ACraneFallsBackToStancesInCellsStillToBeBuilt) {
   for (const OrderKind order : {OrderKind::paper, OrderKind::sorted})
     for (std::size_t teams = 1; teams <= 2; ++teams)
       expect_valid(s, build(s, teams, order), std::to_string(teams) + " teams");
+}
+
+// choose_teams: a given base holds only as many teams as its rim has endpoints for; beyond about
+// 3 k* teams only crowd the depots; with factor 0 every team the site has room for is used.
+TEST(Construction, ChooseTeamsHoldsBackWhatTheSiteCannotUse) {
+  Scenario block = scenario_of("block", testing::box(0, 0, 1, 6, 6, 6));
+  const Timings timings;
+  const BuildTimeBounds one = build_time_bounds(block, {}, 1, timings);
+  const double k_star = static_cast<double>(one.work) / static_cast<double>(one.depot);
+  const auto useful = static_cast<std::size_t>(std::ceil(3 * k_star));
+  TeamChoice c = choose_teams(block, 16, timings, 3.0);
+  EXPECT_EQ(c.teams, useful);
+  EXPECT_LT(c.teams, 16u);
+  EXPECT_EQ(c.limit, TeamChoice::Limit::depots);
+  EXPECT_NE(c.held_back.find("depot"), std::string::npos) << c.held_back;
+  c = choose_teams(block, 2, timings, 3.0);
+  EXPECT_EQ(c.teams, 2u);
+  EXPECT_EQ(c.limit, TeamChoice::Limit::none);
+  EXPECT_TRUE(c.held_back.empty());
+  c = choose_teams(block, 100, timings, 0);  // a defaulted base grows for any number
+  EXPECT_EQ(c.teams, 100u);
+  // A given base: exactly as many teams as its rim holds two endpoints for, and they build.
+  block.base_given = true;
+  const std::size_t rim = *endpoint_capacity(block);
+  EXPECT_EQ(rim_endpoints(block, Structure(block), rim).size(), rim);
+  EXPECT_THROW(rim_endpoints(block, Structure(block), rim + 1), IllFormedScenario);
+  c = choose_teams(block, 100, timings, 0);
+  EXPECT_EQ(c.teams, rim / 2);
+  EXPECT_EQ(c.limit, TeamChoice::Limit::endpoints);
+  EXPECT_THROW(site_for_robots(block, 2 * c.teams + 2), IllFormedScenario);
+  ConstructionOptions options;
+  options.teams = c.teams;
+  expect_valid(block, plan_construction(block, options), "every team the rim holds");
 }
 
 TEST(Construction, SameSeedSamePlan) {

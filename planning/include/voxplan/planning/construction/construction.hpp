@@ -98,6 +98,29 @@ struct ConstructionResult {
 ///         than one step; BuildStalled if the build cannot be finished.
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
 
+/// How many of the teams asked for a build takes (choose_teams), and why fewer.
+struct TeamChoice {
+  enum class Limit : std::uint8_t {
+    none,       ///< every team asked for
+    endpoints,  ///< the site has endpoints for no more
+    depots,     ///< more would only crowd the depots
+  };
+  std::size_t teams = 0;
+  Limit limit = Limit::none;
+  std::string held_back;  ///< empty if every team asked for is used, else the reason
+};
+
+/// The teams to build `scenario` with when `asked` are offered: no more than the site has
+/// endpoints for (endpoint_capacity: a given base or listed endpoints do not grow), and, if
+/// `useful_factor` > 0, no more than useful_factor · k*, rounded up, where k* = work / depot of
+/// build_time_bounds for one team: the team count from which the depots, not the teams, bind the
+/// lower bound. Beyond a few times k* extra teams only crowd the site — on the paper's block the
+/// best build has 8 teams (k* = 2.9), 16 take 29 % longer; the 1,000-voxel block builds in 6,062
+/// steps with 8 teams and in 7,918 with 32 (docs/results.md) — so 3 is the CLI's default. At least
+/// one team. O(n + base perimeter).
+TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timings& timings,
+                        double useful_factor);
+
 /// The paper's baseline of a build (§IV.A): the build time of one team on the sorted order,
 /// divided by the teams — "an estimated lower bound if none of the teams would interfere", not a
 /// true one (build_time_bounds is). `steps` is unset, and `unavailable` says why, when the sorted

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "voxplan/error.hpp"
@@ -17,6 +18,11 @@ class IllFormedScenario : public Error {
  public:
   using Error::Error;
 };
+
+/// How many SOLL-Es the site can give dedicated endpoints to: as many as the scenario lists, or
+/// with a given base as many as its rim holds (rim_endpoints); nullopt for a defaulted base, which
+/// grows to hold any number (site_for_robots). O(base perimeter + n).
+std::optional<std::size_t> endpoint_capacity(const Scenario& scenario);
 
 /// The dedicated endpoints of `count` SOLL-Es: flat stances on the outermost ring of the base,
 /// two base cells each, kept two cells away from the depot and from each other's cells, so every
