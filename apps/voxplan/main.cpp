@@ -501,6 +501,7 @@ struct BuildOptions {
   std::string claims = "ready";
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
+  double search_weight = 1.0;
   ModelOption model;
 
   /// The order and claim-rule names, from the library's tables.
@@ -529,6 +530,12 @@ struct BuildOptions {
                     "steps ahead of the depot freeing up that a cargo robot may set out")
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+    command
+        .add_option("--search-weight", search_weight,
+                    "weighted A*: paths at most W times the shortest, found with fewer expansions "
+                    "(docs/robot-model.md)")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 10.0));
     model.add_to(command);
   }
   planning::ConstructionOptions construction(std::size_t teams) const {
@@ -538,6 +545,7 @@ struct BuildOptions {
     o.claims = *planning::claim_rule_named(claims);
     o.seed = seed;
     o.depot_lead = depot_lead;
+    o.limits.heuristic_weight = o.trip_limits.heuristic_weight = search_weight;
     o.model = model.read();
     return o;
   }

@@ -36,6 +36,8 @@ constexpr std::size_t kQuickSearch = 10'000;
 constexpr int kCraneAttempts = 3;
 /// Claims a free team tries and sees undone before it waits for a change (see claim_first_ready).
 constexpr int kClaimAttempts = 3;
+/// Placements after which the landmark distances are recomputed (see LandmarkDistances).
+constexpr std::size_t kLandmarkRefresh = 16;
 
 /// How a search for one robot ended (docs/robot-model.md, "Never blocked for good").
 enum class SearchOutcome : std::uint8_t {
@@ -186,6 +188,11 @@ class Builder {
   SolleSpace solle_space_;
   CrawlerSpace crawler_space_;
   DepotPacers depot_;
+  // Moves from the depots' loading stances, the SOLL-E searches' landmark; recomputed every
+  // kLandmarkRefresh placements (see LandmarkDistances).
+  LandmarkDistances<SolleSpace> from_depots_;
+  std::size_t placed_since_landmark_ = 0;
+  void refresh_landmark();
   Plan plan_;
   std::vector<Team> teams_;
   std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
@@ -229,6 +236,7 @@ void Builder::set_up_teams() {
   }
   depot_ = DepotPacers(site_loading_stances(site_, structure_, options_.model.soll_e),
                        options_.depot_lead);
+  refresh_landmark();
 
   plan_.scenario = site_.name;
   plan_.base = site_.base;
@@ -678,7 +686,13 @@ void Builder::apply_placements_until(std::int64_t t) {
     placed_[v] = 1;
     ++epoch_;
     order_->placed(v);
+    if (++placed_since_landmark_ == kLandmarkRefresh) refresh_landmark();
   }
+}
+
+void Builder::refresh_landmark() {
+  from_depots_ = LandmarkDistances<SolleSpace>(solle_space_, depot_.loading_stances());
+  placed_since_landmark_ = 0;
 }
 
 // --- Searches and reservations ------------------------------------------------------------
@@ -725,7 +739,9 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   const SearchLimits& limits = request.goals.empty() ? options_.limits : options_.trip_limits;
   SearchLimits quick = limits;
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
-  leg.path = multi_label_astar(space, request, table, robot.id, quick);
+  const LandmarkDistances<Space>* landmark = nullptr;
+  if constexpr (std::is_same_v<Space, SolleSpace>) landmark = &from_depots_;
+  leg.path = multi_label_astar(space, request, table, robot.id, quick, landmark);
   expansions_ += leg.path.expansions;
   if (leg.path.status.code == PlannerStatus::expansion_limit &&
       limits.max_expansions > kQuickSearch) {
@@ -733,7 +749,7 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
       leg.outcome = SearchOutcome::walled_in;
       return leg;
     }
-    leg.path = multi_label_astar(space, request, table, robot.id, limits);
+    leg.path = multi_label_astar(space, request, table, robot.id, limits, landmark);
     expansions_ += leg.path.expansions;
   }
   // No path through space and time (the search covers all of time): not with these reservations.

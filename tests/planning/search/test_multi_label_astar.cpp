@@ -76,6 +76,30 @@ TEST(MultiLabelAStar, SingleRobotPathsAreShortest) {
   }
 }
 
+// Weighted A*: never shorter than the shortest path, at most w times as long (fewer expansions is
+// what it is for, measured on whole builds in docs/robot-model.md, not a property of each search).
+TEST(MultiLabelAStar, AWeightedSearchStaysWithinItsFactorOfTheShortestPath) {
+  BlockSite site;
+  const SolleSpace space{site.structure, {}};
+  const ReservationTable empty;
+  const std::vector<Stance> stances = all_stances(site.structure, {});
+  std::mt19937_64 rng(5);
+  SearchLimits weighted;
+  weighted.heuristic_weight = 1.5;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Stance from = stances[rng() % stances.size()], to = stances[rng() % stances.size()];
+    const auto distances = bfs(site.structure, from);
+    if (!distances.count(to)) continue;
+    const MultiLabelRequest<Stance> request{from, 0, {}, to};
+    const auto path = multi_label_astar(space, request, empty, 0, weighted);
+    ASSERT_TRUE(path.status) << path.status.to_string();
+    const int shortest = distances.at(to), length = static_cast<int>(path.poses.size()) - 1;
+    EXPECT_GE(length, shortest) << "trial " << trial;
+    EXPECT_LE(length, 1.5 * shortest) << "trial " << trial;
+    expect_feasible(space, path.poses);
+  }
+}
+
 TEST(MultiLabelAStar, StanceHeuristicIsAdmissibleAndConsistent) {
   BlockSite site;
   const std::vector<Stance> stances = all_stances(site.structure, {});
@@ -265,7 +289,8 @@ void expect_respects_reservations(const Space& space,
 // path respects every reservation.
 template <class Space>
 void check_against_step_by_step(const Space& space, const std::vector<typename Space::Pose>& poses,
-                                std::uint64_t seed) {
+                                std::uint64_t seed,
+                                const LandmarkDistances<Space>* landmark = nullptr) {
   using Pose = typename Space::Pose;
   std::mt19937_64 rng(seed);
   std::vector<Cell> cells;
@@ -303,7 +328,7 @@ void check_against_step_by_step(const Space& space, const std::vector<typename S
     if (rng() % 3 == 0)
       for (int k = 0; k < 3; ++k) request.park.push_back(poses[rng() % poses.size()]);
 
-    const auto path = multi_label_astar(space, request, table, 0);
+    const auto path = multi_label_astar(space, request, table, 0, {}, landmark);
     const std::int64_t expected = earliest_arrival_step_by_step(space, request, table, 0, 200);
     ASSERT_NE(path.status.code, PlannerStatus::expansion_limit) << "trial " << trial;
     ASSERT_EQ(static_cast<bool>(path.status), expected >= 0) << "trial " << trial;
@@ -343,6 +368,52 @@ TEST(MultiLabelAStar, SafeIntervalsArriveAsEarlyAsAStepByStepSearchSolle) {
     return far(s.a) || far(s.b);
   });
   check_against_step_by_step(space, stances, 22);
+}
+
+// Landmark distances are the breadth-first distances from the landmark set, and their bound never
+// exceeds the moves between two stances.
+TEST(LandmarkDistances, AreBreadthFirstDistancesAndBoundTheMovesBetweenAnyTwoStances) {
+  BlockSite site;
+  const SolleSpace space{site.structure, {}};
+  const std::vector<Stance> stances = all_stances(site.structure, {});
+  std::mt19937_64 rng(41);
+  const Stance landmark = stances[rng() % stances.size()];
+  const LandmarkDistances<SolleSpace> from(space, std::span<const Stance>(&landmark, 1));
+  const auto reference = bfs(site.structure, landmark);
+  EXPECT_EQ(from.size(), reference.size());
+  for (const auto& [s, d] : reference) ASSERT_EQ(from.to(s), d);
+  int exact = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Stance a = stances[rng() % stances.size()], b = stances[rng() % stances.size()];
+    const auto between = bfs(site.structure, a);
+    if (!between.count(b)) continue;
+    const std::vector<Stance> goal{b};
+    const int bound = LandmarkDistances<SolleSpace>::bound(from.to(a), from.goal_distances(goal));
+    ASSERT_LE(bound, between.at(b)) << "trial " << trial;
+    exact += bound == between.at(b);
+  }
+  EXPECT_GT(exact, 0);  // it is exact along shortest paths from the landmark
+  // Unknown poses give no bound.
+  EXPECT_EQ(LandmarkDistances<SolleSpace>::bound(-1, {3}), 0);
+  EXPECT_EQ(LandmarkDistances<SolleSpace>::bound(5, {-1}), 0);
+  EXPECT_EQ(LandmarkDistances<SolleSpace>::bound(5, {1, 4, 9}), 1);
+}
+
+// With landmark distances in the heuristic, the search still arrives exactly when the step-by-step
+// reference does.
+TEST(MultiLabelAStar, WithALandmarkSafeIntervalsStillArriveAsEarlyAsAStepByStepSearch) {
+  BlockSite site;
+  const SolleSpace space{site.structure, {}};
+  std::vector<Stance> stances = all_stances(site.structure, {});
+  std::erase_if(stances, [](const Stance& s) {
+    auto far = [](const Face& f) {
+      return f.cell.x < -1 || f.cell.y < -1 || f.cell.x > 3 || f.cell.y > 3;
+    };
+    return far(s.a) || far(s.b);
+  });
+  const std::vector<Stance> landmarks(stances.begin(), stances.begin() + 3);
+  const LandmarkDistances<SolleSpace> landmark(space, landmarks);
+  check_against_step_by_step(space, stances, 23, &landmark);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "voxplan/planning/search/landmark.hpp"
 #include "voxplan/planning/search/pose_space.hpp"
 #include "voxplan/planning/search/reservation_table.hpp"
 
@@ -79,6 +81,9 @@ struct MultiLabelPath {
 /// Limits of one search.
 struct SearchLimits {
   std::size_t max_expansions = 2'000'000;
+  /// Weighted A* (Pohl 1970): states are ordered by g + w · h, so with w > 1 the search looks at
+  /// fewer states and its arrival is at most w times the earliest one (w = 1: the earliest).
+  double heuristic_weight = 1.0;
 };
 
 namespace detail {
@@ -132,10 +137,12 @@ class MultiLabelAStar {
   using Request = MultiLabelRequest<Pose>;
   using Path = MultiLabelPath<Pose>;
 
-  /// A search for `robot` in `space` around `table`, using (and reusing) `memory`.
+  /// A search for `robot` in `space` around `table`, using (and reusing) `memory`; with
+  /// `landmark`, the heuristic also takes its bound (LandmarkDistances), which must outlive the
+  /// search.
   MultiLabelAStar(const Space& space, const ReservationTable& table, RobotId robot,
-                  SearchMemory<Pose>& memory)
-      : space_(space), table_(table), robot_(robot), memory_(memory) {}
+                  SearchMemory<Pose>& memory, const LandmarkDistances<Space>* landmark = nullptr)
+      : space_(space), table_(table), robot_(robot), memory_(memory), landmark_(landmark) {}
 
   /// Plans `request`: a path of minimum arrival time through its goals to its end, or the reason
   /// there is none (`status`).
@@ -148,6 +155,7 @@ class MultiLabelAStar {
       }
     }
     request_ = &request;
+    weight_ = std::max(1.0, limits.heuristic_weight);
     prepare_heuristic();
     memory_.nodes.clear();
     memory_.slots.assign(std::size_t{1} << 12, -1);
@@ -208,12 +216,17 @@ class MultiLabelAStar {
     const std::size_t goals = goal_count();
     single_end_.clear();
     if (request.park.empty()) single_end_.push_back(request.endpoint);
+    if (landmark_) {
+      landmark_goals_.resize(goals + 1);
+      for (std::size_t l = 0; l < goals; ++l)
+        landmark_goals_[l] = landmark_->goal_distances(request.goals[l].poses);
+      landmark_goals_[goals] = landmark_->goal_distances(ends());
+    }
     rest_.assign(goals + 1, 0);
     for (std::size_t l = goals; l-- > 0;) {
       const std::vector<Pose>& here = request.goals[l].poses;
       std::int64_t next = std::numeric_limits<int>::max();
-      const std::vector<Pose>& after = l + 1 < goals ? request.goals[l + 1].poses : ends();
-      for (const Pose& p : here) next = std::min<std::int64_t>(next, to_set(p, after));
+      for (const Pose& p : here) next = std::min<std::int64_t>(next, to_goal(p, l + 1));
       rest_[l] = request.goals[l].dwell + next + (l + 1 < goals ? rest_[l + 1] : 0);
     }
     ready_.assign(goals + 1, kNoTime);
@@ -229,10 +242,18 @@ class MultiLabelAStar {
     for (const Pose& q : set) best = std::min(best, space_.heuristic(p, q));
     return best;
   }
+  /// A lower bound on the moves from `p` to the poses of goal `label` (the end's if label ==
+  /// goal_count()): the space's heuristic to the nearest, or the landmark bound if larger.
+  std::int64_t to_goal(const Pose& p, std::size_t label) const {
+    const std::vector<Pose>& set = label == goal_count() ? ends() : request_->goals[label].poses;
+    const int pairwise = to_set(p, set);
+    if (!landmark_) return pairwise;
+    return std::max(pairwise,
+                    LandmarkDistances<Space>::bound(landmark_->to(p), landmark_goals_[label]));
+  }
   /// The static part of h: it depends on (pose, label) only (a wait inherits its parent's value).
   std::int64_t h(const Pose& p, std::size_t label) const {
-    return label == goal_count() ? to_set(p, ends())
-                                 : to_set(p, request_->goals[label].poses) + rest_[label];
+    return to_goal(p, label) + (label == goal_count() ? 0 : rest_[label]);
   }
   /// h at time t: no less than the wait the not_before of the goals still to come imposes.
   std::int64_t h_at(std::int64_t static_h, std::size_t label, std::int64_t t) const {
@@ -306,7 +327,11 @@ class MultiLabelAStar {
     *slot = static_cast<std::int64_t>(memory_.nodes.size());
     memory_.nodes.push_back({p, t, end, label, parent, value});
     const std::int64_t g = t - request_->start_time;
-    memory_.open.emplace_back(g + h_at(value, label, t), -g,
+    const std::int64_t estimate = h_at(value, label, t);
+    const std::int64_t weighted =
+        weight_ == 1.0 ? estimate
+                       : static_cast<std::int64_t>(std::ceil(weight_ * static_cast<double>(estimate)));
+    memory_.open.emplace_back(g + weighted, -g,
                               static_cast<std::int64_t>(memory_.nodes.size()) - 1);
     std::push_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
   }
@@ -359,6 +384,8 @@ class MultiLabelAStar {
   const ReservationTable& table_;
   RobotId robot_;
   SearchMemory<Pose>& memory_;
+  const LandmarkDistances<Space>* landmark_;
+  std::vector<std::vector<int>> landmark_goals_;  // by label: sorted landmark distances of the goal
   const Request* request_ = nullptr;
   std::vector<Pose> single_end_;
   std::vector<std::int64_t> rest_, ready_;
@@ -366,6 +393,7 @@ class MultiLabelAStar {
   std::vector<Pose> next_;
   std::size_t mask_ = 0;
   std::size_t states_ = 0;
+  double weight_ = 1.0;
 };
 
 /// Plans `request` for `robot` with MultiLabelAStar, with this thread's search memory for the
@@ -374,9 +402,10 @@ class MultiLabelAStar {
 template <PoseSpace Space>
 MultiLabelPath<typename Space::Pose> multi_label_astar(
     const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
-    const ReservationTable& table, RobotId robot, const SearchLimits& limits = {}) {
+    const ReservationTable& table, RobotId robot, const SearchLimits& limits = {},
+    const LandmarkDistances<Space>* landmark = nullptr) {
   thread_local SearchMemory<typename Space::Pose> memory;
-  return MultiLabelAStar<Space>(space, table, robot, memory).solve(request, limits);
+  return MultiLabelAStar<Space>(space, table, robot, memory, landmark).solve(request, limits);
 }
 
 }  // namespace voxplan::planning
