@@ -21,10 +21,12 @@ BuildOrder compute_build_order(const Configuration& configuration,
   if (!grounding.is_grounded()) {
     std::vector<Cell> cells;
     for (const VoxelId v : grounding.floating) cells.push_back(configuration.cell(v));
-    throw UnbuildableConfiguration(std::to_string(cells.size()) + " voxels in " +
-                                       std::to_string(grounding.floating_components) +
-                                       " parts are not connected to the base",
-                                   std::move(cells));
+    // The message first: the order in which arguments are evaluated is unspecified, and the
+    // cells are moved.
+    const std::string problem = std::to_string(cells.size()) + " voxels in " +
+                                std::to_string(grounding.floating_components) +
+                                " parts are not connected to the base";
+    throw UnbuildableConfiguration(problem, std::move(cells));
   }
 
   result.slices = build_slice_graph(configuration);

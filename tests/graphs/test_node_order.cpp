@@ -104,7 +104,10 @@ TEST(NodeOrder, FloatingVoxelsAreNamed) {
     FAIL() << "no exception";
   } catch (const UnbuildableConfiguration& e) {
     EXPECT_EQ(e.offending().size(), 2u);
-    EXPECT_NE(std::string(e.what()).find("not connected to the base"), std::string::npos);
+    // The count is of the voxels named (it read 0 when the cells were moved first).
+    EXPECT_NE(std::string(e.what()).find("2 voxels in 1 parts are not connected to the base"),
+              std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("(3, 3, 3)"), std::string::npos);
   }
 }
