@@ -138,22 +138,34 @@ void refuse_overwrite(const std::string& option, const std::string& out, const s
     throw UsageError(option + " " + out + " would overwrite the " + what);
 }
 
-/// A progress bar on stderr, drawn only when stderr is a terminal.
+/// A progress bar on stderr, drawn only when stderr is a terminal, at most ten times a second,
+/// with the time elapsed and the time to go, estimated from the fraction done so far.
 class ProgressBar {
  public:
   ProgressBar(const char* label, bool enabled)
-      : label_(label), enabled_(enabled && isatty(STDERR_FILENO)) {}
-  ~ProgressBar() {
+      : label_(label),
+        enabled_(enabled && isatty(STDERR_FILENO)),
+        started_(std::chrono::steady_clock::now()) {}
+  ~ProgressBar() { finish(); }
+  /// Ends the bar's line (the next output starts on a line of its own).
+  void finish() {
     if (drawn_) std::fputc('\n', stderr);
+    drawn_ = false;
   }
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
   void operator()(double fraction) {
     if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (drawn_ && fraction < 1 && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
     const int filled = static_cast<int>(fraction * 40);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled,
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%  %.0f s", label_, filled,
                  "########################################", 40 - filled, "",
-                 static_cast<int>(fraction * 100));
+                 static_cast<int>(fraction * 100), elapsed);
+    if (fraction > 0.02 && fraction < 1)
+      std::fprintf(stderr, ", about %.0f s to go ", elapsed * (1 - fraction) / fraction);
     std::fflush(stderr);
     drawn_ = true;
   }
@@ -162,6 +174,7 @@ class ProgressBar {
   const char* label_;
   bool enabled_;
   bool drawn_ = false;
+  std::chrono::steady_clock::time_point started_, last_;
 };
 
 // --- Option groups shared by several commands -----------------------------------------------
@@ -578,7 +591,7 @@ constexpr double kUsefulTeamsFactor = 3.0;
 struct PlanCommand {
   std::string scenario, plan_path, dot;
   std::size_t teams = 0;
-  bool all_teams = false, no_baseline = false;
+  bool all_teams = false, no_baseline = false, quiet = false;
   DepotsOption depots;
   BuildOptions build;
   MeshOptions mesh;
@@ -593,6 +606,7 @@ struct PlanCommand {
     c->add_flag("--all-teams", all_teams,
                 "use every team asked for, even beyond about 3 k* (docs/robot-model.md, \"How many "
                 "teams\"); a given base still holds only as many as its rim has endpoints for");
+    c->add_flag("--quiet", quiet, "no progress bar (drawn only when stderr is a terminal)");
     c->add_flag("--no-baseline", no_baseline,
                 "skip the paper's baseline (a one-team build in the sorted order, run after the "
                 "plan)");
@@ -618,9 +632,15 @@ struct PlanCommand {
                                                                       : "");
       options.teams = choice.teams;
     }
+    ProgressBar bar("plan", !quiet);
+    options.progress = [&bar](std::size_t placed, std::size_t total) {
+      bar(static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
+    };
     const auto [result, baseline] =
         refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
           auto built = planning::plan_construction(target, options);
+          options.progress = {};
+          bar.finish();
           planning::PaperBaseline base;
           if (no_baseline) {
             base.unavailable = "--no-baseline";

@@ -325,6 +325,7 @@ void Builder::claim_every_voxel() {
     apply_placements_until(now);
     if (try_claim(k, now)) {
       ++claimed;
+      if (options_.progress) options_.progress(claimed, cells_.size());
       free_at.emplace(teams_[k].cargo.available, k);
       for (const std::size_t waiting : idle) free_at.emplace(pending_.top().first, waiting);
       idle.clear();

@@ -164,6 +164,21 @@ TEST(Construction, ChooseTeamsHoldsBackWhatTheSiteCannotUse) {
   expect_valid(block, plan_construction(block, options), "every team the rim holds");
 }
 
+TEST(Construction, ReportsProgressClaimByClaim) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  ConstructionOptions options;
+  options.teams = 2;
+  std::vector<std::size_t> seen;
+  options.progress = [&](std::size_t claimed, std::size_t total) {
+    EXPECT_EQ(total, s.target.size());
+    seen.push_back(claimed);
+  };
+  const ConstructionResult r = plan_construction(s, options);
+  ASSERT_EQ(seen.size(), s.target.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], i + 1);
+  expect_valid(s, r, "with progress");
+}
+
 TEST(Construction, SameSeedSamePlan) {
   const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
   const auto a = build(s, 3, OrderKind::paper, 7), b = build(s, 3, OrderKind::paper, 7);

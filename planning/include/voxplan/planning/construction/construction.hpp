@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -50,6 +51,9 @@ struct ConstructionOptions {
   SearchLimits trip_limits{20'000};
   /// As in DeliveryOptions: how far ahead of the depot freeing up a cargo robot may set out.
   std::int64_t depot_lead = 8;
+  /// If set, called after each claim with the voxels claimed so far and the target's size (a
+  /// claim is planned in full, so claimed voxels are done planning), on the calling thread.
+  std::function<void(std::size_t claimed, std::size_t total)> progress;
 };
 
 /// The outcome of a build.
