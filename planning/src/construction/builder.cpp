@@ -36,7 +36,8 @@ constexpr std::size_t kQuickSearch = 10'000;
 constexpr int kCraneAttempts = 3;
 /// Claims a free team tries and sees undone before it waits for a change (see claim_first_ready).
 constexpr int kClaimAttempts = 3;
-/// Placements after which the landmark distances are recomputed (see LandmarkDistances).
+/// Placements after which the landmark distances are recomputed, at the least (see
+/// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
 
 /// How a search for one robot ended (docs/robot-model.md, "Never blocked for good").
@@ -191,7 +192,7 @@ class Builder {
   // Moves from the depots' loading stances, the SOLL-E searches' landmark; recomputed every
   // kLandmarkRefresh placements (see LandmarkDistances).
   LandmarkDistances<SolleSpace> from_depots_;
-  std::size_t placed_since_landmark_ = 0;
+  std::size_t placed_since_landmark_ = 0, placed_total_ = 0;
   void refresh_landmark();
   Plan plan_;
   std::vector<Team> teams_;
@@ -685,9 +686,12 @@ void Builder::apply_placements_until(std::int64_t t) {
     pending_.pop();
     structure_.place(cells_[v]);
     placed_[v] = 1;
+    ++placed_total_;
     ++epoch_;
     order_->placed(v);
-    if (++placed_since_landmark_ == kLandmarkRefresh) refresh_landmark();
+    // Every kLandmarkRefresh placements, and no more often than every 1/32 of those made so far,
+    // so the searches of the whole build cost O(n log n) (each is O(structure)).
+    if (++placed_since_landmark_ >= std::max(kLandmarkRefresh, placed_total_ / 32)) refresh_landmark();
   }
 }
 

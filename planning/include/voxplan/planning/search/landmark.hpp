@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "voxplan/planning/search/pose_space.hpp"
@@ -34,16 +33,17 @@ class LandmarkDistances {
   LandmarkDistances() = default;
   /// Breadth-first search of `space` from `landmarks`. O(poses reached · moves per pose).
   LandmarkDistances(const Space& space, std::span<const Pose> landmarks) {
+    slots_.assign(std::size_t{1} << 12, Slot{});
     std::vector<Pose> frontier, next, around;
     for (const Pose& p : landmarks)
-      if (distance_.emplace(p, 0).second) frontier.push_back(p);
+      if (insert(p, 0)) frontier.push_back(p);
     for (int d = 1; !frontier.empty(); ++d) {
       next.clear();
       for (const Pose& p : frontier) {
         around.clear();
         space.neighbours(p, around);
         for (const Pose& q : around)
-          if (distance_.emplace(q, d).second) next.push_back(q);
+          if (insert(q, d)) next.push_back(q);
       }
       frontier.swap(next);
     }
@@ -51,11 +51,15 @@ class LandmarkDistances {
 
   /// d(L, p), or -1 if p was not reached (not a pose of that graph, or in another part of it). O(1).
   int to(const Pose& p) const {
-    const auto it = distance_.find(p);
-    return it == distance_.end() ? -1 : it->second;
+    if (slots_.empty()) return -1;
+    for (std::size_t i = slot_index(p);; i = (i + 1) & (slots_.size() - 1)) {
+      const Slot& s = slots_[i];
+      if (s.distance < 0) return -1;
+      if (s.pose == p) return s.distance;
+    }
   }
   /// Poses reached.
-  std::size_t size() const { return distance_.size(); }
+  std::size_t size() const { return size_; }
 
   /// The landmark bound on the moves from p to the nearest of `goals`: min over goals g of
   /// |d(L, p) - d(L, g)|, from their distances `goal_distances` (sorted; see goal_distances);
@@ -80,7 +84,41 @@ class LandmarkDistances {
   }
 
  private:
-  std::unordered_map<Pose, int, typename Space::PoseHash> distance_;
+  // Open addressing, load <= 1/2: the look-up is on every search state's heuristic, where
+  // std::unordered_map cost 18 % of the planning time of a 10,000-voxel build.
+  struct Slot {
+    Pose pose{};
+    int distance = -1;  // -1: empty
+  };
+  std::size_t slot_index(const Pose& p) const {
+    auto h = static_cast<std::uint64_t>(typename Space::PoseHash{}(p));
+    h ^= h >> 33;
+    h *= 0xFF51AFD7ED558CCDULL;
+    h ^= h >> 33;
+    return static_cast<std::size_t>(h) & (slots_.size() - 1);
+  }
+  bool insert(const Pose& p, int distance) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    for (std::size_t i = slot_index(p);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (s.distance < 0) {
+        s = {p, distance};
+        ++size_;
+        return true;
+      }
+      if (s.pose == p) return false;
+    }
+  }
+  void grow() {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.distance >= 0) insert(s.pose, s.distance);
+  }
+
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
 };
 
 }  // namespace voxplan::planning
