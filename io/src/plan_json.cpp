@@ -1,5 +1,7 @@
 #include "voxplan/io/plan_json.hpp"
 
+#include <string_view>
+
 #include "json_common.hpp"
 
 namespace voxplan::io {
@@ -10,12 +12,6 @@ using planning::RobotKind;
 using planning::Role;
 
 namespace {
-
-Json cell_json(const geometry::Cell& c) { return Json::array({c.x, c.y, c.z}); }
-Json face_json(const geometry::Face& f) {
-  const geometry::Cell n = geometry::offset(f.normal);
-  return {{"cell", cell_json(f.cell)}, {"normal", cell_json(n)}};
-}
 
 geometry::Face face_of(const Json& j, const std::string& path, const std::string& source) {
   const geometry::Cell cell =
@@ -35,50 +31,86 @@ std::int64_t integer(const Json& j, const std::string& path, const std::string& 
 
 }  // namespace
 
+// Written as it goes, not built as a document first: a plan is one pose per robot and step, and a
+// JSON tree of it took ten times the file's size (145 MB for a 1,000-voxel build, 463 MB for 2,890).
+// The bytes are what nlohmann::json's dump() gives for the same document: no spaces, the keys of
+// every object in sorted order.
 void write_plan_json(std::ostream& out, const planning::Plan& plan) {
-  Json doc;
-  doc["scenario"] = plan.scenario;
-  doc["makespan"] = plan.makespan;
-  doc["base"] = {{"min", {plan.base.min.x, plan.base.min.y}},
-                 {"max", {plan.base.max.x, plan.base.max.y}}};
-  if (!plan.depots.empty()) doc["depot"] = {plan.depots.front().x, plan.depots.front().y};
-  Json depots = Json::array();
-  for (const planning::BaseCell& d : plan.depots) depots.push_back({d.x, d.y});
-  doc["depots"] = std::move(depots);
-  doc["timings"] = {{"move", plan.timings.move},
-                    {"load", plan.timings.load},
-                    {"handoff", plan.timings.handoff},
-                    {"bolt", plan.timings.bolt}};
-  doc["prebuilt"] = plan.prebuilt;
-  Json robots = Json::array();
-  for (const planning::RobotTrajectory& r : plan.robots) {
-    Json poses = Json::array();
-    if (r.kind == RobotKind::soll_e) {
-      for (const planning::Stance& s : r.stances)
-        poses.push_back({{"feet", Json::array({face_json(s.a), face_json(s.b)})}});
-    } else {
-      for (const geometry::Cell& c : r.cells) poses.push_back({{"cell", cell_json(c)}});
+  auto cell = [&](const geometry::Cell& c) { out << '[' << c.x << ',' << c.y << ',' << c.z << ']'; };
+  auto face = [&](const geometry::Face& f) {
+    out << "{\"cell\":";
+    cell(f.cell);
+    out << ",\"normal\":";
+    cell(geometry::offset(f.normal));
+    out << '}';
+  };
+  auto text = [&](std::string_view s) { out << Json(std::string(s)).dump(); };
+  out << "{\"base\":{\"max\":[" << plan.base.max.x << ',' << plan.base.max.y << "],\"min\":["
+      << plan.base.min.x << ',' << plan.base.min.y << "]}";
+  if (!plan.depots.empty())
+    out << ",\"depot\":[" << plan.depots.front().x << ',' << plan.depots.front().y << ']';
+  out << ",\"depots\":[";
+  for (std::size_t i = 0; i < plan.depots.size(); ++i)
+    out << (i ? "," : "") << '[' << plan.depots[i].x << ',' << plan.depots[i].y << ']';
+  out << "],\"events\":[";
+  for (std::size_t i = 0; i < plan.events.size(); ++i) {
+    const PlanEvent& e = plan.events[i];
+    out << (i ? ",{" : "{");
+    if (e.cell) {
+      out << "\"cell\":";
+      cell(*e.cell);
+      out << ',';
     }
-    robots.push_back({{"id", r.id},
-                      {"kind", std::string(planning::to_string(r.kind))},
-                      {"role", std::string(planning::to_string(r.role))},
-                      {"team", r.team ? Json(*r.team) : Json(nullptr)},
-                      {"poses", std::move(poses)}});
-  }
-  doc["robots"] = std::move(robots);
-  Json events = Json::array();
-  for (const PlanEvent& e : plan.events) {
-    Json j = {{"t", e.t}, {"type", std::string(planning::to_string(e.type))}};
+    if (e.type != PlanEvent::place) out << "\"robot\":" << e.robot << ',';
+    out << "\"t\":" << e.t;
     if (e.type == PlanEvent::place) {
-      j["team"] = e.team ? Json(*e.team) : Json(nullptr);
-    } else {
-      j["robot"] = e.robot;
+      out << ",\"team\":";
+      if (e.team) {
+        out << *e.team;
+      } else {
+        out << "null";
+      }
     }
-    if (e.cell) j["cell"] = cell_json(*e.cell);
-    events.push_back(std::move(j));
+    out << ",\"type\":";
+    text(planning::to_string(e.type));
+    out << '}';
   }
-  doc["events"] = std::move(events);
-  out << doc.dump() << "\n";
+  out << "],\"makespan\":" << plan.makespan << ",\"prebuilt\":" << (plan.prebuilt ? "true" : "false")
+      << ",\"robots\":[";
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    const planning::RobotTrajectory& r = plan.robots[i];
+    out << (i ? ",{" : "{") << "\"id\":" << r.id << ",\"kind\":";
+    text(planning::to_string(r.kind));
+    out << ",\"poses\":[";
+    if (r.kind == RobotKind::soll_e) {
+      for (std::size_t k = 0; k < r.stances.size(); ++k) {
+        out << (k ? ",{" : "{") << "\"feet\":[";
+        face(r.stances[k].a);
+        out << ',';
+        face(r.stances[k].b);
+        out << "]}";
+      }
+    } else {
+      for (std::size_t k = 0; k < r.cells.size(); ++k) {
+        out << (k ? ",{" : "{") << "\"cell\":";
+        cell(r.cells[k]);
+        out << '}';
+      }
+    }
+    out << "],\"role\":";
+    text(planning::to_string(r.role));
+    out << ",\"team\":";
+    if (r.team) {
+      out << *r.team;
+    } else {
+      out << "null";
+    }
+    out << '}';
+  }
+  out << "],\"scenario\":";
+  text(plan.scenario);
+  out << ",\"timings\":{\"bolt\":" << plan.timings.bolt << ",\"handoff\":" << plan.timings.handoff
+      << ",\"load\":" << plan.timings.load << ",\"move\":" << plan.timings.move << "}}\n";
 }
 
 planning::Plan parse_plan(const std::string& text, const std::string& source) {
