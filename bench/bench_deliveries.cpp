@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       options.depot_lead = lead;
       planning::DeliveryStats stats;
       const planning::Plan plan = planning::plan_deliveries(scenario, options, &stats);
-      const bool valid = static_cast<bool>(planning::verify_plan(scenario, plan));
+      const bool valid = static_cast<bool>(planning::verify_plan(
+          scenario, plan, planning::PlanExpectations{{}, planning::PlanMode::deliveries}));
       const double rate = static_cast<double>(stats.expansions) / stats.planning_seconds;
       std::printf("%7zu %6d %6lld | %9lld %9.3fs %12zu %14.0f | %s\n", robots, 20,
                   static_cast<long long>(lead), static_cast<long long>(plan.makespan),

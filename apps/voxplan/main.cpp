@@ -867,6 +867,7 @@ struct DeliveriesCommand {
 
 struct VerifyPlanCommand {
   std::string scenario, plan_path;
+  bool deliveries = false;
   ModelOption model;
   MeshOptions mesh;
 
@@ -875,6 +876,8 @@ struct VerifyPlanCommand {
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
     c->add_option("PLAN_JSON", plan_path, "the plan (voxplan plan --plan, deliveries --plan)")
         ->required();
+    c->add_flag("--deliveries", deliveries,
+                "the plan is a delivery run (voxplan deliveries), not a construction");
     model.add_to(*c);
     mesh.add_to(*c);
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
@@ -883,7 +886,11 @@ struct VerifyPlanCommand {
   int run() const {
     const planning::Scenario target = mesh.read(scenario);
     const planning::Plan plan = io::read_plan(plan_path);
-    const planning::PlanVerdict verdict = planning::verify_plan(target, plan, model.read().soll_e);
+    // The model and the mode are the caller's: nothing the plan says about itself is trusted.
+    const planning::PlanExpectations expected{
+        model.read(),
+        deliveries ? planning::PlanMode::deliveries : planning::PlanMode::construction};
+    const planning::PlanVerdict verdict = planning::verify_plan(target, plan, expected);
     std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
               << plan.events.size() << " events\n";
     std::cout << (verdict ? "verdict: valid\n"

@@ -283,9 +283,14 @@ TEST(Cli, DeliveriesWriteAPlanThatVerifyPlanAccepts) {
   const CommandResult r = voxplan("deliveries " + example("block_6x6x6.json") + " --robots 3 --tasks 2 --seed 4 --plan " + plan);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* line : {"makespan:", "expansions/s", "wrote"}) EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
-  const CommandResult ok = voxplan("verify-plan " + example("block_6x6x6.json") + " " + plan);
+  const CommandResult ok =
+      voxplan("verify-plan " + example("block_6x6x6.json") + " " + plan + " --deliveries");
   EXPECT_EQ(ok.exit_code, 0) << ok.out;
   EXPECT_NE(ok.out.find("verdict: valid"), std::string::npos);
+  // The mode is the caller's: checked as a construction, a delivery run is refused.
+  const CommandResult as_build = voxplan("verify-plan " + example("block_6x6x6.json") + " " + plan);
+  EXPECT_EQ(as_build.exit_code, 1) << as_build.out;
+  EXPECT_NE(as_build.out.find("INVALID (contract)"), std::string::npos) << as_build.out;
   // Tamper: drop the first load event, so a hand-off has no voxel.
   std::string text = slurp(plan);
   const auto load = text.find("\"type\":\"load\"");
@@ -293,7 +298,8 @@ TEST(Cli, DeliveriesWriteAPlanThatVerifyPlanAccepts) {
   const auto start = text.rfind('{', load), end = text.find('}', load);
   text.erase(start, end - start + 2);  // the event and its comma
   const std::string broken = write_temp("broken.json", text);
-  const CommandResult bad = voxplan("verify-plan " + example("block_6x6x6.json") + " " + broken);
+  const CommandResult bad =
+      voxplan("verify-plan " + example("block_6x6x6.json") + " " + broken + " --deliveries");
   EXPECT_EQ(bad.exit_code, 1) << bad.out << bad.err;
   EXPECT_NE(bad.out.find("INVALID"), std::string::npos) << bad.out;
 }
@@ -354,7 +360,7 @@ TEST(Cli, PlanAndDeliveriesWithSeveralDepots) {
   const CommandResult d =
       voxplan("deliveries " + scenario + " --robots 6 --tasks 2 --depots 2 --plan " + plan);
   ASSERT_EQ(d.exit_code, 0) << d.err;
-  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan + " --deliveries").exit_code, 0);
   const std::string listed =
       write_temp("listed.json", R"({"voxels": [[0,0,1]], "depots": [[-4, 0], [4, 0]]})");
   expect_bad_input("plan " + listed + " --teams 1 --depots 3", "lists its own depots");
@@ -443,7 +449,11 @@ TEST(Cli, PlanTakesARobotModel) {
       voxplan("plan " + scenario + " --teams 1 --robot-model " + model + " --plan " + plan);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(slurp(plan).find("\"load\":6"), std::string::npos);
-  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan + " --robot-model " + model).exit_code, 0);
+  // The verifier takes the timings from the caller: with the default model this plan is refused.
+  const CommandResult v = voxplan("verify-plan " + scenario + " " + plan);
+  EXPECT_EQ(v.exit_code, 1) << v.out;
+  EXPECT_NE(v.out.find("not the robot model's"), std::string::npos) << v.out;
   expect_bad_input("plan " + scenario + " --teams 1 --robot-model " +
                        write_temp("bad.json", R"({"timings": {"move": 3}})"),
                    "timings.move must be 1");

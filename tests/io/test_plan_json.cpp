@@ -68,7 +68,8 @@ TEST(PlanJson, ADeliveryPlanRoundTrips) {
   const Plan plan = planning::plan_deliveries(scenario, {3, 2, 5, {}, {}});
   const Plan read = round_trip(plan);
   expect_same(plan, read);
-  EXPECT_TRUE(planning::verify_plan(scenario, read));
+  EXPECT_TRUE(planning::verify_plan(scenario, read,
+                                    planning::PlanExpectations{{}, planning::PlanMode::deliveries}));
 }
 
 TEST(PlanJson, MalformedPlansNameTheProblem) {

@@ -91,8 +91,9 @@ PlanVerdict fault(PlanFault kind, std::int64_t t, std::initializer_list<RobotId>
   return verdict;
 }
 
-constexpr std::array<std::pair<PlanFault, std::string_view>, 11> kFaultNames{{
+constexpr std::array<std::pair<PlanFault, std::string_view>, 12> kFaultNames{{
     {PlanFault::none, "none"},
+    {PlanFault::contract, "contract"},
     {PlanFault::malformed, "malformed"},
     {PlanFault::pose, "pose"},
     {PlanFault::move, "move"},
@@ -115,15 +116,17 @@ namespace {
 /// returns the first fault of its rules, or a valid verdict.
 class PlanChecker {
  public:
-  PlanChecker(const Scenario& scenario, const Plan& plan, const SolleModel& model)
+  PlanChecker(const Scenario& scenario, const Plan& plan, const PlanExpectations& expected)
       : scenario_(scenario),
         plan_(plan),
-        model_(model),
+        expected_(expected),
+        model_(expected.model.soll_e),
         structure_(scenario, plan),
         steps_(plan.makespan + 1) {}
 
   PlanVerdict check() {
-    PlanVerdict verdict = lengths();
+    PlanVerdict verdict = contract();
+    if (verdict) verdict = lengths();
     if (verdict) verdict = poses_and_moves();
     if (verdict) verdict = conflicts();
     if (verdict) verdict = events();
@@ -132,6 +135,70 @@ class PlanChecker {
   }
 
  private:
+  // The plan against what the caller expects; nothing here is taken from the plan itself.
+  PlanVerdict contract() const {
+    auto broken = [](const std::string& what) {
+      PlanVerdict v;
+      v.fault = PlanFault::contract;
+      v.message = what;
+      return v;
+    };
+    const Timings& t = plan_.timings;
+    const Timings& want = expected_.model.timings;
+    if (t.move != want.move || t.load != want.load || t.handoff != want.handoff ||
+        t.bolt != want.bolt)
+      return broken("the plan's timings (move " + std::to_string(t.move) + ", load " +
+                    std::to_string(t.load) + ", hand-off " + std::to_string(t.handoff) +
+                    ", bolt " + std::to_string(t.bolt) + ") are not the robot model's");
+    const bool construction = expected_.mode == PlanMode::construction;
+    if (plan_.prebuilt == construction)
+      return broken(construction ? "a construction plan cannot start with the target prebuilt"
+                                 : "a delivery plan starts with the target prebuilt");
+    const BaseRectangle& base = plan_.base;
+    if (scenario_.base_given ? !(base.min == scenario_.base.min && base.max == scenario_.base.max)
+                             : !(base.contains(scenario_.base.min.x, scenario_.base.min.y) &&
+                                 base.contains(scenario_.base.max.x, scenario_.base.max.y)))
+      return broken(scenario_.base_given ? "the plan's base is not the scenario's"
+                                         : "the plan's base does not hold the scenario's default base");
+    if (scenario_.depots_given ? plan_.depots != scenario_.depots : plan_.depots.empty())
+      return broken(scenario_.depots_given ? "the plan's depots are not the scenario's"
+                                           : "the plan has no depot");
+    for (const BaseCell& d : plan_.depots)
+      if (!base.contains(d.x, d.y))
+        return broken("depot [" + std::to_string(d.x) + ", " + std::to_string(d.y) +
+                      "] is not a cell of the base");
+    std::set<RobotId> ids;
+    for (const RobotTrajectory& r : plan_.robots)
+      if (!ids.insert(r.id).second)
+        return broken("two robots share the id " + std::to_string(r.id));
+    if (!construction) return {};
+    // Teams: one cargo SOLL-E, one crane SOLL-E, one bolter MMIC-I each.
+    std::map<int, std::array<int, 3>> members;
+    for (const RobotTrajectory& r : plan_.robots) {
+      const bool fits = r.team && r.role != Role::free &&
+                        (r.kind == RobotKind::mmic_i) == (r.role == Role::bolter);
+      if (!fits)
+        return broken("robot " + std::to_string(r.id) +
+                      " is not a team's cargo SOLL-E, crane SOLL-E or bolter MMIC-I");
+      ++members[*r.team][static_cast<std::size_t>(r.role)];
+    }
+    for (const auto& [team, count] : members)
+      if (count != std::array<int, 3>{1, 1, 1})
+        return broken("team " + std::to_string(team) +
+                      " is not one cargo robot, one crane and one bolter");
+    std::size_t placed = 0;
+    for (const PlanEvent& e : plan_.events) {
+      if (e.type != PlanEvent::place) continue;
+      ++placed;
+      if (!e.team || !members.count(*e.team))
+        return broken("a placement at step " + std::to_string(e.t) + " names no team of the plan");
+    }
+    if (placed != scenario_.target.size())
+      return broken("the plan places " + std::to_string(placed) + " voxels of a target of " +
+                    std::to_string(scenario_.target.size()));
+    return {};
+  }
+
   // Every trajectory has one pose per step.
   PlanVerdict lengths() const {
     for (const RobotTrajectory& robot : plan_.robots) {
@@ -384,6 +451,7 @@ class PlanChecker {
 
   const Scenario& scenario_;
   const Plan& plan_;
+  const PlanExpectations& expected_;
   const SolleModel& model_;
   const Occupancy structure_;
   const std::int64_t steps_;
@@ -395,8 +463,9 @@ class PlanChecker {
 
 }  // namespace
 
-PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan, const SolleModel& model) {
-  return PlanChecker(scenario, plan, model).check();
+PlanVerdict verify_plan(const Scenario& scenario, const Plan& plan,
+                        const PlanExpectations& expected) {
+  return PlanChecker(scenario, plan, expected).check();
 }
 
 }  // namespace voxplan::planning

@@ -11,6 +11,8 @@ namespace voxplan::planning {
 using geometry::Cell;
 namespace {
 
+const PlanExpectations kDeliveries{{}, PlanMode::deliveries};
+
 Scenario block() {
   return make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)));
 }
@@ -23,7 +25,7 @@ TEST(Deliveries, PlansOnManySeedsPassTheVerifier) {
   const Scenario s = block();
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const Plan plan = plan_deliveries(s, {3 + seed % 4, 3, seed, {}, {}});
-    const PlanVerdict verdict = verify_plan(s, plan);
+    const PlanVerdict verdict = verify_plan(s, plan, kDeliveries);
     ASSERT_TRUE(verdict) << "seed " << seed << ": " << verdict.message;
     EXPECT_EQ(plan.events.size(), 2 * plan.robots.size() * 3);
     EXPECT_GT(plan.makespan, 0);
@@ -44,7 +46,7 @@ TEST(Deliveries, ADefaultBaseGrowsForManyRobotsAGivenOneDoesNot) {
       plan_deliveries(block(), {20, 1, 5, {}, {}});  // more robots than the default rim holds
   EXPECT_EQ(many.robots.size(), 20u);
   EXPECT_GT(many.base.max.x, 9);
-  EXPECT_TRUE(verify_plan(block(), many));
+  EXPECT_TRUE(verify_plan(block(), many, kDeliveries));
   const Scenario given =
       make_scenario("given", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)),
                     BaseRectangle{{-4, -4}, {9, 9}});
@@ -56,7 +58,7 @@ TEST(Deliveries, UsesTheEndpointsTheScenarioLists) {
   const Scenario s = make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)),
                                    std::nullopt, {}, listed);
   const Plan plan = plan_deliveries(s, {3, 2, 1, {}, {}});
-  ASSERT_TRUE(verify_plan(s, plan));
+  ASSERT_TRUE(verify_plan(s, plan, kDeliveries));
   for (std::size_t r = 0; r < 3; ++r) {
     const auto cells = stance_cells(plan.robots[r].stances.front());
     EXPECT_NE(std::find(cells.begin(), cells.end(), Cell{listed[r].x, listed[r].y, 1}),

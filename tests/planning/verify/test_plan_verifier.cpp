@@ -12,6 +12,8 @@ using geometry::Cell;
 using geometry::Direction;
 namespace {
 
+const PlanExpectations kDeliveries{{}, PlanMode::deliveries};
+
 Scenario block() {
   return make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)));
 }
@@ -30,14 +32,14 @@ class BrokenPlans : public ::testing::Test {
   Scenario scenario = block();
   Plan plan = small_plan(3);
   void expect_refused(const Plan& broken, PlanFault rule, const std::string& fault) {
-    const PlanVerdict v = verify_plan(scenario, broken);
+    const PlanVerdict v = verify_plan(scenario, broken, kDeliveries);
     EXPECT_FALSE(v);
     EXPECT_EQ(v.fault, rule) << to_string(v.fault) << ": " << v.message;
     EXPECT_NE(v.message.find(fault), std::string::npos) << v.message;
   }
 };
 
-TEST_F(BrokenPlans, ValidAsPlanned) { EXPECT_TRUE(verify_plan(scenario, plan)); }
+TEST_F(BrokenPlans, ValidAsPlanned) { EXPECT_TRUE(verify_plan(scenario, plan, kDeliveries)); }
 
 TEST_F(BrokenPlans, Collision) {
   Plan broken = plan;
@@ -92,8 +94,9 @@ TEST_F(BrokenPlans, RobotThatNeverReturns) {
   expect_refused(broken, PlanFault::endpoint, "does not end at its endpoint");
 }
 
-TEST_F(BrokenPlans, VoxelPushedIntoAGap) {
-  // A construction plan without robots whose placements close a unit-wide gap.
+TEST_F(BrokenPlans, PlacementsByNoTeamAreRefused) {
+  // A construction plan without robots (whose placements would also close a unit-wide gap): no
+  // placement without a team of the plan.
   const Scenario row =
       make_scenario("row", geometry::Configuration({{0, 0, 1}, {1, 0, 1}, {2, 0, 1}}));
   Plan broken;
@@ -105,7 +108,8 @@ TEST_F(BrokenPlans, VoxelPushedIntoAGap) {
                    {2, PlanEvent::place, 0, std::nullopt, Cell{1, 0, 1}}};
   const PlanVerdict v = verify_plan(row, broken);
   EXPECT_FALSE(v);
-  EXPECT_NE(v.message.find("unit-wide gap"), std::string::npos) << v.message;
+  EXPECT_EQ(v.fault, PlanFault::contract);
+  EXPECT_NE(v.message.find("names no team"), std::string::npos) << v.message;
 }
 
 TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
@@ -120,7 +124,10 @@ TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
   const Stance beside = Stance::of({{4, 3, 0}, Direction::plus_z}, {{5, 3, 0}, Direction::plus_z});
   crane.stances = {beside, beside};
   RobotTrajectory bolter{1, RobotKind::mmic_i, Role::bolter, 0, {}, {{3, 3, 0}, {3, 3, 0}}};
-  plan.robots = {crane, bolter};
+  RobotTrajectory cargo{2, RobotKind::soll_e, Role::cargo, 0, {}, {}};
+  const Stance apart = Stance::of({{0, 3, 0}, Direction::plus_z}, {{1, 3, 0}, Direction::plus_z});
+  cargo.stances = {apart, apart};
+  plan.robots = {crane, bolter, cargo};
   plan.events = {{1, PlanEvent::place, 0, 0, Cell{3, 3, 1}}};
   const PlanVerdict no_handoff = verify_plan(one, plan);
   EXPECT_FALSE(no_handoff);
@@ -185,6 +192,68 @@ TEST(PlanVerifier, RejectsBrokenBuilds) {
     bolter.cells[static_cast<std::size_t>(place->t - 1)] = bolter.cells.front();
     EXPECT_FALSE(verify_plan(r.site, broken));
   }
+}
+
+// The contract: each rule broken alone in a valid construction plan, and a valid delivery plan
+// checked as the wrong mode.
+TEST(PlanVerifier, TakesTheModelAndTheModeFromTheCallerNotThePlan) {
+  const auto r = build_block(testing::box(0, 0, 1, 2, 2, 1), 2);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  auto expect_contract = [&](const Plan& broken, const std::string& what,
+                             const PlanExpectations& expected = {}) {
+    const PlanVerdict v = verify_plan(r.site, broken, expected);
+    EXPECT_EQ(v.fault, PlanFault::contract) << what << ": " << v.message;
+    EXPECT_NE(v.message.find(what), std::string::npos) << v.message;
+  };
+  Plan broken = r.plan;
+  broken.timings.bolt = -1;  // the plan's own timings say bolting takes no time at all
+  expect_contract(broken, "not the robot model's");
+  RobotModel slow;
+  slow.timings.bolt = 4;  // the caller's robots bolt slower than the plan assumed
+  expect_contract(r.plan, "not the robot model's", {slow, PlanMode::construction});
+  broken = r.plan;
+  broken.prebuilt = true;
+  expect_contract(broken, "cannot start with the target prebuilt");
+  expect_contract(r.plan, "a delivery plan starts with the target prebuilt", kDeliveries);
+  broken = r.plan;
+  broken.robots[4].id = broken.robots[1].id;
+  expect_contract(broken, "share the id");
+  broken = r.plan;
+  broken.robots.pop_back();  // team 1 without its bolter
+  expect_contract(broken, "team 1 is not one cargo robot, one crane and one bolter");
+  broken = r.plan;
+  broken.robots[2].kind = RobotKind::soll_e;  // a bolter that is a SOLL-E
+  broken.robots[2].stances.assign(broken.robots[2].cells.size(), broken.robots[0].stances[0]);
+  expect_contract(broken, "is not a team's cargo SOLL-E");
+  broken = r.plan;
+  for (PlanEvent& e : broken.events)
+    if (e.type == PlanEvent::place) e.team = 7;
+  expect_contract(broken, "names no team of the plan");
+  broken = r.plan;
+  broken.events.erase(std::find_if(broken.events.begin(), broken.events.end(),
+                                   [](const PlanEvent& e) { return e.type == PlanEvent::place; }));
+  expect_contract(broken, "places 3 voxels of a target of 4");
+  broken = r.plan;
+  broken.depots = {{broken.base.max.x + 3, 0}};
+  expect_contract(broken, "is not a cell of the base");
+  broken = r.plan;
+  broken.base.max.x -= 2;  // smaller than the scenario's default base
+  expect_contract(broken, "does not hold the scenario's default base");
+  Scenario given = r.site;
+  given.base_given = given.depots_given = true;
+  broken = r.plan;
+  broken.base.max.x += 1;
+  const PlanVerdict other_base = verify_plan(given, broken);
+  EXPECT_NE(other_base.message.find("not the scenario's"), std::string::npos) << other_base.message;
+  broken = r.plan;
+  broken.depots = {{broken.base.min.x, broken.base.min.y}};
+  const PlanVerdict other_depot = verify_plan(given, broken);
+  EXPECT_NE(other_depot.message.find("depots are not the scenario's"), std::string::npos)
+      << other_depot.message;
+  // And a delivery plan is no construction.
+  const Plan deliveries = small_plan(3);
+  EXPECT_TRUE(verify_plan(block(), deliveries, kDeliveries));
+  EXPECT_EQ(verify_plan(block(), deliveries).fault, PlanFault::contract);
 }
 
 }  // namespace

@@ -1,0 +1,196 @@
+#!/usr/bin/python3
+"""The scaling benchmark (docs/results.md, "Scaling"): `voxplan plan` on blocks and voxelised
+meshes of 10^3 to 10^5 voxels with 8, 32 and 100 teams and 1 and 4 depots, each in its own process,
+recording planning seconds (wall and CPU), peak memory (the child's maximum resident set), the build
+time against the lower bound, searches, searches given up and A* expansions; and, with --plot, a
+log-log figure of planning time against voxels with the growth exponent of each series (a least-
+squares fit of log time on log voxels). Every plan up to --verify-up-to voxels is checked with
+`voxplan verify-plan`.
+
+A case that runs past --timeout is stopped and recorded as such ("timeout"), so the table says how
+far the planner gets on this machine; a case is skipped when a smaller one of its series timed out.
+
+    /usr/bin/python3 bench/scaling.py [--voxplan build/apps/voxplan] [--csv docs/scaling.csv]
+        [--sizes 1000,10000,30000,100000] [--teams 8,32,100] [--depots 1,4] [--timeout 900]
+        [--meshes build/tests/data/cgal] [--plot docs/figures/scaling.png]
+
+`plan` runs with --all-teams (the benchmark measures the team counts asked for) and --no-baseline.
+Needs Debian's python3-matplotlib for --plot.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+FIELDS = ["target", "kind", "voxels", "teams", "depots", "status", "wall_seconds", "cpu_seconds",
+          "peak_mb", "makespan", "lower_bound", "searches", "gave_up", "expansions", "verified"]
+
+
+def block(size):
+    """A block of about `size` voxels, 10 layers high on a square footprint."""
+    side = max(1, round(math.sqrt(size / 10)))
+    return f"block{side}x{side}x10", [[x, y, z] for z in range(1, 11) for y in range(side)
+                                     for x in range(side)]
+
+
+# The bunny (y-up) at the resolution that gives about each size (measured: 24 -> 2,782 voxels;
+# the count grows as the cube of the resolution).
+def bunny_resolution(size):
+    return round(24 * (size / 2782) ** (1 / 3))
+
+
+def run_case(voxplan, scenario, teams, depots, timeout, plan_path, directory):
+    """Runs one plan in its own process; returns the row's measured fields (the child's own CPU
+    time and peak resident set, from wait4)."""
+    command = [voxplan, "plan", str(scenario), "--teams", str(teams), "--depots", str(depots),
+               "--all-teams", "--no-baseline", "--plan", str(plan_path)]
+    out_path, err_path = Path(directory) / "out.txt", Path(directory) / "err.txt"
+    started = time.time()
+    with open(out_path, "w") as out_file, open(err_path, "w") as err_file:
+        child = subprocess.Popen(command, stdout=out_file, stderr=err_file, start_new_session=True)
+        status = None
+        while True:
+            pid, code, usage = os.wait4(child.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.time() - started > timeout and status is None:
+                os.killpg(child.pid, signal.SIGKILL)
+                status = "timeout"
+            time.sleep(0.2)
+    wall = time.time() - started
+    out, err = out_path.read_text(), err_path.read_text()
+    if status is None:
+        code = os.waitstatus_to_exitcode(code)
+        status = "ok" if code == 0 else f"exit {code}: {err.strip()[:80]}"
+    row = {"status": status, "wall_seconds": f"{wall:.1f}",
+           "cpu_seconds": f"{usage.ru_utime + usage.ru_stime:.1f}",
+           "peak_mb": f"{usage.ru_maxrss / 1024:.0f}"}
+    if status == "ok":
+        m = re.search(r"makespan: (\d+)", out)
+        b = re.search(r"lower bound: (\d+)", out)
+        p = re.search(r"planning: ([\d.]+) s, (\d+) searches \((\d+) gave up\), (\d+) A\* "
+                      r"expansions", out)
+        row.update(makespan=m.group(1), lower_bound=b.group(1), searches=p.group(2),
+                   gave_up=p.group(3), expansions=p.group(4))
+    return row
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--voxplan", default="build/apps/voxplan")
+    parser.add_argument("--csv", default="docs/scaling.csv")
+    parser.add_argument("--sizes", default="1000,10000,30000,100000")
+    parser.add_argument("--teams", default="8,32,100")
+    parser.add_argument("--depots", default="1,4")
+    parser.add_argument("--kinds", default="block,bunny")
+    parser.add_argument("--timeout", type=float, default=900)
+    parser.add_argument("--verify-up-to", type=int, default=10000)
+    parser.add_argument("--meshes", default="build/tests/data/cgal")
+    parser.add_argument("--plot", default="")
+    args = parser.parse_args()
+    sizes = [int(s) for s in args.sizes.split(",")]
+    rows = []
+    with tempfile.TemporaryDirectory() as directory:
+        targets = []  # (name, kind, path, voxels), by kind then size
+        for kind in args.kinds.split(","):
+            for size in sizes:
+                path = Path(directory) / f"{kind}{size}.json"
+                if kind == "block":
+                    name, voxels = block(size)
+                    json.dump({"name": name, "voxels": voxels}, open(path, "w"))
+                else:
+                    r = bunny_resolution(size)
+                    done = subprocess.run([args.voxplan, "voxelize",
+                                           str(Path(args.meshes) / "bunny00.off"), "--resolution",
+                                           str(r), "--rotate", "90,0,0", "--keep", "grounded",
+                                           "-o", str(path)], capture_output=True, text=True)
+                    if done.returncode != 0:
+                        sys.exit(f"voxelize failed: {done.stderr.strip()}")
+                    scenario = json.load(open(path))
+                    scenario.pop("base", None)  # the default site, grown for the robots
+                    name = scenario["name"] = f"bunny_r{r}"
+                    voxels = scenario["voxels"]
+                    json.dump(scenario, open(path, "w"))
+                targets.append((name, kind, path, len(voxels)))
+        timed_out = set()  # (kind, teams, depots) series that timed out at a smaller size
+        for teams in [int(t) for t in args.teams.split(",")]:
+            for depots in [int(d) for d in args.depots.split(",")]:
+                for name, kind, path, voxels in targets:
+                    row = {"target": name, "kind": kind, "voxels": voxels, "teams": teams,
+                           "depots": depots}
+                    if (kind, teams, depots) in timed_out:
+                        row["status"] = "skipped"
+                        rows.append(row)
+                        continue
+                    plan = Path(directory) / "plan.json"
+                    row.update(run_case(args.voxplan, path, teams, depots, args.timeout, plan,
+                                        directory))
+                    if row["status"] == "timeout":
+                        timed_out.add((kind, teams, depots))
+                    if row["status"] == "ok" and voxels <= args.verify_up_to:
+                        check = subprocess.run([args.voxplan, "verify-plan", str(path), str(plan)],
+                                               capture_output=True, text=True)
+                        row["verified"] = "valid" if "verdict: valid" in check.stdout else "INVALID"
+                    if plan.exists():
+                        plan.unlink()
+                    rows.append(row)
+                    print(", ".join(f"{k}={row.get(k, '')}" for k in FIELDS), flush=True)
+                    write(args.csv, rows)
+    write(args.csv, rows)
+    if args.plot:
+        plot(rows, args.plot)
+    return 1 if any(r.get("verified") == "INVALID" or r["status"].startswith("exit") for r in rows) else 0
+
+
+def write(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in FIELDS})
+
+
+def exponent(points):
+    """Least-squares slope of log(seconds) on log(voxels)."""
+    xs = [math.log(v) for v, _ in points]
+    ys = [math.log(s) for _, s in points]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+
+
+def plot(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    series = {}
+    for r in rows:
+        if r["status"] == "ok":
+            series.setdefault((r["kind"], r["teams"], r["depots"]), []).append(
+                (int(r["voxels"]), float(r["cpu_seconds"])))
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for (kind, teams, depots), points in sorted(series.items()):
+        points.sort()
+        label = f"{kind}, {teams} teams, {depots} depot{'s' if depots > 1 else ''}"
+        if len(points) >= 2:
+            label += f" (n^{exponent(points):.2f})"
+        ax.loglog([v for v, _ in points], [s for _, s in points],
+                  "o-" if kind == "block" else "s--", label=label, markersize=4)
+    ax.set_xlabel("voxels")
+    ax.set_ylabel("planning CPU seconds")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
