@@ -95,7 +95,16 @@ def main():
     parser.add_argument("--verify-up-to", type=int, default=10000)
     parser.add_argument("--meshes", default="build/tests/data/cgal")
     parser.add_argument("--plot", default="")
+    parser.add_argument("--from-csv", default="",
+                        help="only print the table and draw the figure of CSV files already written "
+                             "(comma-separated)")
     args = parser.parse_args()
+    if args.from_csv:
+        rows = [r for path in args.from_csv.split(",") for r in csv.DictReader(open(path))]
+        print(markdown(rows))
+        if args.plot:
+            plot(rows, args.plot)
+        return 0
     sizes = [int(s) for s in args.sizes.split(",")]
     rows = []
     with tempfile.TemporaryDirectory() as directory:
@@ -145,6 +154,7 @@ def main():
                     print(", ".join(f"{k}={row.get(k, '')}" for k in FIELDS), flush=True)
                     write(args.csv, rows)
     write(args.csv, rows)
+    print(markdown(rows))
     if args.plot:
         plot(rows, args.plot)
     return 1 if any(r.get("verified") == "INVALID" or r["status"].startswith("exit") for r in rows) else 0
@@ -156,6 +166,24 @@ def write(path, rows):
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in FIELDS})
+
+
+def markdown(rows):
+    """The table of docs/results.md: one row per case."""
+    lines = ["| target | voxels | teams | depots | planning (CPU s) | peak MB | build / bound | "
+             "searches (gave up) | expansions | plan |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
+    for r in rows:
+        if r["status"] != "ok":
+            lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
+                         f"{r['status']} ({r.get('wall_seconds', '')} s) | | | | | |")
+            continue
+        ratio = int(r["makespan"]) / max(1, int(r["lower_bound"]))
+        lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
+                     f"{r['cpu_seconds']} | {r['peak_mb']} | {r['makespan']} / {r['lower_bound']} "
+                     f"= {ratio:.2f} | {r['searches']} ({r['gave_up']}) | {r['expansions']} | "
+                     f"{r.get('verified') or 'not verified'} |")
+    return "\n".join(lines)
 
 
 def exponent(points):
@@ -173,7 +201,7 @@ def plot(rows, path):
     series = {}
     for r in rows:
         if r["status"] == "ok":
-            series.setdefault((r["kind"], r["teams"], r["depots"]), []).append(
+            series.setdefault((r["kind"], int(r["teams"]), int(r["depots"])), []).append(
                 (int(r["voxels"]), float(r["cpu_seconds"])))
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for (kind, teams, depots), points in sorted(series.items()):
