@@ -45,6 +45,14 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
     out << '}';
   };
   auto text = [&](std::string_view s) { out << Json(std::string(s)).dump(); };
+  auto team = [&](const std::optional<int>& k) {
+    out << ",\"team\":";
+    if (k) {
+      out << *k;
+    } else {
+      out << "null";
+    }
+  };
   out << "{\"base\":{\"max\":[" << plan.base.max.x << ',' << plan.base.max.y << "],\"min\":["
       << plan.base.min.x << ',' << plan.base.min.y << "]}";
   if (!plan.depots.empty())
@@ -63,14 +71,7 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
     }
     if (e.type != PlanEvent::place) out << "\"robot\":" << e.robot << ',';
     out << "\"t\":" << e.t;
-    if (e.type == PlanEvent::place) {
-      out << ",\"team\":";
-      if (e.team) {
-        out << *e.team;
-      } else {
-        out << "null";
-      }
-    }
+    if (e.type == PlanEvent::place) team(e.team);
     out << ",\"type\":";
     text(planning::to_string(e.type));
     out << '}';
@@ -99,12 +100,7 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
     }
     out << "],\"role\":";
     text(planning::to_string(r.role));
-    out << ",\"team\":";
-    if (r.team) {
-      out << *r.team;
-    } else {
-      out << "null";
-    }
+    team(r.team);
     out << '}';
   }
   out << "],\"scenario\":";

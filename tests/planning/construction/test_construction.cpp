@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 
+#include "support/builds.hpp"
 #include "support/configurations.hpp"
 #include "voxplan/planning/construction/construction.hpp"
 #include "voxplan/planning/construction/sweep.hpp"
@@ -34,13 +35,7 @@ ConstructionResult build(const Scenario& s, std::size_t teams, OrderKind order,
 
 // Checks one build through the verifier and the bounds.
 void expect_valid(const Scenario& s, const ConstructionResult& r, const std::string& what) {
-  const PlanVerdict verdict = verify_plan(r.site, r.plan);
-  ASSERT_TRUE(verdict) << what << ": " << verdict.message;
-  std::size_t placed = 0;
-  for (const PlanEvent& e : r.plan.events) placed += e.type == PlanEvent::place;
-  EXPECT_EQ(placed, s.target.size()) << what;
-  EXPECT_GE(r.build_time, r.bounds.lower()) << what;
-  EXPECT_GE(r.plan.makespan, r.build_time) << what;
+  testing::expect_valid_build(s, r, what);
 }
 
 // Small configurations: a block, two pillars, a bridge; both orders, 1 to 4 teams.

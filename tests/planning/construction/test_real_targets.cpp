@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <string>
 
+#include "support/builds.hpp"
 #include "voxplan/geometry/shape_analysis.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/planning/construction/construction.hpp"
-#include "voxplan/planning/verify/plan_verifier.hpp"
 
 namespace voxplan::planning {
 namespace {
@@ -30,13 +30,7 @@ Scenario voxelised(const std::string& mesh, double resolution) {
 void expect_valid_build(const Scenario& s, std::size_t teams, const std::string& what) {
   ConstructionOptions options;
   options.teams = teams;
-  const ConstructionResult r = plan_construction(s, options);
-  const PlanVerdict verdict = verify_plan(r.site, r.plan);
-  ASSERT_TRUE(verdict) << what << ": " << verdict.message;
-  std::size_t placed = 0;
-  for (const PlanEvent& e : r.plan.events) placed += e.type == PlanEvent::place;
-  EXPECT_EQ(placed, s.target.size()) << what;
-  EXPECT_GE(r.build_time, r.bounds.lower()) << what;
+  testing::expect_valid_build(s, plan_construction(s, options), what);
 }
 
 // The bunny at resolution 20 (1,600 voxels) shuts 47 empty cells in under its body. With 8 teams a

@@ -356,18 +356,22 @@ TEST(MultiLabelAStar, SafeIntervalsArriveAsEarlyAsAStepByStepSearchCrawler) {
   check_against_step_by_step(space, cells, 21);
 }
 
-TEST(MultiLabelAStar, SafeIntervalsArriveAsEarlyAsAStepByStepSearchSolle) {
-  BlockSite site;
-  const SolleSpace space{site.structure, {}};
+// Stances on and around the block (the base is large): those near it.
+std::vector<Stance> stances_near_the_block(const BlockSite& site) {
   std::vector<Stance> stances = all_stances(site.structure, {});
-  // Stances on and around the block (the base is large): keep those near it.
   std::erase_if(stances, [](const Stance& s) {
     auto far = [](const Face& f) {
       return f.cell.x < -1 || f.cell.y < -1 || f.cell.x > 3 || f.cell.y > 3;
     };
     return far(s.a) || far(s.b);
   });
-  check_against_step_by_step(space, stances, 22);
+  return stances;
+}
+
+TEST(MultiLabelAStar, SafeIntervalsArriveAsEarlyAsAStepByStepSearchSolle) {
+  BlockSite site;
+  const SolleSpace space{site.structure, {}};
+  check_against_step_by_step(space, stances_near_the_block(site), 22);
 }
 
 // Landmark distances are the breadth-first distances from the landmark set, and their bound never
@@ -404,13 +408,7 @@ TEST(LandmarkDistances, AreBreadthFirstDistancesAndBoundTheMovesBetweenAnyTwoSta
 TEST(MultiLabelAStar, WithALandmarkSafeIntervalsStillArriveAsEarlyAsAStepByStepSearch) {
   BlockSite site;
   const SolleSpace space{site.structure, {}};
-  std::vector<Stance> stances = all_stances(site.structure, {});
-  std::erase_if(stances, [](const Stance& s) {
-    auto far = [](const Face& f) {
-      return f.cell.x < -1 || f.cell.y < -1 || f.cell.x > 3 || f.cell.y > 3;
-    };
-    return far(s.a) || far(s.b);
-  });
+  const std::vector<Stance> stances = stances_near_the_block(site);
   const std::vector<Stance> landmarks(stances.begin(), stances.begin() + 3);
   const LandmarkDistances<SolleSpace> landmark(space, landmarks);
   check_against_step_by_step(space, stances, 23, &landmark);
