@@ -626,10 +626,9 @@ struct PlanCommand {
     const planning::TeamChoice choice = planning::choose_teams(
         target, teams, options.model.timings, all_teams ? 0.0 : kUsefulTeamsFactor);
     if (choice.teams < teams) {
-      std::printf("teams: %zu of the %zu asked for: %s%s\n", choice.teams, teams,
-                  choice.held_back.c_str(),
-                  choice.limit == planning::TeamChoice::Limit::depots ? " (--all-teams uses more)"
-                                                                      : "");
+      std::printf(
+          "teams: %zu of the %zu asked for: %s%s\n", choice.teams, teams, choice.held_back.c_str(),
+          choice.limit == planning::TeamChoice::Limit::depots ? " (--all-teams uses more)" : "");
       options.teams = choice.teams;
     }
     ProgressBar bar("plan", !quiet);
@@ -887,9 +886,9 @@ struct VerifyPlanCommand {
     const planning::Scenario target = mesh.read(scenario);
     const planning::Plan plan = io::read_plan(plan_path);
     // The model and the mode are the caller's: nothing the plan says about itself is trusted.
-    const planning::PlanExpectations expected{
-        model.read(),
-        deliveries ? planning::PlanMode::deliveries : planning::PlanMode::construction};
+    const planning::PlanExpectations expected{model.read(), deliveries
+                                                                ? planning::PlanMode::deliveries
+                                                                : planning::PlanMode::construction};
     const planning::PlanVerdict verdict = planning::verify_plan(target, plan, expected);
     std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan << ", "
               << plan.events.size() << " events\n";

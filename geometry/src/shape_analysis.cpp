@@ -102,8 +102,8 @@ class EmptySpace {
     std::vector<std::size_t> cavity_of_root(intervals_.size() + 1, SIZE_MAX);
     std::size_t cavities = 0;
     for (const Column& column : columns_) {
-      for (std::size_t i = column.first_interval;
-           i < column.first_interval + column.interval_count; ++i) {
+      for (std::size_t i = column.first_interval; i < column.first_interval + column.interval_count;
+           ++i) {
         const std::size_t root = sets_.find(i);
         if (root == outside_root) continue;
         if (cavity_of_root[root] == SIZE_MAX) cavity_of_root[root] = cavities++;
@@ -245,10 +245,11 @@ std::vector<Cell> enclosed_cells(const Configuration& configuration,
                                  EmptyConnectivity connectivity) {
   std::vector<Cell> cells;
   EmptySpace space(configuration, connectivity);
-  space.for_each_cavity_interval([&](const Column& column, const EmptyInterval& interval,
-                                     std::size_t) {
-    for (std::int32_t z = interval.low; z <= interval.high; ++z) cells.push_back({column.x, column.y, z});
-  });
+  space.for_each_cavity_interval(
+      [&](const Column& column, const EmptyInterval& interval, std::size_t) {
+        for (std::int32_t z = interval.low; z <= interval.high; ++z)
+          cells.push_back({column.x, column.y, z});
+      });
   std::sort(cells.begin(), cells.end());
   return cells;
 }

@@ -32,11 +32,13 @@ std::int64_t integer(const Json& j, const std::string& path, const std::string& 
 }  // namespace
 
 // Written as it goes, not built as a document first: a plan is one pose per robot and step, and a
-// JSON tree of it took ten times the file's size (145 MB for a 1,000-voxel build, 463 MB for 2,890).
-// The bytes are what nlohmann::json's dump() gives for the same document: no spaces, the keys of
-// every object in sorted order.
+// JSON tree of it took ten times the file's size (145 MB for a 1,000-voxel build, 463 MB for
+// 2,890). The bytes are what nlohmann::json's dump() gives for the same document: no spaces, the
+// keys of every object in sorted order.
 void write_plan_json(std::ostream& out, const planning::Plan& plan) {
-  auto cell = [&](const geometry::Cell& c) { out << '[' << c.x << ',' << c.y << ',' << c.z << ']'; };
+  auto cell = [&](const geometry::Cell& c) {
+    out << '[' << c.x << ',' << c.y << ',' << c.z << ']';
+  };
   auto face = [&](const geometry::Face& f) {
     out << "{\"cell\":";
     cell(f.cell);
@@ -76,8 +78,8 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
     text(planning::to_string(e.type));
     out << '}';
   }
-  out << "],\"makespan\":" << plan.makespan << ",\"prebuilt\":" << (plan.prebuilt ? "true" : "false")
-      << ",\"robots\":[";
+  out << "],\"makespan\":" << plan.makespan
+      << ",\"prebuilt\":" << (plan.prebuilt ? "true" : "false") << ",\"robots\":[";
   for (std::size_t i = 0; i < plan.robots.size(); ++i) {
     const planning::RobotTrajectory& r = plan.robots[i];
     out << (i ? ",{" : "{") << "\"id\":" << r.id << ",\"kind\":";

@@ -189,8 +189,8 @@ class Builder {
   SolleSpace solle_space_;
   CrawlerSpace crawler_space_;
   DepotPacers depot_;
-  // Moves from the depots' loading stances, the SOLL-E searches' landmark; recomputed every
-  // kLandmarkRefresh placements (see LandmarkDistances).
+  // Moves from the depots' loading stances, the SOLL-E searches' landmark; recomputed as the
+  // structure grows (see apply_placements_until).
   LandmarkDistances<SolleSpace> from_depots_;
   std::size_t placed_since_landmark_ = 0, placed_total_ = 0;
   void refresh_landmark();
@@ -691,7 +691,8 @@ void Builder::apply_placements_until(std::int64_t t) {
     order_->placed(v);
     // Every kLandmarkRefresh placements, and no more often than every 1/32 of those made so far,
     // so the searches of the whole build cost O(n log n) (each is O(structure)).
-    if (++placed_since_landmark_ >= std::max(kLandmarkRefresh, placed_total_ / 32)) refresh_landmark();
+    if (++placed_since_landmark_ >= std::max(kLandmarkRefresh, placed_total_ / 32))
+      refresh_landmark();
   }
 }
 

@@ -148,8 +148,8 @@ class PlanChecker {
     if (t.move != want.move || t.load != want.load || t.handoff != want.handoff ||
         t.bolt != want.bolt)
       return broken("the plan's timings (move " + std::to_string(t.move) + ", load " +
-                    std::to_string(t.load) + ", hand-off " + std::to_string(t.handoff) +
-                    ", bolt " + std::to_string(t.bolt) + ") are not the robot model's");
+                    std::to_string(t.load) + ", hand-off " + std::to_string(t.handoff) + ", bolt " +
+                    std::to_string(t.bolt) + ") are not the robot model's");
     const bool construction = expected_.mode == PlanMode::construction;
     if (plan_.prebuilt == construction)
       return broken(construction ? "a construction plan cannot start with the target prebuilt"
@@ -158,8 +158,9 @@ class PlanChecker {
     if (scenario_.base_given ? !(base.min == scenario_.base.min && base.max == scenario_.base.max)
                              : !(base.contains(scenario_.base.min.x, scenario_.base.min.y) &&
                                  base.contains(scenario_.base.max.x, scenario_.base.max.y)))
-      return broken(scenario_.base_given ? "the plan's base is not the scenario's"
-                                         : "the plan's base does not hold the scenario's default base");
+      return broken(scenario_.base_given
+                        ? "the plan's base is not the scenario's"
+                        : "the plan's base does not hold the scenario's default base");
     if (scenario_.depots_given ? plan_.depots != scenario_.depots : plan_.depots.empty())
       return broken(scenario_.depots_given ? "the plan's depots are not the scenario's"
                                            : "the plan has no depot");

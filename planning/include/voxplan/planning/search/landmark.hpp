@@ -49,7 +49,8 @@ class LandmarkDistances {
     }
   }
 
-  /// d(L, p), or -1 if p was not reached (not a pose of that graph, or in another part of it). O(1).
+  /// d(L, p), or -1 if p was not reached (not a pose of that graph, or in another part of it).
+  /// O(1).
   int to(const Pose& p) const {
     if (slots_.empty()) return -1;
     for (std::size_t i = slot_index(p);; i = (i + 1) & (slots_.size() - 1)) {

@@ -329,8 +329,9 @@ class MultiLabelAStar {
     const std::int64_t g = t - request_->start_time;
     const std::int64_t estimate = h_at(value, label, t);
     const std::int64_t weighted =
-        weight_ == 1.0 ? estimate
-                       : static_cast<std::int64_t>(std::ceil(weight_ * static_cast<double>(estimate)));
+        weight_ == 1.0
+            ? estimate
+            : static_cast<std::int64_t>(std::ceil(weight_ * static_cast<double>(estimate)));
     memory_.open.emplace_back(g + weighted, -g,
                               static_cast<std::int64_t>(memory_.nodes.size()) - 1);
     std::push_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
