@@ -637,9 +637,13 @@ struct PlanCommand {
     };
     const auto [result, baseline] =
         refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
+          options.fewer_teams_on_stall = true;
           auto built = planning::plan_construction(target, options);
           options.progress = {};
+          options.teams = built.teams;
           bar.finish();
+          for (const std::size_t stalled : built.stalled_team_counts)
+            std::printf("teams: the build with %zu teams stalled; planning with fewer\n", stalled);
           planning::PaperBaseline base;
           if (no_baseline) {
             base.unavailable = "--no-baseline";

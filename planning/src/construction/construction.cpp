@@ -12,7 +12,19 @@ namespace voxplan::planning {
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options) {
   if (options.teams == 0) throw std::invalid_argument("a build needs at least one team");
   if (options.order == OrderKind::sorted) sorted_build_order(scenario.target);  // refuse early
-  return detail::build_with_teams(scenario, options);
+  std::vector<std::size_t> stalled;
+  for (ConstructionOptions attempt = options;;
+       attempt.teams = std::max<std::size_t>(1, attempt.teams * 3 / 4)) {
+    try {
+      ConstructionResult result = detail::build_with_teams(scenario, attempt);
+      result.teams = attempt.teams;
+      result.stalled_team_counts = std::move(stalled);
+      return result;
+    } catch (const BuildStalled&) {
+      if (!options.fewer_teams_on_stall || attempt.teams == 1) throw;
+      stalled.push_back(attempt.teams);
+    }
+  }
 }
 
 TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timings& timings,
@@ -31,7 +43,8 @@ TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timin
   }
   if (useful_factor > 0 && !scenario.target.empty()) {
     const BuildTimeBounds one = build_time_bounds(scenario, {}, 1, timings);
-    const double k_star = static_cast<double>(one.work) / static_cast<double>(std::max<std::int64_t>(1, one.depot));
+    const double k_star =
+        static_cast<double>(one.work) / static_cast<double>(std::max<std::int64_t>(1, one.depot));
     const auto useful = static_cast<std::size_t>(std::max(1.0, std::ceil(useful_factor * k_star)));
     if (useful < choice.teams) {
       choice.teams = useful;

@@ -174,6 +174,17 @@ TEST(Construction, ReportsProgressClaimByClaim) {
   expect_valid(s, r, "with progress");
 }
 
+TEST(Construction, ABuildThatDoesNotStallKeepsItsTeams) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  ConstructionOptions options;
+  options.teams = 3;
+  options.fewer_teams_on_stall = true;
+  const ConstructionResult r = plan_construction(s, options);
+  EXPECT_EQ(r.teams, 3u);
+  EXPECT_TRUE(r.stalled_team_counts.empty());
+  expect_valid(s, r, "3 teams");
+}
+
 TEST(Construction, SameSeedSamePlan) {
   const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
   const auto a = build(s, 3, OrderKind::paper, 7), b = build(s, 3, OrderKind::paper, 7);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "voxplan/error.hpp"
 #include "voxplan/graphs/build_order.hpp"
@@ -51,6 +52,10 @@ struct ConstructionOptions {
   SearchLimits trip_limits{20'000};
   /// As in DeliveryOptions: how far ahead of the depot freeing up a cargo robot may set out.
   std::int64_t depot_lead = 8;
+  /// If a build with several teams stalls (BuildStalled), build again with three quarters of the
+  /// teams (rounded down), until one builds or a single team stalls too; the result lists the team
+  /// counts that stalled. Off: a stall throws (a sweep measures the team counts asked for).
+  bool fewer_teams_on_stall = false;
   /// If set, called after each claim with the voxels claimed so far and the target's size (a
   /// claim is planned in full, so claimed voxels are done planning), on the calling thread.
   std::function<void(std::size_t claimed, std::size_t total)> progress;
@@ -77,6 +82,10 @@ struct ConstructionResult {
   double planning_seconds = 0;
   /// The paper's order: G_C and the order inside its nodes that the teams followed.
   std::optional<graphs::BuildOrder> build_order;
+  /// With fewer_teams_on_stall: the team counts whose builds stalled before this one, which has
+  /// `teams` teams.
+  std::vector<std::size_t> stalled_team_counts;
+  std::size_t teams = 0;
 };
 
 /// Builds `scenario`'s target with `options.teams` teams (§III.C, §IV).
