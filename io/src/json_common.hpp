@@ -22,11 +22,12 @@ inline std::string without_exception_id(std::string what) {
   return what;
 }
 
-/// Parses JSON text. @throws FormatError "malformed JSON: ..." with nlohmann's position.
+/// Parses JSON text. @throws FormatError "malformed JSON: ..." with nlohmann's position, for a
+/// syntax error and for a number no double holds (1e400: nlohmann's out_of_range).
 inline Json parse_json(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     throw FormatError(source, "malformed JSON: " + without_exception_id(e.what()));
   }
 }

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -280,9 +280,11 @@ TEST(Cli, VoxelizeRefusesBadMeshes) {
 
 TEST(Cli, DeliveriesWriteAPlanThatVerifyPlanAccepts) {
   const std::string plan = temp("plan.json");
-  const CommandResult r = voxplan("deliveries " + example("block_6x6x6.json") + " --robots 3 --tasks 2 --seed 4 --plan " + plan);
+  const CommandResult r = voxplan("deliveries " + example("block_6x6x6.json") +
+                                  " --robots 3 --tasks 2 --seed 4 --plan " + plan);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* line : {"makespan:", "expansions/s", "wrote"}) EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
+  for (const char* line : {"makespan:", "expansions/s", "wrote"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
   const CommandResult ok =
       voxplan("verify-plan " + example("block_6x6x6.json") + " " + plan + " --deliveries");
   EXPECT_EQ(ok.exit_code, 0) << ok.out;
@@ -308,7 +310,9 @@ TEST(Cli, DeliveriesBadInput) {
                    "--tasks is required");
   expect_bad_input("deliveries " + example("block_6x6x6.json") + " --robots 0 --tasks 1",
                    "--robots: Value 0 not in range 1");
-  expect_bad_input("verify-plan " + example("block_6x6x6.json") + " " + write_temp("p.json", "{\"makespan\": 1}"), "missing \"base\"");
+  expect_bad_input("verify-plan " + example("block_6x6x6.json") + " " +
+                       write_temp("p.json", "{\"makespan\": 1}"),
+                   "missing \"base\"");
 }
 TEST(Cli, RefusesToOverwriteTheScenario) {
   const std::string scenario = write_temp("keep.json", R"({"voxels": [[0,0,1]]})");
@@ -328,7 +332,8 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
   const std::string plan = temp("plan.json"), dot = temp("gc.dot");
   const std::string scenario = write_temp(
       "small.json", R"({"name": "small", "voxels": [[0,0,1],[1,0,1],[0,1,1],[1,1,1],[0,0,2]]})");
-  const CommandResult r = voxplan("plan " + scenario + " --teams 2 --plan " + plan + " --dot " + dot);
+  const CommandResult r =
+      voxplan("plan " + scenario + " --teams 2 --plan " + plan + " --dot " + dot);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* line : {"makespan: ", "baseline: ", "lower bound: ", "cargo ", "crane ",
                            "bolter ", "waiting", "wrote "}) {
@@ -339,7 +344,8 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   EXPECT_NE(v.out.find("verdict: valid"), std::string::npos) << v.out;
   // The sorted order gives another valid plan.
-  const CommandResult sorted = voxplan("plan " + scenario + " --teams 1 --order sorted --plan " + plan);
+  const CommandResult sorted =
+      voxplan("plan " + scenario + " --teams 1 --order sorted --plan " + plan);
   ASSERT_EQ(sorted.exit_code, 0) << sorted.err;
   EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
   // So does claiming strictly in order.
@@ -367,6 +373,17 @@ TEST(Cli, PlanAndDeliveriesWithSeveralDepots) {
   expect_bad_input("plan " + scenario + " --teams 1 --depots 0", "--depots: Value 0 not in range");
 }
 
+// A number no double holds is a malformed file, named, not a library message (issue 13's audit).
+TEST(Cli, ANumberOverflowNamesTheFile) {
+  const std::string model = write_temp("huge.json", R"({"timings": {"load": 1e400}})");
+  expect_bad_input("plan " + example("block_6x6x6.json") + " --teams 1 --robot-model " + model,
+                   model + ": malformed JSON: number overflow");
+  const std::string plan = write_temp(
+      "huge_plan.json", R"({"makespan": 1e400, "base": {"min": [0, 0], "max": [1, 1]}})");
+  expect_bad_input("verify-plan " + example("block_6x6x6.json") + " " + plan,
+                   plan + ": malformed JSON: number overflow");
+}
+
 TEST(Cli, PlanHoldsBackTeamsTheSiteCannotUse) {
   const std::string scenario = example("block_6x6x6.json");
   const CommandResult r = voxplan("plan " + scenario + " --teams 16 --no-baseline");
@@ -381,8 +398,9 @@ TEST(Cli, PlanHoldsBackTeamsTheSiteCannotUse) {
   EXPECT_EQ(all.out.find("teams: "), std::string::npos) << all.out;
   EXPECT_NE(all.out.find("216 voxels, 12 teams"), std::string::npos) << all.out;
   // A scenario with its own base: no more teams than its rim has endpoints for, even --all-teams.
-  const std::string based = write_temp(
-      "based.json", R"({"name": "b", "voxels": [[0,0,1]], "base": {"min": [-2,-2], "max": [2,2]}})");
+  const std::string based =
+      write_temp("based.json",
+                 R"({"name": "b", "voxels": [[0,0,1]], "base": {"min": [-2,-2], "max": [2,2]}})");
   const CommandResult rim = voxplan("plan " + based + " --teams 20 --all-teams --no-baseline");
   ASSERT_EQ(rim.exit_code, 0) << rim.err;
   EXPECT_NE(rim.out.find("the given base's rim holds endpoints for"), std::string::npos) << rim.out;
@@ -400,10 +418,11 @@ TEST(Cli, PlanBadInput) {
 }
 
 TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
-  const std::string scenario = write_temp(
-      "small.json", R"({"name": "small", "voxels": [[0,0,1],[1,0,1],[0,1,1],[1,1,1]]})");
+  const std::string scenario =
+      write_temp("small.json", R"({"name": "small", "voxels": [[0,0,1],[1,0,1],[0,1,1],[1,1,1]]})");
   const std::string whole = temp("whole.csv");
-  const CommandResult r = voxplan("sweep " + scenario + " --teams 1..3 --csv " + whole + " --jobs 2");
+  const CommandResult r =
+      voxplan("sweep " + scenario + " --teams 1..3 --csv " + whole + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string header =
       "scenario,order,teams,makespan,baseline,lower_bound,planning_seconds,depots,seed,claims\n";
@@ -414,7 +433,7 @@ TEST(Cli, SweepShardsConcatenateToTheWholeSweep) {
   auto add_rows = [](const std::string& csv, std::multiset<std::string>& to) {
     std::istringstream in(csv);
     std::string line;
-    std::getline(in, line);  // header
+    std::getline(in, line);           // header
     while (std::getline(in, line)) {  // every column but planning_seconds (the 7th)
       std::size_t at = 0;
       for (int comma = 0; comma < 6; ++comma) at = line.find(',', at) + 1;
@@ -449,7 +468,8 @@ TEST(Cli, PlanTakesARobotModel) {
       voxplan("plan " + scenario + " --teams 1 --robot-model " + model + " --plan " + plan);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(slurp(plan).find("\"load\":6"), std::string::npos);
-  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan + " --robot-model " + model).exit_code, 0);
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan + " --robot-model " + model).exit_code,
+            0);
   // The verifier takes the timings from the caller: with the default model this plan is refused.
   const CommandResult v = voxplan("verify-plan " + scenario + " " + plan);
   EXPECT_EQ(v.exit_code, 1) << v.out;
