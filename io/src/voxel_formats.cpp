@@ -82,7 +82,8 @@ std::vector<Cell> parse_goxel_text(const std::string& text, const std::string& s
     for (int i = 0; i < 3; ++i) {
       if (!parse_int(token[i], xyz[i]))
         throw FormatError(source, where + "\"" + token[i] + "\" is not an integer");
-      if (std::abs(xyz[i]) > geometry::kMaxCoordinate)
+      // Not std::abs: |INT64_MIN| overflows (it read as in range, then as 0).
+      if (xyz[i] > geometry::kMaxCoordinate || xyz[i] < -geometry::kMaxCoordinate)
         throw FormatError(source, where + token[i] + " is out of range");
     }
     if (token[3].size() != 6 || !std::all_of(token[3].begin(), token[3].end(),

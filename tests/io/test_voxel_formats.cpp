@@ -42,6 +42,18 @@ TEST(VoxelFormats, ChoosesTheFormatByExtension) {
   EXPECT_EQ(voxel_format_for("d.json"), std::nullopt);
 }
 
+TEST(VoxelFormats, GoxelRefusesCoordinatesOutOfRangeEvenTheMostNegative) {
+  // INT64_MIN passed a std::abs range check (|INT64_MIN| overflows) and was read as x = 0.
+  for (const char* x : {"-9223372036854775808", "9223372036854775807", "-2000000000"}) {
+    try {
+      parse_goxel_text(std::string(x) + " 0 1 ff0000\n", "g.txt");
+      FAIL() << x << " was accepted";
+    } catch (const FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("is out of range"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(VoxelFormats, GoxelRoundTripKeepsCoordinates) {
   const auto cells = random_cells(1, 300, 20, {-7, 3, 1});
   EXPECT_EQ(sorted(parse_goxel_text(written(VoxelFormat::goxel_text, cells), "g.txt")),
