@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <map>
 #include <set>
 #include <string_view>
@@ -71,6 +72,7 @@ bool beside(const Cell& a, const Cell& b) {
 }
 
 std::string where(std::int64_t t, std::initializer_list<RobotId> robots) {
+  if (robots.size() == 0) return "step " + std::to_string(t) + ": ";
   std::string text = "step " + std::to_string(t) + ", robot";
   if (robots.size() > 1) text += "s";
   bool first = true;
@@ -122,7 +124,8 @@ class PlanChecker {
         expected_(expected),
         model_(expected.model.soll_e),
         structure_(scenario, plan),
-        steps_(plan.makespan + 1) {}
+        // A makespan of INT64_MAX has no step count; lengths() refuses it.
+        steps_(plan.makespan < std::numeric_limits<std::int64_t>::max() ? plan.makespan + 1 : 0) {}
 
   PlanVerdict check() {
     PlanVerdict verdict = contract();
@@ -200,8 +203,21 @@ class PlanChecker {
     return {};
   }
 
-  // Every trajectory has one pose per step.
+  // Every trajectory has one pose per step; the makespan is no more than the trajectories and
+  // events show (with no robots, the steps are only the events': a claimed makespan of 10^15 is not
+  // walked).
   PlanVerdict lengths() const {
+    if (plan_.makespan < 0 || steps_ == 0)
+      return fault(PlanFault::malformed, 0, {},
+                   "the makespan " + std::to_string(plan_.makespan) + " is not a step count");
+    if (plan_.robots.empty()) {
+      std::int64_t last = 0;
+      for (const PlanEvent& e : plan_.events) last = std::max(last, e.t);
+      if (plan_.makespan > last)
+        return fault(PlanFault::malformed, 0, {},
+                     "a makespan of " + std::to_string(plan_.makespan) +
+                         " steps with no robot and no event after step " + std::to_string(last));
+    }
     for (const RobotTrajectory& robot : plan_.robots) {
       if (static_cast<std::int64_t>(robot.steps()) != steps_) {
         return fault(PlanFault::malformed, 0, {robot.id},

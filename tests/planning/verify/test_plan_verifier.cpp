@@ -1,6 +1,8 @@
 // The plan verifier fed broken plans: delivery plans and construction plans with one fault each.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "support/configurations.hpp"
 #include "voxplan/planning/construction/construction.hpp"
 #include "voxplan/planning/deliveries/deliveries.hpp"
@@ -161,6 +163,27 @@ TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
   const PlanVerdict v = verify_plan(built.site, wiggle);
   EXPECT_FALSE(v);
   EXPECT_NE(v.message.find("without its crane holding still"), std::string::npos) << v.message;
+}
+
+// A plan that only claims a long makespan is refused before its steps are walked (it hung), and
+// INT64_MAX steps (makespan + 1 overflowed) are no step count.
+TEST(PlanVerifier, AClaimedMakespanIsNotWalkedForNothing) {
+  Plan empty;
+  empty.base = block().base;
+  empty.depots = block().depots;
+  empty.prebuilt = true;
+  empty.makespan = 1'000'000'000'000'000;
+  PlanVerdict v = verify_plan(block(), empty, kDeliveries);
+  EXPECT_EQ(v.fault, PlanFault::malformed) << v.message;
+  EXPECT_NE(v.message.find("no robot and no event"), std::string::npos) << v.message;
+  empty.makespan = std::numeric_limits<std::int64_t>::max();
+  v = verify_plan(block(), empty, kDeliveries);
+  EXPECT_EQ(v.fault, PlanFault::malformed) << v.message;
+  EXPECT_NE(v.message.find("is not a step count"), std::string::npos) << v.message;
+  empty.makespan = -3;
+  EXPECT_EQ(verify_plan(block(), empty, kDeliveries).fault, PlanFault::malformed);
+  empty.makespan = 0;  // nothing to do, nothing done: valid
+  EXPECT_TRUE(verify_plan(block(), empty, kDeliveries));
 }
 
 TEST(PlanVerifier, RejectsBrokenBuilds) {
