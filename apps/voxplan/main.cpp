@@ -111,6 +111,14 @@ constexpr std::size_t kMaxJobs = 256;
 /// Writes a file atomically: to a temporary beside it, then renamed, so a failure never leaves a
 /// truncated file in place of a good one. @throws io::FormatError if it cannot be written.
 void write_file(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  // The file is replaced by a rename: a symlink, a FIFO or a device there would be replaced by a
+  // regular file, so anything but a regular file (or nothing) is refused before any work.
+  std::error_code status_error;
+  const auto status = std::filesystem::symlink_status(path, status_error);
+  if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw io::FormatError(path, std::filesystem::is_symlink(status)
+                                    ? "is a symbolic link; give the file it points to"
+                                    : "is not a regular file; refusing to replace it");
   const std::string temporary = path + ".tmp";
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

@@ -1,6 +1,8 @@
 // The voxplan command line, run as a user would: exit codes, one-line errors, files it writes.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -319,6 +321,24 @@ TEST(Cli, RefusesToOverwriteTheScenario) {
   expect_bad_input("order " + scenario + " --json " + scenario, "would overwrite the scenario");
   EXPECT_EQ(slurp(scenario), R"({"voxels": [[0,0,1]]})");
 }
+// An output that is a symlink, a FIFO or a directory is refused, not replaced by a regular file.
+TEST(Cli, OutputsThatAreNotRegularFilesAreRefused) {
+  const std::string target = write_temp("target.json", "keep me");
+  const std::string link = temp("link.json");
+  std::remove(link.c_str());
+  ASSERT_EQ(symlink(target.c_str(), link.c_str()), 0);
+  expect_bad_input("order " + example("block_6x6x6.json") + " --json " + link,
+                   "is a symbolic link");
+  EXPECT_EQ(slurp(target), "keep me");
+  const std::string fifo = temp("fifo.json");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  expect_bad_input("order " + example("block_6x6x6.json") + " --json " + fifo,
+                   "is not a regular file");
+  std::remove(fifo.c_str());
+  std::remove(link.c_str());
+}
+
 TEST(Cli, UnwritableOutputKeepsNothingHalfWritten) {
   expect_bad_input("order " + example("block_6x6x6.json") + " --json /nonexistent/dir/o.json",
                    "cannot open for writing");
