@@ -639,13 +639,13 @@ struct PlanCommand {
           choice.limit == planning::TeamChoice::Limit::depots ? " (--all-teams uses more)" : "");
       options.teams = choice.teams;
     }
+    options.fewer_teams_on_stall = true;
     ProgressBar bar("plan", !quiet);
     options.progress = [&bar](std::size_t placed, std::size_t total) {
       bar(static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
     };
     const auto [result, baseline] =
         refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
-          options.fewer_teams_on_stall = true;
           auto built = planning::plan_construction(target, options);
           options.progress = {};
           options.teams = built.teams;

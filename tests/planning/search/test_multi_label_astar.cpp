@@ -53,50 +53,40 @@ void expect_feasible(const Space& space, const std::vector<typename Space::Pose>
   }
 }
 
-TEST(MultiLabelAStar, SingleRobotPathsAreShortest) {
+// Single-robot paths are shortest; a weighted search (weighted A*) is never shorter and at most w
+// times as long (fewer expansions is what it is for, measured on whole builds in
+// docs/robot-model.md, not a property of each search).
+TEST(MultiLabelAStar, SingleRobotPathsAreShortestAndWeightedOnesWithinTheirFactor) {
   BlockSite site;
   const SolleSpace space{site.structure, {}};
   const ReservationTable empty;
   const std::vector<Stance> stances = all_stances(site.structure, {});
+  SearchLimits weighted;
+  weighted.heuristic_weight = 1.5;
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 40; ++trial) {
     const Stance from = stances[rng() % stances.size()], to = stances[rng() % stances.size()];
     const auto distances = bfs(site.structure, from);
-    const auto path =
-        multi_label_astar(space, MultiLabelRequest<Stance>{from, 0, {}, to}, empty, 0);
+    const MultiLabelRequest<Stance> request{from, 0, {}, to};
+    const auto path = multi_label_astar(space, request, empty, 0);
+    const auto weighted_path = multi_label_astar(space, request, empty, 0, weighted);
     if (!distances.count(to)) {
       EXPECT_FALSE(path.status);
+      EXPECT_FALSE(weighted_path.status);
       continue;
     }
     ASSERT_TRUE(path.status) << path.status.to_string();
-    EXPECT_EQ(static_cast<int>(path.poses.size()) - 1, distances.at(to)) << "trial " << trial;
+    const int shortest = distances.at(to);
+    EXPECT_EQ(static_cast<int>(path.poses.size()) - 1, shortest) << "trial " << trial;
     EXPECT_EQ(path.poses.front(), from);
     EXPECT_EQ(path.poses.back(), to);
     expect_feasible(space, path.poses);
-  }
-}
-
-// Weighted A*: never shorter than the shortest path, at most w times as long (fewer expansions is
-// what it is for, measured on whole builds in docs/robot-model.md, not a property of each search).
-TEST(MultiLabelAStar, AWeightedSearchStaysWithinItsFactorOfTheShortestPath) {
-  BlockSite site;
-  const SolleSpace space{site.structure, {}};
-  const ReservationTable empty;
-  const std::vector<Stance> stances = all_stances(site.structure, {});
-  std::mt19937_64 rng(5);
-  SearchLimits weighted;
-  weighted.heuristic_weight = 1.5;
-  for (int trial = 0; trial < 40; ++trial) {
-    const Stance from = stances[rng() % stances.size()], to = stances[rng() % stances.size()];
-    const auto distances = bfs(site.structure, from);
-    if (!distances.count(to)) continue;
-    const MultiLabelRequest<Stance> request{from, 0, {}, to};
-    const auto path = multi_label_astar(space, request, empty, 0, weighted);
-    ASSERT_TRUE(path.status) << path.status.to_string();
-    const int shortest = distances.at(to), length = static_cast<int>(path.poses.size()) - 1;
+    ASSERT_TRUE(weighted_path.status) << weighted_path.status.to_string();
+    const int length = static_cast<int>(weighted_path.poses.size()) - 1;
     EXPECT_GE(length, shortest) << "trial " << trial;
     EXPECT_LE(length, 1.5 * shortest) << "trial " << trial;
-    expect_feasible(space, path.poses);
+    EXPECT_EQ(weighted_path.poses.back(), to);
+    expect_feasible(space, weighted_path.poses);
   }
 }
 
