@@ -41,6 +41,9 @@ add_subdirectory(geometry)
 add_subdirectory(graphs)
 add_subdirectory(planning)
 add_subdirectory(io)
+# The viewer page the CLI fills with a plan; the CLI looks for it installed, then here.
+set(VOXPLAN_VIEWER_PAGE ${CMAKE_BINARY_DIR}/viewer/index.html)
+add_subdirectory(viewer)
 add_subdirectory(apps)
 
 if(VOXPLAN_BUILD_EXAMPLES)

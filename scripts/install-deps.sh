@@ -14,7 +14,13 @@ packages=(
   libgtest-dev                       # GoogleTest (tests/)
   libcli11-dev                       # CLI11: the voxplan command line
   graphviz                           # `dot -Tsvg` renders the DOT files the CLI writes
+  chromium                           # the viewer's browser test (tests/viewer, headless)
 )
+# Node.js and npm build the viewer page (viewer/, with esbuild and three.js from the npm registry).
+# A machine may have them from elsewhere (nodesource's nodejs carries its own npm): only a
+# missing command is installed from Debian.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -23,4 +29,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The viewer's packages, exactly as package-lock.json pins them, when they are not there yet.
+viewer="$(dirname "$0")/../viewer"
+if [ ! -f "$viewer/node_modules/.package-lock.json" ] ||
+   [ "$viewer/package-lock.json" -nt "$viewer/node_modules/.package-lock.json" ]; then
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
 fi

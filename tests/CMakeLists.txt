@@ -40,9 +40,10 @@ endif()
 
 voxplan_add_test(test_io
   io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp io/test_voxel_formats.cpp
-  io/test_mesh_io.cpp io/test_robot_model_json.cpp io/test_plan_json.cpp
+  io/test_mesh_io.cpp io/test_robot_model_json.cpp io/test_plan_json.cpp io/test_plan_view.cpp
   LIBS voxplan::io)
 target_compile_definitions(test_io PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
+target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)  # test_plan_view reads the view
 voxplan_add_test(test_real_targets planning/construction/test_real_targets.cpp LIBS voxplan::io)
 target_compile_definitions(test_real_targets PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
@@ -54,4 +55,17 @@ if(NOT VOXPLAN_SANITIZE)
 add_test(NAME Install.FindPackageFromAnotherProject
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)
+endif()
+
+# The viewer in a real browser: a page written by `voxplan plan --html`, opened from file:// in
+# Debian's headless Chromium through playwright-core (viewer/node_modules), checked against the plan.
+find_program(VOXPLAN_CHROMIUM chromium)
+if(VOXPLAN_VIEWER_BUILT AND VOXPLAN_CHROMIUM)
+  add_test(NAME Viewer.BrowserShowsThePlan
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.mjs $<TARGET_FILE:voxplan>
+                   ${PROJECT_SOURCE_DIR}/examples/block_6x6x6.json ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+  set_tests_properties(Viewer.BrowserShowsThePlan PROPERTIES ENVIRONMENT "VOXPLAN_CHROMIUM=${VOXPLAN_CHROMIUM}"
+                       TIMEOUT 300)
+else()
+  message(STATUS "voxplan: no browser test of the viewer (needs the viewer built and chromium)")
 endif()

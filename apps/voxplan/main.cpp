@@ -10,10 +10,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +26,7 @@
 #include "voxplan/io/graphviz.hpp"
 #include "voxplan/io/order_json.hpp"
 #include "voxplan/io/plan_json.hpp"
+#include "voxplan/io/plan_view.hpp"
 #include "voxplan/io/robot_model_json.hpp"
 #include "voxplan/io/scenario_json.hpp"
 #include "voxplan/io/sweep_csv.hpp"
@@ -145,6 +148,41 @@ void refuse_overwrite(const std::string& option, const std::string& out, const s
   if (!out.empty() && std::filesystem::equivalent(out, input, ec))
     throw UsageError(option + " " + out + " would overwrite the " + what);
 }
+
+/// The built viewer page (viewer/, docs/viewer.md): $VOXPLAN_VIEWER if set, else the one
+/// installed beside this program (PREFIX/share/voxplan/viewer/index.html for PREFIX/bin/voxplan),
+/// else the build tree's. Read before any planning, so a missing viewer costs no work.
+/// @throws UsageError if there is none.
+struct ViewerPage {
+  std::string path;
+  std::string text;
+
+  static ViewerPage find() {
+    std::vector<std::filesystem::path> candidates;
+    if (const char* given = std::getenv("VOXPLAN_VIEWER"); given != nullptr && *given != '\0') {
+      candidates.emplace_back(given);
+    } else {
+      std::error_code ec;
+      const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+      if (!ec)
+        candidates.push_back(self.parent_path().parent_path() / "share" / "voxplan" / "viewer" /
+                             "index.html");
+#ifdef VOXPLAN_VIEWER_BUILD_PAGE
+      candidates.emplace_back(VOXPLAN_VIEWER_BUILD_PAGE);
+#endif
+    }
+    for (const auto& candidate : candidates) {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(candidate, ec))
+        return {candidate.string(), io::read_text_file(candidate.string())};
+    }
+    std::string tried;
+    for (const auto& candidate : candidates)
+      tried += (tried.empty() ? "" : ", ") + candidate.string();
+    throw UsageError("the viewer page is not built or installed (looked for " + tried +
+                     "; build it with npm in viewer/, see README, or set VOXPLAN_VIEWER)");
+  }
+};
 
 /// A progress bar on stderr, drawn only when stderr is a terminal, at most ten times a second,
 /// with the time elapsed and the time to go, estimated from the fraction done so far.
@@ -597,7 +635,7 @@ struct DepotsOption {
 constexpr double kUsefulTeamsFactor = 3.0;
 
 struct PlanCommand {
-  std::string scenario, plan_path, dot;
+  std::string scenario, plan_path, dot, html;
   std::size_t teams = 0;
   bool all_teams = false, no_baseline = false, quiet = false;
   DepotsOption depots;
@@ -622,6 +660,9 @@ struct PlanCommand {
     depots.add_to(*c);
     c->add_option("--plan", plan_path, "write the plan JSON (docs/robot-model.md)");
     c->add_option("--dot", dot, "write G_C as GraphViz DOT");
+    c->add_option("--html", html,
+                  "write a page that animates the build (one self-contained HTML file, "
+                  "docs/viewer.md)");
     mesh.add_to(*c);
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
@@ -629,6 +670,9 @@ struct PlanCommand {
   int run() const {
     refuse_overwrite("--plan", plan_path, scenario, "scenario");
     refuse_overwrite("--dot", dot, scenario, "scenario");
+    refuse_overwrite("--html", html, scenario, "scenario");
+    const std::optional<ViewerPage> viewer =
+        html.empty() ? std::nullopt : std::optional(ViewerPage::find());
     planning::ConstructionOptions options = build.construction(teams);
     const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
     const planning::TeamChoice choice = planning::choose_teams(
@@ -671,6 +715,19 @@ struct PlanCommand {
           result.build_order ? *result.build_order : graphs::compute_build_order(target.target);
       write_file(dot, [&](std::ostream& out) { io::write_dependency_dot(out, order.graph); });
       std::cout << "wrote " << dot << "\n";
+    }
+    if (viewer) {
+      // Voxels are coloured by the node of G_C the paper's order would follow, as in --dot.
+      const graphs::BuildOrder order = result.build_order
+                                           ? *result.build_order
+                                           : graphs::compute_build_order(result.site.target);
+      io::PlanViewFigures figures{baseline.steps, result.bounds,
+                                  std::string(planning::to_string(options.order))};
+      write_file(html, [&](std::ostream& out) {
+        io::write_plan_view_html(out, viewer->text, viewer->path, result.site, result.plan, &order,
+                                 figures);
+      });
+      std::cout << "wrote " << html << "\n";
     }
     return 0;
   }
@@ -824,6 +881,54 @@ struct SweepCommand {
   }
 };
 
+struct ViewCommand {
+  std::string scenario, plan_path, html;
+  MeshOptions mesh;
+
+  void add_to(CLI::App& app, std::function<int()>& run) {
+    CLI::App* c = app.add_subcommand(
+        "view", "write a page that animates a plan file (self-contained HTML, docs/viewer.md)");
+    c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
+    c->add_option("PLAN_JSON", plan_path, "the plan (voxplan plan --plan, deliveries --plan)")
+        ->required();
+    c->add_option("-o,--output", html, "the HTML file to write")->required();
+    mesh.add_to(*c);
+    c->final_callback([this, &run] { run = [this] { return this->run(); }; });
+  }
+
+  int run() const {
+    refuse_overwrite("--output", html, scenario, "scenario");
+    refuse_overwrite("--output", html, plan_path, "plan");
+    const ViewerPage viewer = ViewerPage::find();
+    planning::Scenario site = mesh.read(scenario);
+    const planning::Plan plan = io::read_plan(plan_path);
+    // The plan's site: the base and depots it was built on (plan grows a default base).
+    site.base = plan.base;
+    site.depots = plan.depots;
+    std::vector<planning::Stance> cargo_endpoints;
+    for (const planning::RobotTrajectory& r : plan.robots)
+      if (r.role == planning::Role::cargo && !r.stances.empty())
+        cargo_endpoints.push_back(r.stances.front());
+    io::PlanViewFigures figures;
+    if (!plan.prebuilt && !cargo_endpoints.empty())
+      figures.bounds =
+          planning::build_time_bounds(site, cargo_endpoints, cargo_endpoints.size(), plan.timings);
+    // Colours by G_C node where the target has an order (a prebuilt structure may not).
+    std::optional<graphs::BuildOrder> order;
+    try {
+      order = graphs::compute_build_order(site.target);
+    } catch (const graphs::UnbuildableConfiguration&) {
+    }
+    write_file(html, [&](std::ostream& out) {
+      io::write_plan_view_html(out, viewer.text, viewer.path, site, plan, order ? &*order : nullptr,
+                               figures);
+    });
+    std::cout << "plan: " << plan.robots.size() << " robots, makespan " << plan.makespan
+              << "\nwrote " << html << "\n";
+    return 0;
+  }
+};
+
 struct DeliveriesCommand {
   std::string scenario, plan_path;
   DepotsOption depots;
@@ -943,6 +1048,7 @@ int main(int argc, char** argv) {
   SweepCommand sweep;
   DeliveriesCommand deliveries;
   VerifyPlanCommand verify_plan;
+  ViewCommand view;
   plan.add_to(app, run);
   sweep.add_to(app, run);
   order.add_to(app, run);
@@ -951,6 +1057,7 @@ int main(int argc, char** argv) {
   voxelize.add_to(app, run);
   deliveries.add_to(app, run);
   verify_plan.add_to(app, run);
+  view.add_to(app, run);
 
   if (argc == 1 || argv[1][0] != '-') {  // CLI11 would only say a command is required
     const CLI::App& commands = app;

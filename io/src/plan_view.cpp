@@ -1,0 +1,246 @@
+#include "voxplan/io/plan_view.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+#include "json_common.hpp"
+
+namespace voxplan::io {
+
+using planning::PlanEvent;
+using planning::RobotKind;
+using planning::Role;
+
+namespace {
+
+/// A JSON string that cannot end the <script> element it sits in: '<' is written as \u003c.
+std::string script_safe_string(std::string_view s) {
+  const std::string json = detail::Json(std::string(s)).dump();
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+template <class Range>
+void write_integers(std::ostream& out, const Range& values) {
+  out << '[';
+  bool first = true;
+  for (const auto v : values) {
+    out << (first ? "" : ",") << static_cast<long long>(v);
+    first = false;
+  }
+  out << ']';
+}
+
+/// The steps [begin, end) at which each robot carries a voxel: a cargo robot from the start of its
+/// load to the end of its hand-off, its team's crane from the end of that hand-off to the place
+/// event (the end of the bolting).
+std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& plan) {
+  std::unordered_map<planning::RobotId, std::size_t> index_of;
+  std::unordered_map<int, std::size_t> crane_of_team;
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    index_of.emplace(plan.robots[i].id, i);
+    if (plan.robots[i].role == Role::crane && plan.robots[i].team)
+      crane_of_team.emplace(*plan.robots[i].team, i);
+  }
+  std::vector<std::vector<std::int64_t>> carrying(plan.robots.size());
+  std::vector<std::int64_t> load_start(plan.robots.size(), -1);
+  std::unordered_map<int, std::int64_t> crane_since;  // team -> end of its last hand-off
+  for (const PlanEvent& e : plan.events) {            // sorted by step (finish_plan)
+    if (e.type == PlanEvent::place) {
+      if (!e.team) continue;
+      const auto crane = crane_of_team.find(*e.team);
+      const auto since = crane_since.find(*e.team);
+      if (crane != crane_of_team.end() && since != crane_since.end()) {
+        carrying[crane->second].insert(carrying[crane->second].end(), {since->second, e.t});
+        crane_since.erase(since);
+      }
+      continue;
+    }
+    const auto robot = index_of.find(e.robot);
+    if (robot == index_of.end()) continue;
+    const std::size_t r = robot->second;
+    if (e.type == PlanEvent::load) {
+      load_start[r] = e.t;
+    } else {  // handoff
+      const std::int64_t end = e.t + plan.timings.handoff;
+      carrying[r].insert(carrying[r].end(), {load_start[r] >= 0 ? load_start[r] : e.t, end});
+      load_start[r] = -1;
+      if (const auto team = plan.robots[r].team) crane_since[*team] = end;
+    }
+  }
+  return carrying;
+}
+
+void write_poses(std::ostream& out, const planning::RobotTrajectory& robot) {
+  // Runs: a pose is written with the step it starts at, and only where it differs from the last.
+  out << '[';
+  bool first = true;
+  auto face = [&](const geometry::Face& f) {
+    out << ',' << f.cell.x << ',' << f.cell.y << ',' << f.cell.z << ','
+        << geometry::index(f.normal);
+  };
+  if (robot.kind == RobotKind::soll_e) {
+    for (std::size_t t = 0; t < robot.stances.size(); ++t) {
+      if (t > 0 && robot.stances[t] == robot.stances[t - 1]) continue;
+      out << (first ? "" : ",") << t;
+      face(robot.stances[t].a);
+      face(robot.stances[t].b);
+      first = false;
+    }
+  } else {
+    for (std::size_t t = 0; t < robot.cells.size(); ++t) {
+      if (t > 0 && robot.cells[t] == robot.cells[t - 1]) continue;
+      const geometry::Cell& c = robot.cells[t];
+      out << (first ? "" : ",") << t << ',' << c.x << ',' << c.y << ',' << c.z;
+      first = false;
+    }
+  }
+  out << ']';
+}
+
+}  // namespace
+
+void write_plan_view_json(std::ostream& out, const planning::Scenario& target,
+                          const planning::Plan& plan, const graphs::BuildOrder* build_order,
+                          const PlanViewFigures& figures) {
+  const geometry::Configuration& voxels = target.target;
+  const std::size_t n = voxels.size();
+  constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
+  // Each voxel's placement: the step and the team, from the place events.
+  std::vector<std::int64_t> placed_at(n, plan.prebuilt ? 0 : kNever);
+  std::vector<int> team_of(n, -1);
+  std::int64_t build_time = 0;
+  for (const PlanEvent& e : plan.events) {
+    if (e.type != PlanEvent::place || !e.cell) continue;
+    const geometry::VoxelId v = voxels.find(*e.cell);
+    if (v == geometry::kNoVoxel || placed_at[v] != kNever) continue;
+    placed_at[v] = e.t;
+    team_of[v] = e.team.value_or(-1);
+    build_time = std::max(build_time, e.t);
+  }
+  std::vector<std::int64_t> node_of(n, -1);
+  if (build_order != nullptr) {
+    const graphs::DependencyGraph& graph = build_order->graph;
+    for (std::size_t node = 0; node < boost::num_vertices(graph); ++node)
+      for (const geometry::VoxelId v : graph[node].voxels)
+        if (v < n) node_of[v] = static_cast<std::int64_t>(node);
+  }
+  std::vector<geometry::VoxelId> by_step(n);
+  std::iota(by_step.begin(), by_step.end(), geometry::VoxelId{0});
+  std::stable_sort(by_step.begin(), by_step.end(), [&](geometry::VoxelId a, geometry::VoxelId b) {
+    return placed_at[a] < placed_at[b];
+  });
+  auto column = [&](auto&& value) {
+    std::vector<std::int64_t> values;
+    values.reserve(n);
+    for (const geometry::VoxelId v : by_step) values.push_back(value(v));
+    write_integers(out, values);
+  };
+
+  out << "{\"format\":\"voxplan-plan-view\",\"version\":1,\"scenario\":"
+      << script_safe_string(target.name.empty() ? plan.scenario : target.name);
+  out << ",\"base\":{\"min\":[" << plan.base.min.x << ',' << plan.base.min.y << "],\"max\":["
+      << plan.base.max.x << ',' << plan.base.max.y << "]},\"depots\":[";
+  for (std::size_t i = 0; i < plan.depots.size(); ++i)
+    out << (i ? "," : "") << '[' << plan.depots[i].x << ',' << plan.depots[i].y << ']';
+  out << "],\"directions\":[";
+  for (std::size_t i = 0; i < geometry::kDirections.size(); ++i) {
+    const geometry::Cell d = geometry::offset(static_cast<geometry::Direction>(i));
+    out << (i ? "," : "") << '[' << d.x << ',' << d.y << ',' << d.z << ']';
+  }
+  out << "],\"timings\":{\"move\":" << plan.timings.move << ",\"load\":" << plan.timings.load
+      << ",\"handoff\":" << plan.timings.handoff << ",\"bolt\":" << plan.timings.bolt
+      << "},\"makespan\":" << plan.makespan
+      << ",\"prebuilt\":" << (plan.prebuilt ? "true" : "false");
+
+  out << ",\"voxels\":{\"cells\":[";
+  for (std::size_t i = 0; i < n; ++i) {
+    const geometry::Cell& c = voxels.cell(by_step[i]);
+    out << (i ? "," : "") << c.x << ',' << c.y << ',' << c.z;
+  }
+  out << "],\"placed_at\":";
+  column([&](geometry::VoxelId v) { return placed_at[v] == kNever ? -1 : placed_at[v]; });
+  out << ",\"team\":";
+  column([&](geometry::VoxelId v) { return team_of[v]; });
+  out << ",\"node\":";
+  column([&](geometry::VoxelId v) { return node_of[v]; });
+  out << ",\"level\":";
+  column([&](geometry::VoxelId v) {
+    return node_of[v] < 0 ? -1
+                          : static_cast<std::int64_t>(
+                                build_order->graph[static_cast<std::size_t>(node_of[v])].level);
+  });
+  out << '}';
+
+  const auto carrying = carrying_intervals(plan);
+  out << ",\"robots\":[";
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    const planning::RobotTrajectory& r = plan.robots[i];
+    out << (i ? ",{" : "{") << "\"id\":" << r.id << ",\"kind\":\"" << planning::to_string(r.kind)
+        << "\",\"role\":\"" << planning::to_string(r.role) << "\",\"team\":";
+    if (r.team) {
+      out << *r.team;
+    } else {
+      out << "null";
+    }
+    out << ",\"poses\":";
+    write_poses(out, r);
+    out << ",\"carrying\":";
+    write_integers(out, carrying[i]);
+    out << '}';
+  }
+
+  const auto usage = planning::role_usage(plan, build_time);
+  out << "],\"figures\":{\"build_time\":" << build_time << ",\"makespan\":" << plan.makespan;
+  out << ",\"baseline\":";
+  if (figures.baseline) {
+    std::ostringstream number;
+    number.precision(6);
+    number << *figures.baseline;
+    out << number.str();
+  } else {
+    out << "null";
+  }
+  if (figures.bounds) {
+    out << ",\"lower_bound\":" << figures.bounds->lower()
+        << ",\"bound_depot\":" << figures.bounds->depot
+        << ",\"bound_work\":" << figures.bounds->work;
+  } else {
+    out << ",\"lower_bound\":null,\"bound_depot\":null,\"bound_work\":null";
+  }
+  out << ",\"order\":" << script_safe_string(figures.order) << ",\"roles\":{";
+  for (const Role role : {Role::cargo, Role::crane, Role::bolter}) {
+    const auto& u = usage[static_cast<std::size_t>(role)];
+    out << (role == Role::cargo ? "" : ",") << '"' << planning::to_string(role)
+        << "\":{\"busy\":" << u.busy << ",\"waiting\":" << u.waiting << '}';
+  }
+  out << "}}}";
+}
+
+void write_plan_view_html(std::ostream& out, std::string_view viewer_page,
+                          const std::string& viewer_source, const planning::Scenario& target,
+                          const planning::Plan& plan, const graphs::BuildOrder* build_order,
+                          const PlanViewFigures& figures) {
+  const std::size_t at = viewer_page.find(kViewerDataMarker);
+  if (at == std::string_view::npos)
+    throw FormatError(viewer_source, "not a voxplan viewer page (no plan view marker)");
+  out << viewer_page.substr(0, at);
+  write_plan_view_json(out, target, plan, build_order, figures);
+  out << viewer_page.substr(at + kViewerDataMarker.size());
+}
+
+}  // namespace voxplan::io

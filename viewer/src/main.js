@@ -1,0 +1,423 @@
+// The voxplan plan viewer (docs/viewer.md): the base, the depots, the target as ghost cells, the
+// voxels appearing at their place step and the robots on their footholds, over a timeline.
+// It reads the plan view JSON (docs/formats.md, "Plan view") that the CLI inlines in the page.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { ConvexGeometry } from 'three/examples/jsm/geometries/ConvexGeometry.js';
+import { decodePlanView, upperBound } from './plan_view.js';
+import { colourOf, teamColour } from './colours.js';
+
+const $ = (id) => document.getElementById(id);
+
+function readPlanView() {
+  const text = $('voxplan-plan-view').textContent;
+  try {
+    return JSON.parse(text);
+  } catch {
+    return null;  // the page as built, before the CLI filled in a plan
+  }
+}
+
+/// A cuboctahedron, the ARMADAS voxel: the convex hull of the cube's edge midpoints, its square
+/// faces on the cell's faces, where neighbours join.
+function cuboctahedron(scale) {
+  const h = 0.5 * scale;
+  const points = [];
+  for (const a of [-h, h]) {
+    for (const b of [-h, h]) {
+      points.push(new THREE.Vector3(a, b, 0), new THREE.Vector3(a, 0, b), new THREE.Vector3(0, a, b));
+    }
+  }
+  return new ConvexGeometry(points);
+}
+
+const kVoxelShapeLimit = 30000;  // above this many voxels, cubes (12 triangles, not 20)
+const kGhostBoxLimit = 20000;    // above this many, ghost cells are drawn as points
+
+class Viewer {
+  constructor(raw) {
+    this.plan = decodePlanView(raw);
+    this.step = 0;
+    this.steps = this.plan.makespan;
+    this.playing = false;
+    this.speed = 50;
+    this.colourBy = this.plan.hasNodes ? 'node' : 'team';
+    this.dirty = true;
+    this.frameTimes = [];
+    this.ready = false;
+    this.setupScene();
+    this.setupPanel();
+    this.fit();
+    this.setStep(0);
+    this.loop = this.loop.bind(this);
+    this.lastFrame = performance.now();
+    requestAnimationFrame(this.loop);
+  }
+
+  // --- Scene -----------------------------------------------------------------------------------
+
+  setupScene() {
+    const container = $('scene');
+    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setSize(container.clientWidth, container.clientHeight);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xf4f5f7);
+    this.camera = new THREE.PerspectiveCamera(40, container.clientWidth / container.clientHeight, 0.1, 1e5);
+    this.camera.up.set(0, 0, 1);  // the lattice's z is up
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.addEventListener('change', () => { this.dirty = true; });
+    window.addEventListener('resize', () => this.resize());
+
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f99, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(0.6, -0.9, 1.4);
+    this.scene.add(sun);
+
+    const p = this.plan;
+    // The base: cells at z = 0, its top face at z = 1/2; the depots on it.
+    const { min, max } = p.base;
+    const sx = max[0] - min[0] + 1, sy = max[1] - min[1] + 1;
+    const base = new THREE.Mesh(new THREE.BoxGeometry(sx, sy, 1),
+      new THREE.MeshLambertMaterial({ color: 0xc9ced6 }));
+    base.position.set((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, 0);
+    this.scene.add(base);
+    const lines = [];
+    for (let x = min[0] - 0.5; x <= max[0] + 0.5; x += 1) lines.push(x, min[1] - 0.5, 0.502, x, max[1] + 0.5, 0.502);
+    for (let y = min[1] - 0.5; y <= max[1] + 0.5; y += 1) lines.push(min[0] - 0.5, y, 0.502, max[0] + 0.5, y, 0.502);
+    const grid = new THREE.BufferGeometry();
+    grid.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));
+    this.scene.add(new THREE.LineSegments(grid, new THREE.LineBasicMaterial({ color: 0x8d95a1 })));
+    const depotMaterial = new THREE.MeshLambertMaterial({ color: 0xf28e2b });
+    for (const [x, y] of p.depots) {
+      const depot = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.9, 0.12), depotMaterial);
+      depot.position.set(x, y, 0.56);
+      this.scene.add(depot);
+    }
+
+    // The voxels, in the order they are placed: the first placedCount() instances are drawn.
+    const n = p.voxelCount;
+    const shape = n <= kVoxelShapeLimit ? cuboctahedron(0.97) : new THREE.BoxGeometry(0.94, 0.94, 0.94);
+    this.voxels = new THREE.InstancedMesh(shape, new THREE.MeshLambertMaterial(), Math.max(1, n));
+    const m = new THREE.Matrix4();
+    for (let i = 0; i < n; ++i) {
+      m.makeTranslation(p.cells[3 * i], p.cells[3 * i + 1], p.cells[3 * i + 2]);
+      this.voxels.setMatrixAt(i, m);
+    }
+    this.voxels.count = 0;
+    this.voxels.frustumCulled = false;
+    this.scene.add(this.voxels);
+    this.applyColours();
+
+    // The target cells still to be placed: ghosts, drawn from index placedCount() on.
+    if (n <= kGhostBoxLimit) {
+      this.ghosts = new THREE.InstancedMesh(new THREE.BoxGeometry(0.9, 0.9, 0.9),
+        new THREE.MeshBasicMaterial({ color: 0x7d8796, transparent: true, opacity: 0.12, depthWrite: false }),
+        Math.max(1, n));
+      for (let i = 0; i < n; ++i) {  // reversed, so the unplaced ones are the first instances
+        const j = n - 1 - i;
+        m.makeTranslation(p.cells[3 * j], p.cells[3 * j + 1], p.cells[3 * j + 2]);
+        this.ghosts.setMatrixAt(i, m);
+      }
+      this.ghosts.frustumCulled = false;
+      this.setGhostCount = (placed) => { this.ghosts.count = n - placed; };
+    } else {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(p.cells), 3));
+      this.ghosts = new THREE.Points(g, new THREE.PointsMaterial({ color: 0x7d8796, size: 0.3, transparent: true, opacity: 0.5 }));
+      this.ghosts.frustumCulled = false;
+      this.setGhostCount = (placed) => { g.setDrawRange(placed, n - placed); };
+    }
+    this.scene.add(this.ghosts);
+
+    // The robots. A SOLL-E: two feet on faces of its footholds, two legs, a body between them. An
+    // MMIC-I: a body inside its cell, drawn through the voxels around it.
+    const r = p.robots;
+    const solle = r.filter((robot) => robot.kind === 'soll-e');
+    const mmici = r.filter((robot) => robot.kind === 'mmic-i');
+    this.feet = new THREE.InstancedMesh(new THREE.CylinderGeometry(0.28, 0.28, 0.1, 16),
+      new THREE.MeshLambertMaterial(), Math.max(1, 2 * solle.length));
+    this.limbs = new THREE.InstancedMesh(new THREE.CylinderGeometry(0.09, 0.09, 1, 10),
+      new THREE.MeshLambertMaterial(), Math.max(1, 3 * solle.length));
+    this.cargo = new THREE.InstancedMesh(cuboctahedron(0.5), new THREE.MeshLambertMaterial({ color: 0xffd166 }),
+      Math.max(1, solle.length));
+    this.bolters = new THREE.InstancedMesh(new THREE.BoxGeometry(0.42, 0.42, 0.3),
+      new THREE.MeshBasicMaterial({ depthTest: false, transparent: true, opacity: 0.85 }), Math.max(1, mmici.length));
+    this.bolters.renderOrder = 10;
+    for (const mesh of [this.feet, this.limbs, this.cargo, this.bolters]) {
+      mesh.frustumCulled = false;
+      mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+      this.scene.add(mesh);
+    }
+    this.solle = solle;
+    this.mmici = mmici;
+    const c = new THREE.Color();
+    solle.forEach((robot, i) => {
+      teamColour(robot.team, c);
+      if (robot.role === 'crane') c.multiplyScalar(0.6);
+      this.feet.setColorAt(2 * i, c);
+      this.feet.setColorAt(2 * i + 1, c);
+      for (let k = 0; k < 3; ++k) this.limbs.setColorAt(3 * i + k, c);
+    });
+    mmici.forEach((robot, i) => this.bolters.setColorAt(i, teamColour(robot.team, c).multiplyScalar(0.8)));
+    for (const mesh of [this.feet, this.limbs, this.bolters]) if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+  }
+
+  applyColours() {
+    const p = this.plan;
+    const c = new THREE.Color();
+    for (let i = 0; i < p.voxelCount; ++i) this.voxels.setColorAt(i, colourOf(this.colourBy, p, i, c));
+    if (this.voxels.instanceColor) this.voxels.instanceColor.needsUpdate = true;
+    this.dirty = true;
+  }
+
+  /// Where every robot stands at `this.step`, drawn.
+  placeRobots() {
+    const t = this.step;
+    const p = this.plan;
+    const m = new THREE.Matrix4();
+    const q = new THREE.Quaternion();
+    const s = new THREE.Vector3();
+    const yAxis = new THREE.Vector3(0, 1, 0);
+    const zero = new THREE.Matrix4().makeScale(0, 0, 0);
+    const a = new THREE.Vector3(), b = new THREE.Vector3(), ka = new THREE.Vector3(), kb = new THREE.Vector3();
+    const na = new THREE.Vector3(), nb = new THREE.Vector3(), d = new THREE.Vector3();
+    const segment = (index, from, to) => {
+      d.subVectors(to, from);
+      const length = d.length();
+      if (length < 1e-6) {
+        this.limbs.setMatrixAt(index, zero);
+        return;
+      }
+      q.setFromUnitVectors(yAxis, d.divideScalar(length));
+      s.set(1, length, 1);
+      m.compose(from.clone().add(to).multiplyScalar(0.5), q, s);
+      this.limbs.setMatrixAt(index, m);
+    };
+    this.solle.forEach((robot, i) => {
+      const pose = p.soll_ePose(robot, t);  // [ax, ay, az, ad, bx, by, bz, bd]
+      const foot = (k, centre, normal) => {
+        const dir = p.directions[pose[4 * k + 3]];
+        normal.set(dir[0], dir[1], dir[2]);
+        centre.set(pose[4 * k], pose[4 * k + 1], pose[4 * k + 2]).addScaledVector(normal, 0.55);
+        q.setFromUnitVectors(yAxis, normal);
+        m.compose(centre, q, s.set(1, 1, 1));
+        this.feet.setMatrixAt(2 * i + k, m);
+      };
+      foot(0, a, na);
+      foot(1, b, nb);
+      ka.copy(a).addScaledVector(na, 0.5);
+      kb.copy(b).addScaledVector(nb, 0.5);
+      segment(3 * i, a, ka);
+      segment(3 * i + 1, ka, kb);
+      segment(3 * i + 2, kb, b);
+      if (p.isCarrying(robot, t)) {
+        d.addVectors(na, nb).normalize();
+        m.makeTranslation(0, 0, 0).setPosition(ka.clone().add(kb).multiplyScalar(0.5).addScaledVector(d, 0.3));
+        this.cargo.setMatrixAt(i, m);
+      } else {
+        this.cargo.setMatrixAt(i, zero);
+      }
+    });
+    this.mmici.forEach((robot, i) => {
+      const [x, y, z] = p.mmic_iCell(robot, t);
+      m.makeTranslation(x, y, z);
+      this.bolters.setMatrixAt(i, m);
+    });
+    for (const mesh of [this.feet, this.limbs, this.cargo, this.bolters]) mesh.instanceMatrix.needsUpdate = true;
+  }
+
+  fit() {
+    const p = this.plan;
+    const box = new THREE.Box3(
+      new THREE.Vector3(p.base.min[0] - 0.5, p.base.min[1] - 0.5, -0.5),
+      new THREE.Vector3(p.base.max[0] + 0.5, p.base.max[1] + 0.5, 0.5));
+    for (let i = 0; i < p.voxelCount; ++i) box.expandByPoint(new THREE.Vector3(p.cells[3 * i], p.cells[3 * i + 1], p.cells[3 * i + 2] + 0.5));
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const distance = sphere.radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 0.95;
+    const direction = new THREE.Vector3(1.0, -1.35, 0.95).normalize();
+    this.controls.target.copy(sphere.center);
+    this.camera.position.copy(sphere.center).addScaledVector(direction, distance);
+    this.camera.near = Math.max(0.05, distance / 1000);
+    this.camera.far = distance * 20;
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.dirty = true;
+  }
+
+  resize() {
+    const container = $('scene');
+    this.camera.aspect = container.clientWidth / container.clientHeight;
+    this.camera.updateProjectionMatrix();
+    this.renderer.setSize(container.clientWidth, container.clientHeight);
+    this.dirty = true;
+  }
+
+  render() {
+    const start = performance.now();
+    this.renderer.render(this.scene, this.camera);
+    this.lastRenderMs = performance.now() - start;
+    this.dirty = false;
+  }
+
+  loop(now) {
+    const elapsed = now - this.lastFrame;
+    this.lastFrame = now;
+    if (this.playing) {
+      this.playPosition = Math.min(this.steps, (this.playPosition ?? this.step) + this.speed * elapsed / 1000);
+      const next = Math.floor(this.playPosition);
+      if (next !== this.step) this.setStep(next);
+      if (next >= this.steps) this.setPlaying(false);
+    }
+    if (this.measuring) {
+      this.camera.position.applyAxisAngle(new THREE.Vector3(0, 0, 1), 0.004);  // a real redraw
+      this.camera.lookAt(this.controls.target);
+      this.dirty = true;
+      this.frameTimes.push(elapsed);
+    }
+    if (this.dirty) this.render();
+    requestAnimationFrame(this.loop);
+  }
+
+  // --- The contract (docs/viewer.md): what tests and tools read ---------------------------------
+
+  /// Shows step t (clamped to [0, steps]); the scene is drawn when this returns.
+  setStep(t) {
+    const step = Math.max(0, Math.min(this.steps, Math.floor(Number(t) || 0)));
+    this.step = step;
+    if (!this.playing) this.playPosition = step;
+    const placed = this.plan.placedBy(step);
+    this.voxels.count = placed;
+    this.setGhostCount(placed);
+    this.placeRobots();
+    this.updatePanel();
+    this.render();
+    return step;
+  }
+
+  /// Voxels shown as placed at the step shown: those whose place step is at most it.
+  placedCount() {
+    return this.voxels.count;  // what the scene draws, set from the plan by setStep
+  }
+
+  /// Per robot, in the plan's order: a SOLL-E's two foot cells (the outside cells of its footholds'
+  /// faces), an MMIC-I's cell, at the step shown.
+  robotCells() {
+    return this.plan.robots.map((robot) => this.plan.robotCells(robot, this.step));
+  }
+
+  /// A PNG of the current view, as a data URL.
+  pngDataURL() {
+    this.render();
+    return this.renderer.domElement.toDataURL('image/png');
+  }
+
+  /// Redraws every frame for `seconds` (the camera turning slowly) and reports the frame times.
+  measureFrames(seconds = 3) {
+    this.frameTimes = [];
+    this.measuring = true;
+    return new Promise((resolve) => setTimeout(() => {
+      this.measuring = false;
+      const times = this.frameTimes.slice(1).sort((x, y) => x - y);
+      const mean = times.reduce((sum, x) => sum + x, 0) / Math.max(1, times.length);
+      resolve({ frames: times.length, mean_ms: mean, p95_ms: times[Math.floor(0.95 * (times.length - 1))] ?? 0,
+        fps: mean > 0 ? 1000 / mean : 0, render_ms: this.lastRenderMs });
+    }, seconds * 1000));
+  }
+
+  // --- Panel and timeline -----------------------------------------------------------------------
+
+  setPlaying(on) {
+    if (on && this.step >= this.steps) this.setStep(0);
+    this.playing = on;
+    this.playPosition = this.step;
+    $('play').textContent = on ? 'Pause' : 'Play';
+  }
+
+  setupPanel() {
+    const p = this.plan;
+    const f = p.figures;
+    $('title').textContent = p.scenario || 'voxplan plan';
+    const teams = new Set(p.robots.map((r) => r.team).filter((k) => k !== null));
+    $('summary').textContent = `${p.voxelCount.toLocaleString()} voxels, ${p.robots.length} robots` +
+      (teams.size ? ` in ${teams.size} teams` : '') + `, ${p.depots.length} depot${p.depots.length === 1 ? '' : 's'}` +
+      (f.order ? `, ${f.order} order` : '');
+    const number = (x, digits = 0) => (x === null || x === undefined ? '—' : Number(x).toLocaleString(undefined, { maximumFractionDigits: digits }));
+    const rows = [
+      ['build time (last voxel placed)', number(f.build_time)],
+      ['makespan (all robots home)', number(f.makespan)],
+      ['baseline (sorted, 1 team ÷ teams)', number(f.baseline, 1)],
+      ['build time ÷ baseline', f.baseline ? number(f.build_time / f.baseline, 3) : '—'],
+      ['lower bound', f.lower_bound === null ? '—' : `${number(f.lower_bound)} (${f.bound_depot >= f.bound_work ? 'depot' : 'work'})`],
+      ['build time ÷ bound', f.lower_bound ? number(f.build_time / f.lower_bound, 3) : '—'],
+    ];
+    $('figures').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="n">${v}</td></tr>`).join('');
+    const percent = (x) => `${(100 * x).toFixed(1)}%`;
+    $('roles').innerHTML = '<tr><td></td><td class="n">busy</td><td class="n">waiting</td><td class="n">parked</td></tr>' +
+      ['cargo', 'crane', 'bolter'].filter((role) => p.robots.some((r) => r.role === role)).map((role) => {
+        const u = f.roles[role];
+        return `<tr><td>${role}</td><td class="n">${percent(u.busy)}</td><td class="n">${percent(u.waiting)}</td>` +
+          `<td class="n">${percent(1 - u.busy - u.waiting)}</td></tr>`;
+      }).join('');
+    const c = new THREE.Color();
+    this.teamRows = p.teams.map((team) => {
+      const row = document.createElement('div');
+      row.className = 'team';
+      row.innerHTML = `<span><span class="swatch" style="background:#${teamColour(team.id, c).getHexString()}"></span>${team.id}</span>` +
+        `<div class="bar"><div style="background:#${c.getHexString()}"></div></div><span class="n"></span>`;
+      $('teams').appendChild(row);
+      return { team, bar: row.querySelector('.bar > div'), label: row.lastChild, shown: -1 };
+    });
+
+    const slider = $('slider');
+    slider.max = String(this.steps);
+    slider.addEventListener('input', () => { this.setPlaying(false); this.setStep(slider.valueAsNumber); });
+    $('play').addEventListener('click', () => this.setPlaying(!this.playing));
+    $('speed').addEventListener('change', (e) => { this.speed = Number(e.target.value); });
+    $('colour-by').value = this.colourBy;
+    $('colour-by').addEventListener('change', (e) => { this.colourBy = e.target.value; this.applyColours(); });
+    if (!p.hasNodes) for (const v of ['node', 'level']) $('colour-by').querySelector(`option[value=${v}]`).disabled = true;
+    $('show-ghosts').addEventListener('change', (e) => { this.ghosts.visible = e.target.checked; this.dirty = true; });
+    $('show-robots').addEventListener('change', (e) => {
+      for (const mesh of [this.feet, this.limbs, this.cargo, this.bolters]) mesh.visible = e.target.checked;
+      this.dirty = true;
+    });
+    $('fit').addEventListener('click', () => this.fit());
+    $('save-png').addEventListener('click', () => {
+      const link = document.createElement('a');
+      link.href = this.pngDataURL();
+      link.download = `${(p.scenario || 'plan').replace(/[^\w.-]+/g, '_')}-step${this.step}.png`;
+      link.click();
+    });
+  }
+
+  updatePanel() {
+    const t = this.step;
+    $('slider').value = String(t);
+    $('step-label').textContent = `step ${t.toLocaleString()} / ${this.steps.toLocaleString()} · ${this.placedCount().toLocaleString()} placed`;
+    for (const row of this.teamRows) {
+      const done = upperBound(row.team.placedAt, t);
+      if (done === row.shown) continue;
+      row.shown = done;
+      row.bar.style.width = `${(100 * done / Math.max(1, row.team.placedAt.length)).toFixed(1)}%`;
+      row.label.textContent = `${done} / ${row.team.placedAt.length}`;
+    }
+  }
+}
+
+const raw = readPlanView();
+if (!raw) {
+  $('message').textContent = 'No plan in this page: write one with voxplan plan --html or voxplan view.';
+  window.voxplanViewer = { ready: false, error: 'no plan view in the page' };
+} else {
+  try {
+    const viewer = new Viewer(raw);
+    viewer.ready = true;
+    window.voxplanViewer = viewer;
+  } catch (error) {
+    $('message').textContent = `Cannot show this plan: ${error.message}`;
+    window.voxplanViewer = { ready: false, error: String(error.message) };
+    throw error;
+  }
+}
