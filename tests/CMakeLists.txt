@@ -48,6 +48,9 @@ voxplan_add_test(test_real_targets planning/construction/test_real_targets.cpp L
 target_compile_definitions(test_real_targets PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)
+if(VOXPLAN_VIEWER_BUILT)
+  target_compile_definitions(test_apps PRIVATE VOXPLAN_VIEWER_BUILT=1)
+endif()
 
 # A separate project can find_package(voxplan) from an installed tree and link it. (Not in sanitizer
 # builds: the installed static libraries would need the sanitizer runtime in the consumer too.)

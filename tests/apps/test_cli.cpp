@@ -500,3 +500,75 @@ TEST(Cli, PlanTakesARobotModel) {
 }
 
 }  // namespace
+
+// The viewer page (docs/viewer.md): plan --html and view write one self-contained page holding the
+// plan view; without a viewer page they refuse before any planning, in one line.
+TEST(Cli, PlanAndViewWriteAViewerPage) {
+#ifndef VOXPLAN_VIEWER_BUILT
+  GTEST_SKIP() << "the viewer page is not built (node and npm ci in viewer/)";
+#endif
+  const std::string html = temp("block.html"), plan = temp("block.plan.json"),
+                    view = temp("view.html");
+  const CommandResult r =
+      voxplan("plan " + example("four_pillars_3x3x6.json") +
+              " --teams 2 --no-baseline --quiet --plan " + plan + " --html " + html);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + html), std::string::npos) << r.out;
+  const std::string page = slurp(html);
+  EXPECT_NE(page.find("\"format\":\"voxplan-plan-view\""), std::string::npos);
+  EXPECT_EQ(page.find("/*VOXPLAN_PLAN_VIEW*/"), std::string::npos) << "the marker was replaced";
+  EXPECT_EQ(page.find("<script src"), std::string::npos) << "nothing is loaded from elsewhere";
+
+  const CommandResult v =
+      voxplan("view " + example("four_pillars_3x3x6.json") + " " + plan + " -o " + view);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const std::string viewed = slurp(view);
+  // The same voxels, robots and poses; view has no baseline of its own.
+  for (const char* part : {"\"voxels\":{\"cells\":", "\"robots\":[", "\"lower_bound\":"}) {
+    const auto a = page.find(part), b = viewed.find(part);
+    ASSERT_NE(a, std::string::npos) << part;
+    ASSERT_NE(b, std::string::npos) << part;
+  }
+  const auto robots = [](const std::string& s) {
+    const auto from = s.find("\"robots\":[");
+    return s.substr(from, s.find("\"figures\"", from) - from);
+  };
+  EXPECT_EQ(robots(page), robots(viewed));
+}
+
+TEST(Cli, ViewerPageMissingOrBad) {
+  const std::string html = temp("out.html");
+  const std::string missing = "VOXPLAN_VIEWER=" + temp("no_such_viewer.html") + " ";
+  const std::string cmd = missing + std::string(VOXPLAN_BINARY) + " plan " +
+                          example("block_6x6x6.json") + " --teams 2 --html " + html + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("the viewer page is not built or installed"), std::string::npos) << out;
+  EXPECT_EQ(out.find("makespan"), std::string::npos) << "refused before planning: " << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+
+  const std::string not_viewer = write_temp("not_viewer.html", "<html>hello</html>");
+  const std::string plan = temp("p.plan.json");
+  ASSERT_EQ(
+      voxplan("plan " + example("block_6x6x6.json") + " --teams 1 --no-baseline --plan " + plan)
+          .exit_code,
+      0);
+  const std::string bad = "VOXPLAN_VIEWER=" + not_viewer + " " + std::string(VOXPLAN_BINARY) +
+                          " view " + example("block_6x6x6.json") + " " + plan + " -o " + html +
+                          " 2>&1";
+  pipe = popen(bad.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  out.clear();
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << out;
+  EXPECT_NE(out.find("not a voxplan viewer page"), std::string::npos) << out;
+  EXPECT_FALSE(std::ifstream(html).good()) << "no page written";
+  expect_bad_input(
+      "view " + example("block_6x6x6.json") + " " + temp("absent.plan.json") + " -o " + html,
+      "absent.plan.json");
+}

@@ -15,3 +15,18 @@ foreach(step
   endif()
 endforeach()
 message(STATUS "consumer: ${out}")
+
+# The installed CLI writes a viewer page from the installed viewer (share/voxplan/viewer), looked
+# for beside the program before the build tree's.
+if(EXISTS "${BUILD_DIR}/viewer/index.html")
+  if(NOT EXISTS "${WORK_DIR}/prefix/share/voxplan/viewer/index.html")
+    message(FATAL_ERROR "the viewer page is not installed under share/voxplan/viewer")
+  endif()
+  execute_process(COMMAND "${WORK_DIR}/prefix/bin/voxplan" plan "${SOURCE_DIR}/examples/four_pillars_3x3x6.json"
+                          --teams 2 --no-baseline --quiet --html "${WORK_DIR}/view.html"
+                  RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT result EQUAL 0 OR NOT EXISTS "${WORK_DIR}/view.html")
+    message(FATAL_ERROR "the installed CLI did not write a viewer page (${result}):\n${out}\n${err}")
+  endif()
+  message(STATUS "installed CLI wrote a viewer page")
+endif()

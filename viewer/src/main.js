@@ -3,9 +3,9 @@
 // It reads the plan view JSON (docs/formats.md, "Plan view") that the CLI inlines in the page.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { ConvexGeometry } from 'three/examples/jsm/geometries/ConvexGeometry.js';
 import { decodePlanView, upperBound } from './plan_view.js';
 import { colourOf, teamColour } from './colours.js';
+import { BoxBatch, GhostShell, VoxelSurface } from './meshes.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -18,21 +18,18 @@ function readPlanView() {
   }
 }
 
-/// A cuboctahedron, the ARMADAS voxel: the convex hull of the cube's edge midpoints, its square
-/// faces on the cell's faces, where neighbours join.
-function cuboctahedron(scale) {
-  const h = 0.5 * scale;
-  const points = [];
-  for (const a of [-h, h]) {
-    for (const b of [-h, h]) {
-      points.push(new THREE.Vector3(a, b, 0), new THREE.Vector3(a, 0, b), new THREE.Vector3(0, a, b));
-    }
-  }
-  return new ConvexGeometry(points);
-}
+const kCuboctahedronLimit = 30000;  // above this many voxels, cubes: faces culled one by one
+const kBoxesPerSolle = 6;            // two feet, two legs, the body, the carried voxel
 
-const kVoxelShapeLimit = 30000;  // above this many voxels, cubes (12 triangles, not 20)
-const kGhostBoxLimit = 20000;    // above this many, ghost cells are drawn as points
+/// True when WebGL is drawn by a CPU rasteriser.
+function isSoftwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(String(name));
+}
 
 class Viewer {
   constructor(raw) {
@@ -58,8 +55,10 @@ class Viewer {
 
   setupScene() {
     const container = $('scene');
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    // Without a GPU (SwiftShader, llvmpipe) every fragment costs CPU time: no multisampling there.
+    this.software = isSoftwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software });
+    this.renderer.setPixelRatio(this.software ? 1 : Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setSize(container.clientWidth, container.clientHeight);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
@@ -75,6 +74,11 @@ class Viewer {
     sun.position.set(0.6, -0.9, 1.4);
     this.scene.add(sun);
 
+    // Lattice cell (x, y, z) is the cube [x, x + 1] x [y, y + 1] x [z, z + 1] (docs/formats.md):
+    // everything is drawn about cell centres in `world`, shifted by half a cell.
+    this.world = new THREE.Group();
+    this.world.position.set(0.5, 0.5, 0.5);
+    this.scene.add(this.world);
     const p = this.plan;
     // The base: cells at z = 0, its top face at z = 1/2; the depots on it.
     const { min, max } = p.base;
@@ -82,93 +86,53 @@ class Viewer {
     const base = new THREE.Mesh(new THREE.BoxGeometry(sx, sy, 1),
       new THREE.MeshLambertMaterial({ color: 0xc9ced6 }));
     base.position.set((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, 0);
-    this.scene.add(base);
+    this.world.add(base);
     const lines = [];
     for (let x = min[0] - 0.5; x <= max[0] + 0.5; x += 1) lines.push(x, min[1] - 0.5, 0.502, x, max[1] + 0.5, 0.502);
     for (let y = min[1] - 0.5; y <= max[1] + 0.5; y += 1) lines.push(min[0] - 0.5, y, 0.502, max[0] + 0.5, y, 0.502);
     const grid = new THREE.BufferGeometry();
     grid.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));
-    this.scene.add(new THREE.LineSegments(grid, new THREE.LineBasicMaterial({ color: 0x8d95a1 })));
+    this.world.add(new THREE.LineSegments(grid, new THREE.LineBasicMaterial({ color: 0x8d95a1 })));
     const depotMaterial = new THREE.MeshLambertMaterial({ color: 0xf28e2b });
     for (const [x, y] of p.depots) {
       const depot = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.9, 0.12), depotMaterial);
       depot.position.set(x, y, 0.56);
-      this.scene.add(depot);
+      this.world.add(depot);
     }
 
-    // The voxels, in the order they are placed: the first placedCount() instances are drawn.
+    // The voxels, in the order they are placed: the first placedCount() are drawn, and the target
+    // cells not yet placed as a ghost of the target's surface.
     const n = p.voxelCount;
-    const shape = n <= kVoxelShapeLimit ? cuboctahedron(0.97) : new THREE.BoxGeometry(0.94, 0.94, 0.94);
-    this.voxels = new THREE.InstancedMesh(shape, new THREE.MeshLambertMaterial(), Math.max(1, n));
-    const m = new THREE.Matrix4();
-    for (let i = 0; i < n; ++i) {
-      m.makeTranslation(p.cells[3 * i], p.cells[3 * i + 1], p.cells[3 * i + 2]);
-      this.voxels.setMatrixAt(i, m);
-    }
-    this.voxels.count = 0;
-    this.voxels.frustumCulled = false;
-    this.scene.add(this.voxels);
+    this.surface = new VoxelSurface(p.cells, n, n <= kCuboctahedronLimit ? 'cuboctahedron' : 'cube');
+    this.world.add(this.surface.mesh);
     this.applyColours();
+    this.ghosts = new GhostShell(p.cells, n, this.surface.neighbours);
+    this.world.add(this.ghosts.mesh);
 
-    // The target cells still to be placed: ghosts, drawn from index placedCount() on.
-    if (n <= kGhostBoxLimit) {
-      this.ghosts = new THREE.InstancedMesh(new THREE.BoxGeometry(0.9, 0.9, 0.9),
-        new THREE.MeshBasicMaterial({ color: 0x7d8796, transparent: true, opacity: 0.12, depthWrite: false }),
-        Math.max(1, n));
-      for (let i = 0; i < n; ++i) {  // reversed, so the unplaced ones are the first instances
-        const j = n - 1 - i;
-        m.makeTranslation(p.cells[3 * j], p.cells[3 * j + 1], p.cells[3 * j + 2]);
-        this.ghosts.setMatrixAt(i, m);
-      }
-      this.ghosts.frustumCulled = false;
-      this.setGhostCount = (placed) => { this.ghosts.count = n - placed; };
-    } else {
-      const g = new THREE.BufferGeometry();
-      g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(p.cells), 3));
-      this.ghosts = new THREE.Points(g, new THREE.PointsMaterial({ color: 0x7d8796, size: 0.3, transparent: true, opacity: 0.5 }));
-      this.ghosts.frustumCulled = false;
-      this.setGhostCount = (placed) => { g.setDrawRange(placed, n - placed); };
-    }
-    this.scene.add(this.ghosts);
-
-    // The robots. A SOLL-E: two feet on faces of its footholds, two legs, a body between them. An
-    // MMIC-I: a body inside its cell, drawn through the voxels around it.
-    const r = p.robots;
-    const solle = r.filter((robot) => robot.kind === 'soll-e');
-    const mmici = r.filter((robot) => robot.kind === 'mmic-i');
-    this.feet = new THREE.InstancedMesh(new THREE.CylinderGeometry(0.28, 0.28, 0.1, 16),
-      new THREE.MeshLambertMaterial(), Math.max(1, 2 * solle.length));
-    this.limbs = new THREE.InstancedMesh(new THREE.CylinderGeometry(0.09, 0.09, 1, 10),
-      new THREE.MeshLambertMaterial(), Math.max(1, 3 * solle.length));
-    this.cargo = new THREE.InstancedMesh(cuboctahedron(0.5), new THREE.MeshLambertMaterial({ color: 0xffd166 }),
-      Math.max(1, solle.length));
-    this.bolters = new THREE.InstancedMesh(new THREE.BoxGeometry(0.42, 0.42, 0.3),
-      new THREE.MeshBasicMaterial({ depthTest: false, transparent: true, opacity: 0.85 }), Math.max(1, mmici.length));
-    this.bolters.renderOrder = 10;
-    for (const mesh of [this.feet, this.limbs, this.cargo, this.bolters]) {
-      mesh.frustumCulled = false;
-      mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
-      this.scene.add(mesh);
-    }
-    this.solle = solle;
-    this.mmici = mmici;
+    // The robots. A SOLL-E: two feet on faces of its footholds, two legs, a body between them, and
+    // the voxel it carries. An MMIC-I: a body inside its cell, drawn through the voxels around it.
+    this.solle = p.robots.filter((robot) => robot.kind === 'soll-e');
+    this.mmici = p.robots.filter((robot) => robot.kind === 'mmic-i');
+    this.solleBoxes = new BoxBatch(kBoxesPerSolle * this.solle.length, new THREE.MeshLambertMaterial());
+    this.bolterBoxes = new BoxBatch(this.mmici.length,
+      new THREE.MeshBasicMaterial({ depthTest: false, transparent: true, opacity: 0.85 }));
+    this.bolterBoxes.mesh.renderOrder = 10;
+    this.world.add(this.solleBoxes.mesh, this.bolterBoxes.mesh);
     const c = new THREE.Color();
-    solle.forEach((robot, i) => {
+    this.solle.forEach((robot, i) => {
       teamColour(robot.team, c);
       if (robot.role === 'crane') c.multiplyScalar(0.6);
-      this.feet.setColorAt(2 * i, c);
-      this.feet.setColorAt(2 * i + 1, c);
-      for (let k = 0; k < 3; ++k) this.limbs.setColorAt(3 * i + k, c);
+      for (let k = 0; k < 5; ++k) this.solleBoxes.setColour(kBoxesPerSolle * i + k, c);
+      this.solleBoxes.setColour(kBoxesPerSolle * i + 5, c.set(0xffd166));  // the carried voxel
     });
-    mmici.forEach((robot, i) => this.bolters.setColorAt(i, teamColour(robot.team, c).multiplyScalar(0.8)));
-    for (const mesh of [this.feet, this.limbs, this.bolters]) if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+    this.mmici.forEach((robot, i) => this.bolterBoxes.setColour(i, teamColour(robot.team, c).multiplyScalar(0.8)));
   }
 
   applyColours() {
     const p = this.plan;
     const c = new THREE.Color();
-    for (let i = 0; i < p.voxelCount; ++i) this.voxels.setColorAt(i, colourOf(this.colourBy, p, i, c));
-    if (this.voxels.instanceColor) this.voxels.instanceColor.needsUpdate = true;
+    for (let i = 0; i < p.voxelCount; ++i) this.surface.setColour(i, colourOf(this.colourBy, p, i, c));
+    this.surface.commitColours();
     this.dirty = true;
   }
 
@@ -176,56 +140,52 @@ class Viewer {
   placeRobots() {
     const t = this.step;
     const p = this.plan;
+    const boxes = this.solleBoxes;
     const m = new THREE.Matrix4();
     const q = new THREE.Quaternion();
     const s = new THREE.Vector3();
     const yAxis = new THREE.Vector3(0, 1, 0);
     const zero = new THREE.Matrix4().makeScale(0, 0, 0);
     const a = new THREE.Vector3(), b = new THREE.Vector3(), ka = new THREE.Vector3(), kb = new THREE.Vector3();
-    const na = new THREE.Vector3(), nb = new THREE.Vector3(), d = new THREE.Vector3();
-    const segment = (index, from, to) => {
+    const na = new THREE.Vector3(), nb = new THREE.Vector3(), d = new THREE.Vector3(), mid = new THREE.Vector3();
+    const segment = (box, from, to) => {
       d.subVectors(to, from);
       const length = d.length();
-      if (length < 1e-6) {
-        this.limbs.setMatrixAt(index, zero);
-        return;
-      }
+      if (length < 1e-6) return boxes.setMatrix(box, zero);
       q.setFromUnitVectors(yAxis, d.divideScalar(length));
-      s.set(1, length, 1);
-      m.compose(from.clone().add(to).multiplyScalar(0.5), q, s);
-      this.limbs.setMatrixAt(index, m);
+      boxes.setMatrix(box, m.compose(mid.addVectors(from, to).multiplyScalar(0.5), q, s.set(0.16, length + 0.12, 0.16)));
     };
     this.solle.forEach((robot, i) => {
       const pose = p.soll_ePose(robot, t);  // [ax, ay, az, ad, bx, by, bz, bd]
+      const at = kBoxesPerSolle * i;
       const foot = (k, centre, normal) => {
         const dir = p.directions[pose[4 * k + 3]];
         normal.set(dir[0], dir[1], dir[2]);
         centre.set(pose[4 * k], pose[4 * k + 1], pose[4 * k + 2]).addScaledVector(normal, 0.55);
         q.setFromUnitVectors(yAxis, normal);
-        m.compose(centre, q, s.set(1, 1, 1));
-        this.feet.setMatrixAt(2 * i + k, m);
+        boxes.setMatrix(at + k, m.compose(centre, q, s.set(0.56, 0.1, 0.56)));
       };
       foot(0, a, na);
       foot(1, b, nb);
       ka.copy(a).addScaledVector(na, 0.5);
       kb.copy(b).addScaledVector(nb, 0.5);
-      segment(3 * i, a, ka);
-      segment(3 * i + 1, ka, kb);
-      segment(3 * i + 2, kb, b);
+      segment(at + 2, a, ka);
+      segment(at + 3, ka, kb);
+      segment(at + 4, kb, b);
       if (p.isCarrying(robot, t)) {
         d.addVectors(na, nb).normalize();
-        m.makeTranslation(0, 0, 0).setPosition(ka.clone().add(kb).multiplyScalar(0.5).addScaledVector(d, 0.3));
-        this.cargo.setMatrixAt(i, m);
+        mid.addVectors(ka, kb).multiplyScalar(0.5).addScaledVector(d, 0.3);
+        boxes.setMatrix(at + 5, m.compose(mid, q.identity(), s.set(0.45, 0.45, 0.45)));
       } else {
-        this.cargo.setMatrixAt(i, zero);
+        boxes.setMatrix(at + 5, zero);
       }
     });
+    boxes.commit();
     this.mmici.forEach((robot, i) => {
       const [x, y, z] = p.mmic_iCell(robot, t);
-      m.makeTranslation(x, y, z);
-      this.bolters.setMatrixAt(i, m);
+      this.bolterBoxes.setMatrix(i, m.compose(a.set(x, y, z), q.identity(), s.set(0.42, 0.42, 0.3)));
     });
-    for (const mesh of [this.feet, this.limbs, this.cargo, this.bolters]) mesh.instanceMatrix.needsUpdate = true;
+    this.bolterBoxes.commit();
   }
 
   fit() {
@@ -235,6 +195,7 @@ class Viewer {
       new THREE.Vector3(p.base.max[0] + 0.5, p.base.max[1] + 0.5, 0.5));
     for (let i = 0; i < p.voxelCount; ++i) box.expandByPoint(new THREE.Vector3(p.cells[3 * i], p.cells[3 * i + 1], p.cells[3 * i + 2] + 0.5));
     const sphere = box.getBoundingSphere(new THREE.Sphere());
+    sphere.center.add(this.world.position);
     const distance = sphere.radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 0.95;
     const direction = new THREE.Vector3(1.0, -1.35, 0.95).normalize();
     this.controls.target.copy(sphere.center);
@@ -288,8 +249,8 @@ class Viewer {
     this.step = step;
     if (!this.playing) this.playPosition = step;
     const placed = this.plan.placedBy(step);
-    this.voxels.count = placed;
-    this.setGhostCount(placed);
+    this.surface.setPlaced(placed);
+    this.ghosts.setPlaced(placed);
     this.placeRobots();
     this.updatePanel();
     this.render();
@@ -298,7 +259,7 @@ class Viewer {
 
   /// Voxels shown as placed at the step shown: those whose place step is at most it.
   placedCount() {
-    return this.voxels.count;  // what the scene draws, set from the plan by setStep
+    return this.surface.placed;  // what the scene draws, set from the plan by setStep
   }
 
   /// Per robot, in the plan's order: a SOLL-E's two foot cells (the outside cells of its footholds'
@@ -378,9 +339,9 @@ class Viewer {
     $('colour-by').value = this.colourBy;
     $('colour-by').addEventListener('change', (e) => { this.colourBy = e.target.value; this.applyColours(); });
     if (!p.hasNodes) for (const v of ['node', 'level']) $('colour-by').querySelector(`option[value=${v}]`).disabled = true;
-    $('show-ghosts').addEventListener('change', (e) => { this.ghosts.visible = e.target.checked; this.dirty = true; });
+    $('show-ghosts').addEventListener('change', (e) => { this.ghosts.mesh.visible = e.target.checked; this.dirty = true; });
     $('show-robots').addEventListener('change', (e) => {
-      for (const mesh of [this.feet, this.limbs, this.cargo, this.bolters]) mesh.visible = e.target.checked;
+      for (const mesh of [this.solleBoxes.mesh, this.bolterBoxes.mesh]) mesh.visible = e.target.checked;
       this.dirty = true;
     });
     $('fit').addEventListener('click', () => this.fit());

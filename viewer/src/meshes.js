@@ -1,0 +1,237 @@
+// The viewer's geometry, merged into a few buffers drawn in one call each. Chromium without a GPU
+// (SwiftShader, as in the browser test) pays per instance of an InstancedMesh: 2,782 instanced
+// cuboctahedra drew at 4 frames per second, the same triangles merged at 30 or more (docs/viewer.md).
+// So the voxels are one mesh whose index buffer lists only the faces that can be seen at the step
+// shown — a face whose neighbour cell holds a placed voxel, or the base, is left out (the usual
+// face culling of voxel renderers) — and the robots are boxes written into one buffer per step.
+import * as THREE from 'three';
+import { ConvexGeometry } from 'three/examples/jsm/geometries/ConvexGeometry.js';
+
+// THREE.BoxGeometry's faces, in its order (+x, -x, +y, -y, +z, -z): 4 vertices and 6 indices each.
+const kFaceNormals = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
+const kNone = -1;  // no target voxel there: the face is seen
+const kBase = -2;  // the base: the face is never seen
+
+// A light from above, in front and to the left of the default view, plus sky light by height.
+const kLight = new THREE.Vector3(0.45, -0.65, 0.85).normalize();
+
+/// The brightness of a face with unit normal (x, y, z): ambient, sky and one directional light.
+function faceShade(x, y, z) {
+  const diffuse = Math.max(0, x * kLight.x + y * kLight.y + z * kLight.z);
+  return 0.5 + 0.15 * z + 0.45 * diffuse;
+}
+
+/// A cuboctahedron, the ARMADAS voxel: the convex hull of the cube's edge midpoints, its square
+/// faces on the cell's faces, where neighbours join. Non-indexed, 20 triangles.
+export function cuboctahedron(scale) {
+  const h = 0.5 * scale;
+  const points = [];
+  for (const a of [-h, h]) {
+    for (const b of [-h, h]) {
+      points.push(new THREE.Vector3(a, b, 0), new THREE.Vector3(a, 0, b), new THREE.Vector3(0, a, b));
+    }
+  }
+  return new ConvexGeometry(points);
+}
+
+/// For voxel i (in the plan view's order) and face k, the index of the voxel beyond the face, or
+/// kNone, or kBase (under a voxel at z = 1).
+function faceNeighbours(cells, n) {
+  const index = new Map();
+  const key = (x, y, z) => `${x},${y},${z}`;
+  for (let i = 0; i < n; ++i) index.set(key(cells[3 * i], cells[3 * i + 1], cells[3 * i + 2]), i);
+  const out = new Int32Array(6 * n);
+  for (let i = 0; i < n; ++i) {
+    const x = cells[3 * i], y = cells[3 * i + 1], z = cells[3 * i + 2];
+    for (let k = 0; k < 6; ++k) {
+      const [dx, dy, dz] = kFaceNormals[k];
+      if (z + dz <= 0) {
+        out[6 * i + k] = kBase;
+      } else {
+        out[6 * i + k] = index.get(key(x + dx, y + dy, z + dz)) ?? kNone;
+      }
+    }
+  }
+  return out;
+}
+
+/// The voxels: one merged mesh, drawing the first `placed` voxels with their hidden faces left out.
+export class VoxelSurface {
+  /// shape: 'cube' (faces culled one by one) or 'cuboctahedron' (a voxel is left out when all six
+  /// neighbours are placed).
+  constructor(cells, n, shape) {
+    this.n = n;
+    this.shape = shape;
+    this.neighbours = faceNeighbours(cells, n);
+    const template = shape === 'cube' ? new THREE.BoxGeometry(0.96, 0.96, 0.96) : cuboctahedron(0.97);
+    const tp = template.getAttribute('position').array;
+    const tn = template.getAttribute('normal').array;
+    this.vertsPerVoxel = tp.length / 3;
+    const templateIndex = template.index ? template.index.array : Array.from({ length: this.vertsPerVoxel }, (_, i) => i);
+    this.indicesPerVoxel = templateIndex.length;
+    const position = new Float32Array(n * tp.length);
+    const normal = new Int8Array(n * tp.length);
+    for (let i = 0; i < n; ++i) {
+      const x = cells[3 * i], y = cells[3 * i + 1], z = cells[3 * i + 2];
+      const at = i * tp.length;
+      for (let j = 0; j < tp.length; j += 3) {
+        position[at + j] = tp[j] + x;
+        position[at + j + 1] = tp[j + 1] + y;
+        position[at + j + 2] = tp[j + 2] + z;
+        normal[at + j] = Math.round(127 * tn[j]);
+        normal[at + j + 1] = Math.round(127 * tn[j + 1]);
+        normal[at + j + 2] = Math.round(127 * tn[j + 2]);
+      }
+    }
+    this.templateIndex = Uint32Array.from(templateIndex);
+    this.geometry = new THREE.BufferGeometry();
+    this.geometry.setAttribute('position', new THREE.BufferAttribute(position, 3));
+    this.geometry.setAttribute('normal', new THREE.BufferAttribute(normal, 3, true));
+    this.colour = new THREE.BufferAttribute(new Uint8Array(n * tp.length), 3, true);
+    this.geometry.setAttribute('color', this.colour);
+    this.index = new THREE.BufferAttribute(new Uint32Array(Math.max(3, n * this.indicesPerVoxel)), 1);
+    this.index.setUsage(THREE.DynamicDrawUsage);
+    this.geometry.setIndex(this.index);
+    this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
+    // Lit once, here: the shade of each template vertex's face (the light is fixed to the
+    // lattice), multiplied into the vertex colours, so the fragment shader only copies a colour.
+    this.shade = new Float32Array(this.vertsPerVoxel);
+    for (let j = 0; j < this.vertsPerVoxel; ++j) this.shade[j] = faceShade(tn[3 * j], tn[3 * j + 1], tn[3 * j + 2]);
+    this.mesh = new THREE.Mesh(this.geometry, new THREE.MeshBasicMaterial({ vertexColors: true }));
+    this.mesh.frustumCulled = false;
+    this.placed = -1;
+    this.faces = 0;
+    this.setPlaced(0);
+  }
+
+  /// Draws voxels [0, placed): O(placed).
+  setPlaced(placed) {
+    if (placed === this.placed) return;
+    this.placed = placed;
+    const nb = this.neighbours, out = this.index.array, t = this.templateIndex, v = this.vertsPerVoxel;
+    const seen = (u) => u === kNone || u >= placed;
+    let count = 0;
+    if (this.shape === 'cube') {
+      for (let i = 0; i < placed; ++i) {
+        for (let k = 0; k < 6; ++k) {
+          if (!seen(nb[6 * i + k])) continue;
+          const base = i * v;
+          for (let j = 6 * k; j < 6 * k + 6; ++j) out[count++] = base + t[j];
+        }
+      }
+    } else {
+      for (let i = 0; i < placed; ++i) {
+        let any = false;
+        for (let k = 0; k < 6 && !any; ++k) any = seen(nb[6 * i + k]);
+        if (!any) continue;
+        const base = i * v;
+        for (let j = 0; j < t.length; ++j) out[count++] = base + t[j];
+      }
+    }
+    this.faces = count / 3;
+    this.index.clearUpdateRanges();
+    this.index.addUpdateRange(0, Math.max(1, count));
+    this.index.needsUpdate = true;
+    this.geometry.setDrawRange(0, count);
+  }
+
+  /// Sets voxel i's colour (call commitColours after).
+  setColour(i, c) {
+    const a = this.colour.array, shade = this.shade;
+    for (let k = 0, j = i * this.vertsPerVoxel * 3; k < this.vertsPerVoxel; ++k, j += 3) {
+      a[j] = Math.min(255, Math.round(255 * c.r * shade[k]));
+      a[j + 1] = Math.min(255, Math.round(255 * c.g * shade[k]));
+      a[j + 2] = Math.min(255, Math.round(255 * c.b * shade[k]));
+    }
+  }
+
+  commitColours() { this.colour.needsUpdate = true; }
+}
+
+/// The target's outer surface (faces with no target voxel beyond them), per voxel in the plan
+/// view's order, drawn for the voxels not yet placed: a suffix of the buffer, so O(1) per step.
+export class GhostShell {
+  constructor(cells, n, neighbours) {
+    const positions = [];
+    this.start = new Int32Array(n + 1);
+    const box = new THREE.BoxGeometry(0.98, 0.98, 0.98);
+    const p = box.getAttribute('position').array, index = box.index.array;
+    for (let i = 0; i < n; ++i) {
+      this.start[i] = positions.length / 3;
+      const x = cells[3 * i], y = cells[3 * i + 1], z = cells[3 * i + 2];
+      for (let k = 0; k < 6; ++k) {
+        if (neighbours[6 * i + k] !== kNone) continue;
+        for (let j = 6 * k; j < 6 * k + 6; ++j) positions.push(p[3 * index[j]] + x, p[3 * index[j] + 1] + y, p[3 * index[j] + 2] + z);
+      }
+    }
+    this.start[n] = positions.length / 3;
+    this.geometry = new THREE.BufferGeometry();
+    this.geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+    this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
+    this.mesh = new THREE.Mesh(this.geometry, new THREE.MeshBasicMaterial({
+      color: 0x7d8796, transparent: true, opacity: 0.14, depthWrite: false, side: THREE.DoubleSide }));
+    this.mesh.frustumCulled = false;
+    this.n = n;
+  }
+
+  setPlaced(placed) {
+    const from = this.start[Math.min(placed, this.n)];
+    this.geometry.setDrawRange(from, this.start[this.n] - from);
+  }
+}
+
+/// Boxes written into one buffer: `capacity` boxes, each placed by a matrix per step (a zero matrix
+/// hides one), each with a fixed colour.
+export class BoxBatch {
+  constructor(capacity, material) {
+    const box = new THREE.BoxGeometry(1, 1, 1);
+    this.tp = box.getAttribute('position').array;
+    this.tn = box.getAttribute('normal').array;
+    const ti = box.index.array;
+    this.vertsPerBox = this.tp.length / 3;
+    const index = new Uint32Array(Math.max(1, capacity) * ti.length);
+    for (let b = 0; b < capacity; ++b) for (let j = 0; j < ti.length; ++j) index[b * ti.length + j] = b * this.vertsPerBox + ti[j];
+    this.geometry = new THREE.BufferGeometry();
+    const size = Math.max(1, capacity) * this.tp.length;
+    this.position = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
+    this.normal = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
+    this.colour = new THREE.BufferAttribute(new Float32Array(size), 3);
+    this.geometry.setAttribute('position', this.position);
+    this.geometry.setAttribute('normal', this.normal);
+    this.geometry.setAttribute('color', this.colour);
+    this.geometry.setIndex(new THREE.BufferAttribute(index, 1));
+    this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
+    material.vertexColors = true;
+    this.mesh = new THREE.Mesh(this.geometry, material);
+    this.mesh.frustumCulled = false;
+    this.normalMatrix = new THREE.Matrix3();
+    this.v = new THREE.Vector3();
+  }
+
+  setColour(b, c) {
+    const a = this.colour.array;
+    for (let j = b * this.vertsPerBox * 3, end = j + this.vertsPerBox * 3; j < end; j += 3) {
+      a[j] = c.r; a[j + 1] = c.g; a[j + 2] = c.b;
+    }
+    this.colour.needsUpdate = true;
+  }
+
+  /// Places box b by matrix m (a unit box centred at the origin, transformed).
+  setMatrix(b, m) {
+    const p = this.position.array, nr = this.normal.array, v = this.v;
+    this.normalMatrix.getNormalMatrix(m);
+    const hidden = m.determinant() === 0;
+    for (let j = 0, at = b * this.vertsPerBox * 3; j < this.tp.length; j += 3, at += 3) {
+      v.set(this.tp[j], this.tp[j + 1], this.tp[j + 2]).applyMatrix4(m);
+      p[at] = v.x; p[at + 1] = v.y; p[at + 2] = v.z;
+      if (hidden) continue;
+      v.set(this.tn[j], this.tn[j + 1], this.tn[j + 2]).applyMatrix3(this.normalMatrix).normalize();
+      nr[at] = v.x; nr[at + 1] = v.y; nr[at + 2] = v.z;
+    }
+  }
+
+  commit() {
+    this.position.needsUpdate = true;
+    this.normal.needsUpdate = true;
+  }
+}
