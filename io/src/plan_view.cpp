@@ -204,8 +204,15 @@ void write_plan_view_json(std::ostream& out, const planning::Scenario& target,
     out << '}';
   }
 
-  const auto usage = planning::role_usage(plan, build_time);
-  out << "],\"figures\":{\"build_time\":" << build_time << ",\"makespan\":" << plan.makespan;
+  // A delivery run has no build time: its robots are measured over the whole plan.
+  const auto usage = planning::role_usage(plan, plan.prebuilt ? plan.makespan : build_time);
+  out << "],\"figures\":{\"build_time\":";
+  if (plan.prebuilt) {
+    out << "null";
+  } else {
+    out << build_time;
+  }
+  out << ",\"makespan\":" << plan.makespan;
   out << ",\"baseline\":";
   if (figures.baseline) {
     std::ostringstream number;

@@ -13,6 +13,7 @@
 #include "voxplan/io/plan_json.hpp"
 #include "voxplan/io/plan_view.hpp"
 #include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/deliveries/deliveries.hpp"
 
 namespace voxplan::io {
 namespace {
@@ -180,6 +181,32 @@ TEST(PlanView, TheHtmlPageHoldsTheViewWhereTheMarkerWas) {
   EXPECT_THROW(write_plan_view_html(out, "<html>no marker</html>", "viewer.html", b.result.site,
                                     b.result.plan, &b.order, {}),
                FormatError);
+}
+
+}  // namespace
+}  // namespace voxplan::io
+
+namespace voxplan::io {
+namespace {
+
+TEST(PlanView, ADeliveryRunHasNoBuildTimeAndEveryVoxelFromTheStart) {
+  const auto scenario = planning::make_scenario(
+      "block", geometry::Configuration(voxplan::testing::box(0, 0, 1, 3, 3, 2)));
+  planning::DeliveryOptions options;
+  options.robots = 3;
+  options.tasks_per_robot = 2;
+  const planning::Plan plan = planning::plan_deliveries(scenario, options);
+  std::ostringstream out;
+  write_plan_view_json(out, scenario, plan, nullptr, {});
+  const json view = json::parse(out.str());
+  EXPECT_TRUE(view["prebuilt"].get<bool>());
+  EXPECT_TRUE(view["figures"]["build_time"].is_null());
+  EXPECT_GT(view["figures"]["roles"]["cargo"]["busy"].get<double>(), 0.0);
+  for (const auto& t : view["voxels"]["placed_at"]) EXPECT_EQ(t, 0);
+  for (const auto& node : view["voxels"]["node"]) EXPECT_EQ(node, -1);
+  std::size_t trips = 0;
+  for (const auto& r : view["robots"]) trips += r["carrying"].size() / 2;
+  EXPECT_EQ(trips, 6u);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { decodePlanView, upperBound } from './plan_view.js';
 import { colourOf, teamColour } from './colours.js';
-import { BoxBatch, GhostShell, VoxelSurface } from './meshes.js';
+import { BoxBatch, GhostShell, VoxelSurface, shadedBox } from './meshes.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -32,8 +32,16 @@ function isSoftwareRenderer() {
 }
 
 class Viewer {
-  constructor(raw) {
+  constructor(raw, timings) {
+    this.loadTimings = timings;  // milliseconds per phase of loading
+    let started = performance.now();
+    const phase = (name) => {
+      const now = performance.now();
+      timings[name] = Math.round(now - started);
+      started = now;
+    };
     this.plan = decodePlanView(raw);
+    phase('decode');
     this.step = 0;
     this.steps = this.plan.makespan;
     this.playing = false;
@@ -42,10 +50,12 @@ class Viewer {
     this.dirty = true;
     this.frameTimes = [];
     this.ready = false;
-    this.setupScene();
+    this.setupScene(phase);
     this.setupPanel();
     this.fit();
+    phase('panel');
     this.setStep(0);
+    phase('first_frame');
     this.loop = this.loop.bind(this);
     this.lastFrame = performance.now();
     requestAnimationFrame(this.loop);
@@ -53,7 +63,7 @@ class Viewer {
 
   // --- Scene -----------------------------------------------------------------------------------
 
-  setupScene() {
+  setupScene(phase) {
     const container = $('scene');
     // Without a GPU (SwiftShader, llvmpipe) every fragment costs CPU time: no multisampling there.
     this.software = isSoftwareRenderer();
@@ -69,10 +79,9 @@ class Viewer {
     this.controls.addEventListener('change', () => { this.dirty = true; });
     window.addEventListener('resize', () => this.resize());
 
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f99, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-    sun.position.set(0.6, -0.9, 1.4);
-    this.scene.add(sun);
+    // No lights: every mesh is lit once into its vertex colours (meshes.js, faceShade), so one
+    // shader program draws it all.
+    const shaded = new THREE.MeshBasicMaterial({ vertexColors: true });
 
     // Lattice cell (x, y, z) is the cube [x, x + 1] x [y, y + 1] x [z, z + 1] (docs/formats.md):
     // everything is drawn about cell centres in `world`, shifted by half a cell.
@@ -83,19 +92,20 @@ class Viewer {
     // The base: cells at z = 0, its top face at z = 1/2; the depots on it.
     const { min, max } = p.base;
     const sx = max[0] - min[0] + 1, sy = max[1] - min[1] + 1;
-    const base = new THREE.Mesh(new THREE.BoxGeometry(sx, sy, 1),
-      new THREE.MeshLambertMaterial({ color: 0xc9ced6 }));
+    const base = new THREE.Mesh(shadedBox(sx, sy, 1, new THREE.Color(0xd3d7de)), shaded);
     base.position.set((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, 0);
     this.world.add(base);
+    // Grid lines between the cells; on a large base every 5th or 10th, or they merge into grey.
+    const every = Math.max(sx, sy) <= 64 ? 1 : Math.max(sx, sy) <= 200 ? 5 : 10;
     const lines = [];
-    for (let x = min[0] - 0.5; x <= max[0] + 0.5; x += 1) lines.push(x, min[1] - 0.5, 0.502, x, max[1] + 0.5, 0.502);
-    for (let y = min[1] - 0.5; y <= max[1] + 0.5; y += 1) lines.push(min[0] - 0.5, y, 0.502, max[0] + 0.5, y, 0.502);
+    for (let x = min[0] - 0.5; x <= max[0] + 0.5; x += every) lines.push(x, min[1] - 0.5, 0.502, x, max[1] + 0.5, 0.502);
+    for (let y = min[1] - 0.5; y <= max[1] + 0.5; y += every) lines.push(min[0] - 0.5, y, 0.502, max[0] + 0.5, y, 0.502);
     const grid = new THREE.BufferGeometry();
     grid.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));
     this.world.add(new THREE.LineSegments(grid, new THREE.LineBasicMaterial({ color: 0x8d95a1 })));
-    const depotMaterial = new THREE.MeshLambertMaterial({ color: 0xf28e2b });
+    const depotBox = shadedBox(0.9, 0.9, 0.12, new THREE.Color(0xf28e2b));
     for (const [x, y] of p.depots) {
-      const depot = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.9, 0.12), depotMaterial);
+      const depot = new THREE.Mesh(depotBox, shaded);
       depot.position.set(x, y, 0.56);
       this.world.add(depot);
     }
@@ -103,17 +113,21 @@ class Viewer {
     // The voxels, in the order they are placed: the first placedCount() are drawn, and the target
     // cells not yet placed as a ghost of the target's surface.
     const n = p.voxelCount;
+    phase('site');
     this.surface = new VoxelSurface(p.cells, n, n <= kCuboctahedronLimit ? 'cuboctahedron' : 'cube');
     this.world.add(this.surface.mesh);
+    phase('voxels');
     this.applyColours();
+    phase('colours');
     this.ghosts = new GhostShell(p.cells, n, this.surface.neighbours);
     this.world.add(this.ghosts.mesh);
+    phase('ghosts');
 
     // The robots. A SOLL-E: two feet on faces of its footholds, two legs, a body between them, and
     // the voxel it carries. An MMIC-I: a body inside its cell, drawn through the voxels around it.
     this.solle = p.robots.filter((robot) => robot.kind === 'soll-e');
     this.mmici = p.robots.filter((robot) => robot.kind === 'mmic-i');
-    this.solleBoxes = new BoxBatch(kBoxesPerSolle * this.solle.length, new THREE.MeshLambertMaterial());
+    this.solleBoxes = new BoxBatch(kBoxesPerSolle * this.solle.length, shaded);
     this.bolterBoxes = new BoxBatch(this.mmici.length,
       new THREE.MeshBasicMaterial({ depthTest: false, transparent: true, opacity: 0.85 }));
     this.bolterBoxes.mesh.renderOrder = 10;
@@ -126,6 +140,7 @@ class Viewer {
       this.solleBoxes.setColour(kBoxesPerSolle * i + 5, c.set(0xffd166));  // the carried voxel
     });
     this.mmici.forEach((robot, i) => this.bolterBoxes.setColour(i, teamColour(robot.team, c).multiplyScalar(0.8)));
+    phase('robots');
   }
 
   applyColours() {
@@ -305,7 +320,10 @@ class Viewer {
       (teams.size ? ` in ${teams.size} teams` : '') + `, ${p.depots.length} depot${p.depots.length === 1 ? '' : 's'}` +
       (f.order ? `, ${f.order} order` : '');
     const number = (x, digits = 0) => (x === null || x === undefined ? '—' : Number(x).toLocaleString(undefined, { maximumFractionDigits: digits }));
-    const rows = [
+    const rows = p.prebuilt ? [
+      ['delivery run on a prebuilt structure', ''],
+      ['makespan (all robots home)', number(f.makespan)],
+    ] : [
       ['build time (last voxel placed)', number(f.build_time)],
       ['makespan (all robots home)', number(f.makespan)],
       ['baseline (sorted, 1 team ÷ teams)', number(f.baseline, 1)],
@@ -315,6 +333,7 @@ class Viewer {
     ];
     $('figures').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="n">${v}</td></tr>`).join('');
     const percent = (x) => `${(100 * x).toFixed(1)}%`;
+    $('roles-heading').textContent = p.prebuilt ? 'Roles over the plan' : 'Roles over the build';
     $('roles').innerHTML = '<tr><td></td><td class="n">busy</td><td class="n">waiting</td><td class="n">parked</td></tr>' +
       ['cargo', 'crane', 'bolter'].filter((role) => p.robots.some((r) => r.role === role)).map((role) => {
         const u = f.roles[role];
@@ -322,6 +341,7 @@ class Viewer {
           `<td class="n">${percent(1 - u.busy - u.waiting)}</td></tr>`;
       }).join('');
     const c = new THREE.Color();
+    if (p.teams.length === 0) $('teams-heading').style.display = 'none';
     this.teamRows = p.teams.map((team) => {
       const row = document.createElement('div');
       row.className = 'team';
@@ -367,13 +387,15 @@ class Viewer {
   }
 }
 
+const parseStarted = performance.now();
 const raw = readPlanView();
+const loadTimings = { parse: Math.round(performance.now() - parseStarted) };
 if (!raw) {
   $('message').textContent = 'No plan in this page: write one with voxplan plan --html or voxplan view.';
   window.voxplanViewer = { ready: false, error: 'no plan view in the page' };
 } else {
   try {
-    const viewer = new Viewer(raw);
+    const viewer = new Viewer(raw, loadTimings);
     viewer.ready = true;
     window.voxplanViewer = viewer;
   } catch (error) {

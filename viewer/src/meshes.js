@@ -16,9 +16,25 @@ const kBase = -2;  // the base: the face is never seen
 const kLight = new THREE.Vector3(0.45, -0.65, 0.85).normalize();
 
 /// The brightness of a face with unit normal (x, y, z): ambient, sky and one directional light.
-function faceShade(x, y, z) {
+/// Everything in the scene is lit this way, once, into vertex colours: one cheap shader program.
+export function faceShade(x, y, z) {
   const diffuse = Math.max(0, x * kLight.x + y * kLight.y + z * kLight.z);
   return 0.5 + 0.15 * z + 0.45 * diffuse;
+}
+
+/// A box of size (sx, sy, sz) centred at the origin, in `colour`, lit (faceShade) into its vertex
+/// colours; draw it with a MeshBasicMaterial({ vertexColors: true }).
+export function shadedBox(sx, sy, sz, colour) {
+  const box = new THREE.BoxGeometry(sx, sy, sz);
+  const n = box.getAttribute('normal').array;
+  const c = new Float32Array(n.length);
+  for (let j = 0; j < n.length; j += 3) {
+    const shade = faceShade(n[j], n[j + 1], n[j + 2]);
+    c[j] = colour.r * shade; c[j + 1] = colour.g * shade; c[j + 2] = colour.b * shade;
+  }
+  box.setAttribute('color', new THREE.BufferAttribute(c, 3));
+  box.deleteAttribute('normal');
+  return box;
 }
 
 /// A cuboctahedron, the ARMADAS voxel: the convex hull of the cube's edge midpoints, its square
@@ -37,19 +53,31 @@ export function cuboctahedron(scale) {
 /// For voxel i (in the plan view's order) and face k, the index of the voxel beyond the face, or
 /// kNone, or kBase (under a voxel at z = 1).
 function faceNeighbours(cells, n) {
-  const index = new Map();
-  const key = (x, y, z) => `${x},${y},${z}`;
-  for (let i = 0; i < n; ++i) index.set(key(cells[3 * i], cells[3 * i + 1], cells[3 * i + 2]), i);
+  // A dense grid over the bounding box (one cell of margin) where it is small enough, else a map.
+  let lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < 3 * n; ++i) {
+    lo[i % 3] = Math.min(lo[i % 3], cells[i]);
+    hi[i % 3] = Math.max(hi[i % 3], cells[i]);
+  }
+  const size = [0, 1, 2].map((a) => (n ? hi[a] - lo[a] + 3 : 1));
+  const key = (x, y, z) => ((x - lo[0] + 1) * size[1] + (y - lo[1] + 1)) * size[2] + (z - lo[2] + 1);
+  const volume = size[0] * size[1] * size[2];
+  let lookup;
+  if (volume <= 64e6) {
+    const grid = new Int32Array(volume).fill(kNone);
+    for (let i = 0; i < n; ++i) grid[key(cells[3 * i], cells[3 * i + 1], cells[3 * i + 2])] = i;
+    lookup = (k) => grid[k];
+  } else {
+    const index = new Map();
+    for (let i = 0; i < n; ++i) index.set(key(cells[3 * i], cells[3 * i + 1], cells[3 * i + 2]), i);
+    lookup = (k) => index.get(k) ?? kNone;
+  }
   const out = new Int32Array(6 * n);
   for (let i = 0; i < n; ++i) {
     const x = cells[3 * i], y = cells[3 * i + 1], z = cells[3 * i + 2];
     for (let k = 0; k < 6; ++k) {
       const [dx, dy, dz] = kFaceNormals[k];
-      if (z + dz <= 0) {
-        out[6 * i + k] = kBase;
-      } else {
-        out[6 * i + k] = index.get(key(x + dx, y + dy, z + dz)) ?? kNone;
-      }
+      out[6 * i + k] = z + dz <= 0 ? kBase : lookup(key(x + dx, y + dy, z + dz));
     }
   }
   return out;
@@ -181,7 +209,7 @@ export class GhostShell {
 }
 
 /// Boxes written into one buffer: `capacity` boxes, each placed by a matrix per step (a zero matrix
-/// hides one), each with a fixed colour.
+/// hides one), each with a fixed colour, lit by faceShade as it is placed.
 export class BoxBatch {
   constructor(capacity, material) {
     const box = new THREE.BoxGeometry(1, 1, 1);
@@ -194,13 +222,12 @@ export class BoxBatch {
     this.geometry = new THREE.BufferGeometry();
     const size = Math.max(1, capacity) * this.tp.length;
     this.position = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
-    this.normal = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
-    this.colour = new THREE.BufferAttribute(new Float32Array(size), 3);
+    this.colour = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
     this.geometry.setAttribute('position', this.position);
-    this.geometry.setAttribute('normal', this.normal);
     this.geometry.setAttribute('color', this.colour);
     this.geometry.setIndex(new THREE.BufferAttribute(index, 1));
     this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
+    this.baseColour = new Float32Array(Math.max(1, capacity) * 3);
     material.vertexColors = true;
     this.mesh = new THREE.Mesh(this.geometry, material);
     this.mesh.frustumCulled = false;
@@ -209,16 +236,15 @@ export class BoxBatch {
   }
 
   setColour(b, c) {
-    const a = this.colour.array;
-    for (let j = b * this.vertsPerBox * 3, end = j + this.vertsPerBox * 3; j < end; j += 3) {
-      a[j] = c.r; a[j + 1] = c.g; a[j + 2] = c.b;
-    }
-    this.colour.needsUpdate = true;
+    this.baseColour[3 * b] = c.r;
+    this.baseColour[3 * b + 1] = c.g;
+    this.baseColour[3 * b + 2] = c.b;
   }
 
   /// Places box b by matrix m (a unit box centred at the origin, transformed).
   setMatrix(b, m) {
-    const p = this.position.array, nr = this.normal.array, v = this.v;
+    const p = this.position.array, col = this.colour.array, v = this.v;
+    const r = this.baseColour[3 * b], g = this.baseColour[3 * b + 1], bl = this.baseColour[3 * b + 2];
     this.normalMatrix.getNormalMatrix(m);
     const hidden = m.determinant() === 0;
     for (let j = 0, at = b * this.vertsPerBox * 3; j < this.tp.length; j += 3, at += 3) {
@@ -226,12 +252,13 @@ export class BoxBatch {
       p[at] = v.x; p[at + 1] = v.y; p[at + 2] = v.z;
       if (hidden) continue;
       v.set(this.tn[j], this.tn[j + 1], this.tn[j + 2]).applyMatrix3(this.normalMatrix).normalize();
-      nr[at] = v.x; nr[at + 1] = v.y; nr[at + 2] = v.z;
+      const shade = faceShade(v.x, v.y, v.z);
+      col[at] = r * shade; col[at + 1] = g * shade; col[at + 2] = bl * shade;
     }
   }
 
   commit() {
     this.position.needsUpdate = true;
-    this.normal.needsUpdate = true;
+    this.colour.needsUpdate = true;
   }
 }
