@@ -230,7 +230,7 @@ struct MeshOptions {
   double resolution = 0, pitch = 0, scale = 1;
   std::vector<double> origin, rotate, translate;
   bool repair = false;
-  std::string keep;
+  std::string keep, up = "z";
   CLI::Option* resolution_option = nullptr;
   CLI::Option* pitch_option = nullptr;
 
@@ -249,6 +249,12 @@ struct MeshOptions {
         ->delimiter(',')
         ->expected(3)
         ->check(kFinite);
+    group
+        ->add_option("--up", up,
+                     "the mesh's up axis: y turns a y-up mesh (CGAL's and Stanford's meshes, many "
+                     "game formats) to stand on the base, before the transforms below")
+        ->check(CLI::IsMember({"y", "z"}))
+        ->capture_default_str();
     group->add_option("--scale", scale, "scale the mesh by S first")->check(kFinite);
     group->add_option("--rotate", rotate, "then rotate it by X,Y,Z degrees about the axes")
         ->delimiter(',')
@@ -269,6 +275,7 @@ struct MeshOptions {
     if (resolution_option->count() > 0) o.resolution = resolution;
     if (pitch_option->count() > 0) o.pitch = pitch;
     if (!origin.empty()) o.origin = {origin[0], origin[1], origin[2]};
+    o.up = up == "y" ? io::UpAxis::y : io::UpAxis::z;
     o.transform.scale = scale;
     if (!rotate.empty()) o.transform.rotate_degrees = {rotate[0], rotate[1], rotate[2]};
     if (!translate.empty()) o.transform.translate = {translate[0], translate[1], translate[2]};

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -64,9 +65,6 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw FormatError(path, "cannot open file");
   }
-  LoadedMesh result;
-  MeshReport& report = result.report;
-
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   std::vector<Point> points;
@@ -74,12 +72,39 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
   if (!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false))) {
     throw FormatError(path, "cannot read the mesh (garbled or truncated file?)");
   }
+  MeshArrays arrays;
+  arrays.vertices.reserve(points.size());
+  for (const Point& p : points) arrays.vertices.push_back({p.x(), p.y(), p.z()});
+  points = {};
+  arrays.faces = std::move(polygons);
+  const double read_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  LoadedMesh result = load_mesh(std::move(arrays), options, path);
+  result.report.read_seconds = read_seconds;
+  return result;
+}
+
+LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const std::string& path) {
+  using Clock = std::chrono::steady_clock;
   const auto read = Clock::now();
-  report.read_seconds = std::chrono::duration<double>(read - started).count();
-  report.input_vertices = points.size();
-  report.input_faces = polygons.size();
-  if (polygons.empty()) throw FormatError(path, "empty mesh (no faces)");
+  LoadedMesh result;
+  MeshReport& report = result.report;
+  report.input_vertices = arrays.vertices.size();
+  report.input_faces = arrays.faces.size();
+  if (arrays.faces.empty()) throw FormatError(path, "empty mesh (no faces)");
+  std::vector<Point> points;
+  points.reserve(arrays.vertices.size());
+  for (std::size_t v = 0; v < arrays.vertices.size(); ++v) {
+    const auto& c = arrays.vertices[v];
+    // Exact predicates on inf or NaN end in GMP's division by zero (SIGFPE): refuse them here.
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      throw FormatError(
+          path, "vertex " + std::to_string(v) + " has a coordinate that is not a finite number");
+    points.emplace_back(c[0], c[1], c[2]);
+  }
+  arrays.vertices = {};
+  std::vector<Polygon> polygons = std::move(arrays.faces);
   for (const Polygon& p : polygons) {
+    if (p.size() < 3) throw FormatError(path, "a face has fewer than three vertices");
     for (const std::size_t v : p) {
       if (v >= points.size())
         throw FormatError(

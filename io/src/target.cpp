@@ -13,9 +13,7 @@ namespace {
 
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-}  // namespace
-
-MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& options) {
+void check_grid_options(const std::string& path, const MeshTargetOptions& options) {
   if (options.resolution.has_value() == options.pitch.has_value()) {
     throw FormatError(path, "a mesh needs exactly one of a grid resolution or a pitch");
   }
@@ -23,11 +21,19 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
     throw FormatError(path, "the grid resolution must be positive");
   if (options.pitch && !(*options.pitch > 0))
     throw FormatError(path, "the grid pitch must be positive");
+}
 
+/// Voxelises a validated mesh (the shared second half of voxelize_mesh_file and voxelize_mesh).
+MeshTarget voxelize_loaded(LoadedMesh loaded, const std::string& path, const std::string& name,
+                           const MeshTargetOptions& options) {
   MeshTarget result;
-  LoadedMesh loaded = read_mesh(path, options.read);
   result.report = std::move(loaded.report);
+  if (loaded.mesh.triangles.empty() || loaded.mesh.vertices.empty())
+    throw FormatError(path, "no triangles are left of the mesh (after repair)");
   const auto started = std::chrono::steady_clock::now();
+  if (options.up == UpAxis::y) {
+    for (auto& v : loaded.mesh.vertices) v = {v[0], -v[2], v[1]};
+  }
   try {
     geometry::transform_mesh(loaded.mesh, options.transform);
   } catch (const std::invalid_argument& e) {
@@ -52,7 +58,7 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
 
   planning::GridMapping mapping{{0, 0, 0}, result.grid.pitch, result.grid.origin};
   try {
-    result.scenario = planning::scenario_from_grid_cells(stem(path), std::move(cells), mapping);
+    result.scenario = planning::scenario_from_grid_cells(name, std::move(cells), mapping);
     const geometry::GroundedConnectivity grounding =
         geometry::analyse_grounded_connectivity(result.scenario.target);
     result.floating_voxels = grounding.floating.size();
@@ -66,14 +72,26 @@ MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& 
       }
       result.dropped_voxels = grounding.floating.size();
       const planning::GridMapping shifted = *result.scenario.grid;
-      result.scenario =
-          planning::make_scenario(stem(path), geometry::Configuration(std::move(kept)));
+      result.scenario = planning::make_scenario(name, geometry::Configuration(std::move(kept)));
       result.scenario.grid = shifted;  // the lowest layer (grounded) did not move
     }
   } catch (const Error& e) {  // InvalidConfiguration, InvalidScenario
     throw FormatError(path, e.what());
   }
   return result;
+}
+
+}  // namespace
+
+MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& options) {
+  check_grid_options(path, options);
+  return voxelize_loaded(read_mesh(path, options.read), path, stem(path), options);
+}
+
+MeshTarget voxelize_mesh(MeshArrays mesh, const std::string& name,
+                         const MeshTargetOptions& options) {
+  check_grid_options(name, options);
+  return voxelize_loaded(load_mesh(std::move(mesh), options.read, name), name, name, options);
 }
 
 planning::Scenario read_target(const std::string& path, const MeshTargetOptions& mesh_options) {

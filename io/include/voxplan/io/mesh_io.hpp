@@ -2,6 +2,8 @@
 // validation a solid voxelisation needs and an opt-in repair that reports what it changed.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,18 @@ class MeshDefect : public FormatError {
  private:
   bool repairable_;
 };
+
+/// A mesh given in memory, as a CAD program holds one: vertex coordinates and polygons (indices
+/// into `vertices`, three or more each).
+struct MeshArrays {
+  std::vector<std::array<double, 3>> vertices;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+/// Validates (and with options.repair repairs) a mesh given in memory, with the very checks and
+/// repairs read_mesh applies to a file (read_mesh calls it); `source` names the mesh in messages.
+/// @throws FormatError / MeshDefect as read_mesh does, and for a non-finite coordinate.
+LoadedMesh load_mesh(MeshArrays mesh, const MeshReadOptions& options, const std::string& source);
 
 /// Reads and validates a mesh file.
 /// @throws FormatError with one line naming the file and the problem: missing or unreadable file,

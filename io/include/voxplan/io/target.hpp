@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -14,8 +15,15 @@
 
 namespace voxplan::io {
 
+/// Which axis of a mesh points up. CAD programs and voxplan put z up; CGAL's sample meshes, the
+/// Stanford models and many game formats put y up.
+enum class UpAxis : std::uint8_t { z, y };
+
 /// How a mesh becomes a target (the grid contract of docs/formats.md).
 struct MeshTargetOptions {
+  /// The mesh's up axis: with y, every vertex (x, y, z) becomes (x, -z, y) first (a rotation by 90
+  /// degrees about x, exact), so the mesh stands on the base; then `transform` applies.
+  UpAxis up = UpAxis::z;
   /// p = (longest side of the mesh's bounding box) / resolution, computed in double...
   std::optional<double> resolution;
   /// ...or the pitch given directly. Exactly one of the two is required for a mesh.
@@ -50,6 +58,12 @@ struct MeshTarget {
 /// coordinates. @throws FormatError for every problem (naming the file), including a missing grid
 /// option and a mesh that covers no cell centre.
 MeshTarget voxelize_mesh_file(const std::string& path, const MeshTargetOptions& options);
+
+/// The same for a mesh in memory (a CAD program's): the same validation and repair (load_mesh), the
+/// same grid and the same result as voxelize_mesh_file on a file holding that mesh. `name` names
+/// the scenario and, in messages, the mesh. @throws FormatError as voxelize_mesh_file does.
+MeshTarget voxelize_mesh(MeshArrays mesh, const std::string& name,
+                         const MeshTargetOptions& options);
 
 /// Reads the target of a planning command: a scenario (".json") as it is; a voxel file (".txt"
 /// Goxel, ".binvox", ".vox") translated along z so its lowest layer is z = 1; or a mesh (".off",
