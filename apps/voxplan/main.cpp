@@ -639,7 +639,6 @@ struct DepotsOption {
 };
 
 /// choose_teams' factor for `plan`: at most about 3 k* teams unless --all-teams.
-constexpr double kUsefulTeamsFactor = 3.0;
 
 struct PlanCommand {
   std::string scenario, plan_path, dot, html;
@@ -682,25 +681,24 @@ struct PlanCommand {
         html.empty() ? std::nullopt : std::optional(ViewerPage::find());
     planning::ConstructionOptions options = build.construction(teams);
     const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
-    const planning::TeamChoice choice = planning::choose_teams(
-        target, teams, options.model.timings, all_teams ? 0.0 : kUsefulTeamsFactor);
-    if (choice.teams < teams) {
-      std::printf(
-          "teams: %zu of the %zu asked for: %s%s\n", choice.teams, teams, choice.held_back.c_str(),
-          choice.limit == planning::TeamChoice::Limit::depots ? " (--all-teams uses more)" : "");
-      options.teams = choice.teams;
-    }
-    options.fewer_teams_on_stall = true;
     ProgressBar bar("plan", !quiet);
     options.progress = [&bar](std::size_t placed, std::size_t total) {
       bar(static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
     };
     const auto [result, baseline] =
         refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
-          auto built = planning::plan_construction(target, options);
+          auto [choice, built] = planning::plan_as_asked(
+              target, options, all_teams ? 0.0 : planning::kUsefulTeamsFactor);
           options.progress = {};
           options.teams = built.teams;
           bar.finish();
+          if (choice.teams < teams) {
+            std::printf("teams: %zu of the %zu asked for: %s%s\n", choice.teams, teams,
+                        choice.held_back.c_str(),
+                        choice.limit == planning::TeamChoice::Limit::depots
+                            ? " (--all-teams uses more)"
+                            : "");
+          }
           for (const std::size_t stalled : built.stalled_team_counts)
             std::printf("teams: the build with %zu teams stalled; planning with fewer\n", stalled);
           planning::PaperBaseline base;

@@ -19,4 +19,13 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown out of a long call (voxelising, planning) when its caller asked it to stop: a progress
+/// callback of the call throws it (the Python module and the C API do when their caller's callback
+/// says stop). The call leaves nothing half done behind: no output is written.
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("cancelled") {}
+  using Error::Error;
+};
+
 }  // namespace voxplan

@@ -83,3 +83,17 @@ PaperBaseline paper_baseline(const Scenario& scenario, const ConstructionOptions
 }
 
 }  // namespace voxplan::planning
+
+namespace voxplan::planning {
+
+PlanAsAsked plan_as_asked(const Scenario& scenario, ConstructionOptions options,
+                          double useful_factor) {
+  PlanAsAsked out;
+  out.choice = choose_teams(scenario, options.teams, options.model.timings, useful_factor);
+  options.teams = out.choice.teams;
+  options.fewer_teams_on_stall = true;
+  out.result = plan_construction(scenario, options);
+  return out;
+}
+
+}  // namespace voxplan::planning

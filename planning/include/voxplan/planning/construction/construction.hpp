@@ -134,6 +134,22 @@ struct TeamChoice {
 TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timings& timings,
                         double useful_factor);
 
+/// The `useful_factor` of choose_teams that `voxplan plan` (and plan_as_asked) applies.
+inline constexpr double kUsefulTeamsFactor = 3.0;
+
+/// A build as `voxplan plan` makes it: the team choice, and the build.
+struct PlanAsAsked {
+  TeamChoice choice;
+  ConstructionResult result;
+};
+
+/// Builds `scenario` as `voxplan plan` does, so a binding or a CAD tool gets the CLI's plan for the
+/// same input and seed: `options.teams` is the number asked for; choose_teams with `useful_factor`
+/// (0: every team the site has endpoints for) decides how many build, and a build that stalls is
+/// built again with fewer teams (fewer_teams_on_stall). @throws what plan_construction throws.
+PlanAsAsked plan_as_asked(const Scenario& scenario, ConstructionOptions options,
+                          double useful_factor = kUsefulTeamsFactor);
+
 /// The paper's baseline of a build (§IV.A): the build time of one team on the sorted order,
 /// divided by the teams — "an estimated lower bound if none of the teams would interfere", not a
 /// true one (build_time_bounds is). `steps` is unset, and `unavailable` says why, when the sorted
