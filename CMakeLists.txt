@@ -7,6 +7,14 @@ option(VOXPLAN_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VOXPLAN_BUILD_SHARED "Build the libraries as shared objects" OFF)
+# The Python module and the C API (bindings/); not under the sanitizers, whose runtime a Python
+# interpreter does not load.
+if(VOXPLAN_SANITIZE)
+  set(bindings_default OFF)
+else()
+  set(bindings_default ON)
+endif()
+option(VOXPLAN_BUILD_PYTHON "Build the Python module (needs pybind11)" ${bindings_default})
 set(BUILD_SHARED_LIBS ${VOXPLAN_BUILD_SHARED})
 # Static or shared, the libraries are position-independent, so they can be linked into a shared
 # object (a Python module, a C API).
@@ -45,6 +53,9 @@ add_subdirectory(io)
 set(VOXPLAN_VIEWER_PAGE ${CMAKE_BINARY_DIR}/viewer/index.html)
 add_subdirectory(viewer)
 add_subdirectory(apps)
+if(VOXPLAN_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()
 
 if(VOXPLAN_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -72,3 +72,12 @@ if(VOXPLAN_VIEWER_BUILT AND VOXPLAN_CHROMIUM)
 else()
   message(STATUS "voxplan: no browser test of the viewer (needs the viewer built and chromium)")
 endif()
+
+# The Python module with pytest, under Debian's /usr/bin/python3 (numpy and pytest from Debian).
+if(VOXPLAN_PYTHON_BUILT)
+  add_test(NAME Python.Module
+           COMMAND ${VOXPLAN_PYTHON_EXECUTABLE} -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Module PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VOXPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR};VOXPLAN_BINARY=$<TARGET_FILE:voxplan>;VOXPLAN_CGAL_DATA=${VOXPLAN_CGAL_DATA}"
+                       TIMEOUT 600)
+endif()

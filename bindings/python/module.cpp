@@ -1,0 +1,476 @@
+// The Python module `voxplan` (pybind11): the CLI's functions on numpy arrays, for CAD tools that
+// embed Python (FreeCAD, Blender). README, "Python"; the stub voxplan.pyi documents every call.
+//
+// Long calls release the GIL and report progress through one callback that also checks for Ctrl-C
+// (PyErr_CheckSignals); the user's `progress(phase, fraction)` returning False, or Ctrl-C, stops
+// the call with voxplan.Cancelled (or KeyboardInterrupt), leaving nothing half done.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <span>
+#include <sstream>
+#include <string>
+
+#include "voxplan/error.hpp"
+#include "voxplan/graphs/build_order.hpp"
+#include "voxplan/io/format_error.hpp"
+#include "voxplan/io/order_json.hpp"
+#include "voxplan/io/plan_json.hpp"
+#include "voxplan/io/plan_view.hpp"
+#include "voxplan/io/scenario_json.hpp"
+#include "voxplan/io/target.hpp"
+#include "voxplan/io/voxel_formats.hpp"
+#include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
+
+namespace py = pybind11;
+using namespace voxplan;
+
+namespace {
+
+using Cells = py::array_t<std::int32_t>;
+
+/// The progress path of one call: the user's callback, Ctrl-C, and the GIL. Called from the
+/// calling thread, which has released the GIL.
+class Progress {
+ public:
+  explicit Progress(py::object callback) : callback_(std::move(callback)) {}
+
+  /// Reports `fraction` of `phase`; throws Cancelled if the caller asked to stop.
+  void operator()(const char* phase, double fraction) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted_ = std::make_unique<py::error_already_set>();
+      throw Cancelled("interrupted");
+    }
+    if (callback_.is_none()) return;
+    const py::object answer = callback_(phase, fraction);
+    if (!answer.is_none() && !answer.cast<bool>())
+      throw Cancelled("cancelled by the progress callback");
+  }
+
+  /// Runs `call` without the GIL; re-raises Ctrl-C as KeyboardInterrupt.
+  template <class Call>
+  auto run(Call&& call) {
+    try {
+      py::gil_scoped_release release;
+      return call();
+    } catch (const Cancelled&) {
+      if (interrupted_) {
+        interrupted_->restore();
+        interrupted_.reset();
+        throw py::error_already_set();
+      }
+      throw;
+    }
+  }
+
+ private:
+  py::object callback_;
+  std::unique_ptr<py::error_already_set> interrupted_;
+};
+
+std::vector<geometry::Cell> cells_from(const py::handle& voxels) {
+  const auto a =
+      py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(voxels);
+  if (!a || a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error("voxels must be an (n, 3) array of integers");
+  std::vector<geometry::Cell> cells;
+  cells.reserve(static_cast<std::size_t>(a.shape(0)));
+  const auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    for (int k = 0; k < 3; ++k)
+      if (r(i, k) < -geometry::kMaxCoordinate || r(i, k) > geometry::kMaxCoordinate)
+        throw py::value_error("voxel " + std::to_string(i) + " has a coordinate out of range");
+    cells.push_back({static_cast<std::int32_t>(r(i, 0)), static_cast<std::int32_t>(r(i, 1)),
+                     static_cast<std::int32_t>(r(i, 2))});
+  }
+  return cells;
+}
+
+Cells array_of(std::span<const geometry::Cell> cells) {
+  Cells out({static_cast<py::ssize_t>(cells.size()), py::ssize_t{3}});
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    w(i, 0) = cells[i].x;
+    w(i, 1) = cells[i].y;
+    w(i, 2) = cells[i].z;
+  }
+  return out;
+}
+
+io::MeshTargetOptions mesh_options(std::optional<double> resolution, std::optional<double> pitch,
+                                   const std::string& up, bool repair, bool keep_grounded) {
+  io::MeshTargetOptions o;
+  o.resolution = resolution;
+  o.pitch = pitch;
+  if (up != "y" && up != "z") throw py::value_error("up must be \"y\" or \"z\"");
+  o.up = up == "y" ? io::UpAxis::y : io::UpAxis::z;
+  o.read.repair = repair;
+  o.keep_grounded_only = keep_grounded;
+  return o;
+}
+
+/// What voxelize_mesh returns: the cells and what happened on the way.
+struct VoxelizeResult {
+  io::MeshTarget target;
+  Cells cells() const { return array_of(target.scenario.target.cells()); }
+};
+
+VoxelizeResult voxelize_with(const std::function<io::MeshTarget(io::MeshTargetOptions&)>& call,
+                             io::MeshTargetOptions options, py::object progress) {
+  Progress report(std::move(progress));
+  options.progress = [&report](double f) { report("voxelise", f); };
+  return report.run([&] { return VoxelizeResult{call(options)}; });
+}
+
+io::MeshArrays mesh_arrays(const py::handle& vertices, const py::handle& triangles) {
+  const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(vertices);
+  const auto t =
+      py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(triangles);
+  if (!v || v.ndim() != 2 || v.shape(1) != 3)
+    throw py::value_error("vertices must be an (n, 3) array of numbers");
+  if (!t || t.ndim() != 2 || t.shape(1) < 3)
+    throw py::value_error("triangles must be an (m, 3) array of vertex indices");
+  io::MeshArrays mesh;
+  const auto rv = v.unchecked<2>();
+  for (py::ssize_t i = 0; i < v.shape(0); ++i)
+    mesh.vertices.push_back({rv(i, 0), rv(i, 1), rv(i, 2)});
+  const auto rt = t.unchecked<2>();
+  for (py::ssize_t i = 0; i < t.shape(0); ++i) {
+    std::vector<std::size_t> face;
+    for (py::ssize_t k = 0; k < t.shape(1); ++k) {
+      if (rt(i, k) < 0)
+        throw py::value_error("triangle " + std::to_string(i) + " has a negative index");
+      face.push_back(static_cast<std::size_t>(rt(i, k)));
+    }
+    mesh.faces.push_back(std::move(face));
+  }
+  return mesh;
+}
+
+/// G_C and the order of a target.
+struct BuildOrderResult {
+  planning::Scenario scenario;
+  graphs::BuildOrder order;
+
+  Cells order_cells() const {
+    std::vector<geometry::Cell> cells;
+    for (const geometry::VoxelId v : order.order) cells.push_back(scenario.target.cell(v));
+    return array_of(cells);
+  }
+  py::array_t<std::int32_t> node_of() const {
+    std::vector<std::int32_t> node(scenario.target.size(), -1);
+    for (std::size_t n = 0; n < boost::num_vertices(order.graph); ++n)
+      for (const geometry::VoxelId v : order.graph[n].voxels)
+        node[v] = static_cast<std::int32_t>(n);
+    py::array_t<std::int32_t> out(static_cast<py::ssize_t>(order.order.size()));
+    auto w = out.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < order.order.size(); ++i) w(i) = node[order.order[i]];
+    return out;
+  }
+  py::array_t<std::int32_t> levels() const {
+    py::array_t<std::int32_t> out(static_cast<py::ssize_t>(boost::num_vertices(order.graph)));
+    auto w = out.mutable_unchecked<1>();
+    for (std::size_t n = 0; n < boost::num_vertices(order.graph); ++n)
+      w(n) = static_cast<std::int32_t>(order.graph[n].level);
+    return out;
+  }
+  std::string to_json() const {
+    std::ostringstream out;
+    io::write_order_json(out, scenario.target, order);
+    return out.str();
+  }
+};
+
+/// A build: the plan and its figures.
+struct PlanResult {
+  planning::Scenario scenario;
+  planning::PlanAsAsked built;
+
+  std::string to_json() const {
+    std::ostringstream out;
+    io::write_plan_json(out, built.result.plan);
+    return out.str();
+  }
+  py::list robots() const {
+    py::list out;
+    for (const planning::RobotTrajectory& r : built.result.plan.robots) {
+      py::dict robot;
+      robot["id"] = r.id;
+      robot["kind"] = std::string(planning::to_string(r.kind));
+      robot["role"] = std::string(planning::to_string(r.role));
+      robot["team"] = r.team ? py::object(py::int_(*r.team)) : py::object(py::none());
+      if (r.kind == planning::RobotKind::soll_e) {
+        // (steps, 2, 4): per step and foot, the foothold cell and the index of its face normal.
+        py::array_t<std::int32_t> poses(
+            {static_cast<py::ssize_t>(r.stances.size()), py::ssize_t{2}, py::ssize_t{4}});
+        auto w = poses.mutable_unchecked<3>();
+        for (std::size_t t = 0; t < r.stances.size(); ++t) {
+          const geometry::Face* feet[2] = {&r.stances[t].a, &r.stances[t].b};
+          for (int k = 0; k < 2; ++k) {
+            w(t, k, 0) = feet[k]->cell.x;
+            w(t, k, 1) = feet[k]->cell.y;
+            w(t, k, 2) = feet[k]->cell.z;
+            w(t, k, 3) = geometry::index(feet[k]->normal);
+          }
+        }
+        robot["poses"] = poses;
+      } else {
+        robot["poses"] = array_of(r.cells);
+      }
+      out.append(robot);
+    }
+    return out;
+  }
+  py::list events() const {
+    py::list out;
+    for (const planning::PlanEvent& e : built.result.plan.events) {
+      py::dict event;
+      event["t"] = e.t;
+      event["type"] = std::string(planning::to_string(e.type));
+      if (e.type == planning::PlanEvent::place) {
+        event["team"] = e.team ? py::object(py::int_(*e.team)) : py::object(py::none());
+      } else {
+        event["robot"] = e.robot;
+      }
+      if (e.cell) event["cell"] = py::make_tuple(e.cell->x, e.cell->y, e.cell->z);
+      out.append(event);
+    }
+    return out;
+  }
+  std::string to_html(const std::string& viewer_page) const {
+    const std::string page = io::read_text_file(viewer_page);
+    const graphs::BuildOrder order = built.result.build_order
+                                         ? *built.result.build_order
+                                         : graphs::compute_build_order(built.result.site.target);
+    std::ostringstream out;
+    io::write_plan_view_html(
+        out, page, viewer_page, built.result.site, built.result.plan, &order,
+        {std::nullopt, built.result.bounds, std::string(planning::to_string(order_kind))});
+    return out.str();
+  }
+  planning::OrderKind order_kind = planning::OrderKind::paper;
+};
+
+PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
+                         std::uint64_t seed, std::size_t depots, bool all_teams,
+                         py::object progress) {
+  planning::ConstructionOptions options;
+  options.teams = teams;
+  options.seed = seed;
+  bool known = false;
+  for (const planning::OrderKind kind : planning::kOrderKinds) {
+    if (planning::to_string(kind) == order) {
+      options.order = kind;
+      known = true;
+    }
+  }
+  if (!known) throw py::value_error("order must be \"paper\" or \"sorted\"");
+  if (teams == 0) throw py::value_error("teams must be at least 1");
+  if (depots > 0) scenario = planning::with_default_depots(std::move(scenario), depots);
+  Progress report(std::move(progress));
+  options.progress = [&report](std::size_t placed, std::size_t total) {
+    report("plan",
+           static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
+  };
+  PlanResult result{scenario, {}};
+  result.order_kind = options.order;
+  result.built = report.run([&] {
+    return planning::plan_as_asked(scenario, options,
+                                   all_teams ? 0.0 : planning::kUsefulTeamsFactor);
+  });
+  return result;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(voxplan, m) {
+  m.doc() =
+      "voxplan: the order in which teams of robots assemble a voxel structure, and their paths "
+      "(Peters, Cheung, Kostitsyna). Voxels are (n, 3) int32 arrays of lattice cells, z >= 1.";
+
+  const auto error = py::register_exception<Error>(m, "Error", PyExc_ValueError);
+  py::register_exception<Cancelled>(m, "Cancelled", error.ptr());
+
+  py::class_<VoxelizeResult>(m, "VoxelizeResult", "A mesh voxelised: the cells and what happened")
+      .def_property_readonly("cells", &VoxelizeResult::cells,
+                             "(n, 3) int32 cells, lowest layer z = 1")
+      .def_property_readonly("pitch", [](const VoxelizeResult& r) { return r.target.grid.pitch; })
+      .def_property_readonly("origin", [](const VoxelizeResult& r) { return r.target.grid.origin; })
+      .def_property_readonly(
+          "offset",
+          [](const VoxelizeResult& r) {
+            const auto o = r.target.scenario.grid->offset;
+            return py::make_tuple(o.x, o.y, o.z);
+          },
+          "cell c is the grid cell c - offset, centred at origin + (c - offset + 1/2) * pitch")
+      .def_property_readonly("repairs",
+                             [](const VoxelizeResult& r) { return r.target.report.repairs; })
+      .def_property_readonly("notes", [](const VoxelizeResult& r) { return r.target.report.notes; })
+      .def_property_readonly("floating_voxels",
+                             [](const VoxelizeResult& r) { return r.target.floating_voxels; })
+      .def_property_readonly("dropped_voxels",
+                             [](const VoxelizeResult& r) { return r.target.dropped_voxels; });
+
+  m.def(
+      "voxelize_mesh",
+      [](py::handle vertices, py::handle triangles, std::optional<double> resolution,
+         std::optional<double> pitch, const std::string& up, bool repair, bool keep_grounded,
+         py::object progress) {
+        io::MeshArrays mesh = mesh_arrays(vertices, triangles);
+        return voxelize_with(
+            [&](io::MeshTargetOptions& o) { return io::voxelize_mesh(std::move(mesh), "mesh", o); },
+            mesh_options(resolution, pitch, up, repair, keep_grounded), std::move(progress));
+      },
+      py::arg("vertices"), py::arg("triangles"), py::kw_only(), py::arg("resolution") = py::none(),
+      py::arg("pitch") = py::none(), py::arg("up") = "z", py::arg("repair") = false,
+      py::arg("keep_grounded") = false, py::arg("progress") = py::none(),
+      "Voxelises a closed mesh given as arrays, exactly as `voxplan voxelize` does a file; returns "
+      "a VoxelizeResult.");
+  m.def(
+      "voxelize",
+      [](py::handle vertices, py::handle triangles, std::optional<double> resolution,
+         std::optional<double> pitch, const std::string& up, bool repair, bool keep_grounded,
+         py::object progress) {
+        io::MeshArrays mesh = mesh_arrays(vertices, triangles);
+        return voxelize_with(
+                   [&](io::MeshTargetOptions& o) {
+                     return io::voxelize_mesh(std::move(mesh), "mesh", o);
+                   },
+                   mesh_options(resolution, pitch, up, repair, keep_grounded), std::move(progress))
+            .cells();
+      },
+      py::arg("vertices"), py::arg("triangles"), py::kw_only(), py::arg("resolution") = py::none(),
+      py::arg("pitch") = py::none(), py::arg("up") = "z", py::arg("repair") = false,
+      py::arg("keep_grounded") = false, py::arg("progress") = py::none(),
+      "The cells of voxelize_mesh: (n, 3) int32, the grid as the CLI's (lowest layer z = 1).");
+  m.def(
+      "voxelize_file",
+      [](const std::string& path, std::optional<double> resolution, std::optional<double> pitch,
+         const std::string& up, bool repair, bool keep_grounded, py::object progress) {
+        return voxelize_with(
+                   [&](io::MeshTargetOptions& o) { return io::voxelize_mesh_file(path, o); },
+                   mesh_options(resolution, pitch, up, repair, keep_grounded), std::move(progress))
+            .cells();
+      },
+      py::arg("path"), py::kw_only(), py::arg("resolution") = py::none(),
+      py::arg("pitch") = py::none(), py::arg("up") = "z", py::arg("repair") = false,
+      py::arg("keep_grounded") = false, py::arg("progress") = py::none(),
+      "voxelize() for a mesh file (.off, .obj, .stl, .ply).");
+
+  m.def(
+      "read_voxels",
+      [](const std::string& path) {
+        const planning::Scenario s = io::read_target(path);
+        return array_of(s.target.cells());
+      },
+      py::arg("path"),
+      "The voxels of a scenario JSON or a voxel file (.txt Goxel, .binvox, .vox), as the CLI reads "
+      "them.");
+  m.def(
+      "write_voxels",
+      [](py::handle voxels, const std::string& path, const std::string& name) {
+        std::vector<geometry::Cell> cells = cells_from(voxels);
+        std::ofstream out(path, std::ios::binary);
+        if (!out) throw io::FormatError(path, "cannot open for writing");
+        if (const auto format = io::voxel_format_for(path)) {
+          io::write_voxels(out, *format, cells, name);
+        } else {
+          io::write_scenario_json(
+              out, planning::make_scenario(name, geometry::Configuration(std::move(cells))));
+        }
+        if (!out) throw io::FormatError(path, "cannot write");
+      },
+      py::arg("voxels"), py::arg("path"), py::arg("name") = "voxplan",
+      "Writes voxels as a scenario JSON (.json) or a voxel file (.txt, .binvox, .vox) by the "
+      "extension.");
+
+  py::class_<BuildOrderResult>(m, "BuildOrder", "G_C and a build order (§III.A-B)")
+      .def_property_readonly("order", &BuildOrderResult::order_cells,
+                             "(n, 3) int32: the voxels in build order")
+      .def_property_readonly("node_of", &BuildOrderResult::node_of,
+                             "(n,) int32: the G_C node of each row of .order")
+      .def_property_readonly("levels", &BuildOrderResult::levels,
+                             "(nodes,) int32: the level of each G_C node")
+      .def_property_readonly(
+          "nodes", [](const BuildOrderResult& b) { return boost::num_vertices(b.order.graph); })
+      .def("to_json", &BuildOrderResult::to_json, "The order JSON of `voxplan order --json`.");
+  m.def(
+      "build_order",
+      [](py::handle voxels) {
+        std::vector<geometry::Cell> cells = cells_from(voxels);
+        py::gil_scoped_release release;
+        BuildOrderResult r{
+            planning::make_scenario("voxels", geometry::Configuration(std::move(cells))), {}};
+        r.order = graphs::compute_build_order(r.scenario.target);
+        return r;
+      },
+      py::arg("voxels"), "Computes G_C and a build order of the voxels (z >= 1).");
+
+  py::class_<PlanResult>(m, "Plan", "A build by teams of robots (§III.C, §IV)")
+      .def_property_readonly(
+          "makespan", [](const PlanResult& p) { return p.built.result.plan.makespan; },
+          "the step at which every robot is back at its endpoint")
+      .def_property_readonly(
+          "build_time", [](const PlanResult& p) { return p.built.result.build_time; },
+          "the step at which the last voxel is placed")
+      .def_property_readonly("lower_bound",
+                             [](const PlanResult& p) { return p.built.result.bounds.lower(); })
+      .def_property_readonly("teams", [](const PlanResult& p) { return p.built.result.teams; })
+      .def_property_readonly("teams_held_back",
+                             [](const PlanResult& p) { return p.built.choice.held_back; })
+      .def_property_readonly(
+          "robots", &PlanResult::robots,
+          "per robot: id, kind, role, team, poses ((steps, 2, 4) foothold cell and normal index "
+          "per foot for a SOLL-E, (steps, 3) cells for an MMIC-I)")
+      .def_property_readonly("events", &PlanResult::events)
+      .def("to_json", &PlanResult::to_json, "The plan JSON of `voxplan plan --plan`.")
+      .def("to_html", &PlanResult::to_html, py::arg("viewer_page"),
+           "The viewer page (docs/viewer.md) for this plan, from the built viewer's index.html.");
+  m.def(
+      "plan",
+      [](py::handle voxels, std::size_t teams, const std::string& order, std::uint64_t seed,
+         std::size_t depots, bool all_teams, py::object progress, const std::string& name) {
+        return plan_scenario(
+            planning::make_scenario(name, geometry::Configuration(cells_from(voxels))), teams,
+            order, seed, depots, all_teams, std::move(progress));
+      },
+      py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
+      py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
+      py::arg("progress") = py::none(), py::arg("name") = "voxels",
+      "Builds the voxels with `teams` teams as `voxplan plan` does (same plan for the same input "
+      "and seed).");
+  m.def(
+      "plan_file",
+      [](const std::string& path, std::size_t teams, const std::string& order, std::uint64_t seed,
+         std::size_t depots, bool all_teams, py::object progress) {
+        return plan_scenario(io::read_target(path), teams, order, seed, depots, all_teams,
+                             std::move(progress));
+      },
+      py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
+      py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
+      py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
+  m.def(
+      "verify_plan",
+      [](const std::string& scenario_json, const std::string& plan_json, bool deliveries) {
+        const planning::Scenario scenario = io::parse_scenario(scenario_json, "scenario");
+        const planning::Plan plan = io::parse_plan(plan_json, "plan");
+        py::gil_scoped_release release;
+        const planning::PlanVerdict verdict = planning::verify_plan(
+            scenario, plan,
+            planning::PlanExpectations{
+                {},
+                deliveries ? planning::PlanMode::deliveries : planning::PlanMode::construction});
+        return std::pair<bool, std::string>(static_cast<bool>(verdict),
+                                            verdict ? std::string("valid") : verdict.message);
+      },
+      py::arg("scenario_json_text"), py::arg("plan_json_text"), py::kw_only(),
+      py::arg("deliveries") = false,
+      "Checks a plan with the independent verifier: (valid, message).");
+  m.attr("__version__") = VOXPLAN_VERSION;
+}
