@@ -15,6 +15,7 @@ else()
   set(bindings_default ON)
 endif()
 option(VOXPLAN_BUILD_PYTHON "Build the Python module (needs pybind11)" ${bindings_default})
+option(VOXPLAN_BUILD_C_API "Build the C API (libvoxplan_c.so, voxplan.h)" ON)
 set(BUILD_SHARED_LIBS ${VOXPLAN_BUILD_SHARED})
 # Static or shared, the libraries are position-independent, so they can be linked into a shared
 # object (a Python module, a C API).
@@ -55,6 +56,9 @@ add_subdirectory(viewer)
 add_subdirectory(apps)
 if(VOXPLAN_BUILD_PYTHON)
   add_subdirectory(bindings/python)
+endif()
+if(VOXPLAN_BUILD_C_API)
+  add_subdirectory(bindings/c)
 endif()
 
 if(VOXPLAN_BUILD_EXAMPLES)

@@ -81,3 +81,19 @@ if(VOXPLAN_PYTHON_BUILT)
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VOXPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR};VOXPLAN_BINARY=$<TARGET_FILE:voxplan>;VOXPLAN_CGAL_DATA=${VOXPLAN_CGAL_DATA}"
                        TIMEOUT 600)
 endif()
+
+# The C API from a program compiled as C: the plan it makes is the CLI's, byte for byte.
+if(VOXPLAN_BUILD_C_API)
+  enable_language(C)
+  add_executable(test_c_api c_api/test_c_api.c)
+  set_target_properties(test_c_api PROPERTIES LINKER_LANGUAGE C C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_definitions(test_c_api PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_libraries(test_c_api PRIVATE voxplan_c)
+  set(c_api_plan ${CMAKE_CURRENT_BINARY_DIR}/c_api_block.plan.json)
+  add_test(NAME CApi.CliPlan
+           COMMAND voxplan plan ${PROJECT_SOURCE_DIR}/examples/block_6x6x6.json --teams 4 --seed 0
+                   --no-baseline --quiet --plan ${c_api_plan})
+  set_tests_properties(CApi.CliPlan PROPERTIES FIXTURES_SETUP c_api_plan)
+  add_test(NAME CApi.FromC COMMAND test_c_api ${PROJECT_SOURCE_DIR}/examples ${c_api_plan})
+  set_tests_properties(CApi.FromC PROPERTIES FIXTURES_REQUIRED c_api_plan)
+endif()
