@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -184,6 +186,24 @@ struct ViewerPage {
   }
 };
 
+// --- Ctrl-C ----------------------------------------------------------------------------------
+
+/// Set by the first Ctrl-C: long calls stop at their next progress report (voxplan::Cancelled),
+/// before anything is written; a second Ctrl-C ends the program at once.
+std::atomic<bool> interrupted{false};
+
+extern "C" void on_interrupt(int) {
+  if (interrupted.exchange(true)) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+}
+
+/// Throws voxplan::Cancelled once Ctrl-C was pressed.
+void stop_if_interrupted() {
+  if (interrupted) throw Cancelled("interrupted (Ctrl-C); nothing was written");
+}
+
 /// A progress bar on stderr, drawn only when stderr is a terminal, at most ten times a second,
 /// with the time elapsed and the time to go, estimated from the fraction done so far.
 class ProgressBar {
@@ -200,7 +220,9 @@ class ProgressBar {
   }
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
+  /// Also the point where a long call notices Ctrl-C (stop_if_interrupted).
   void operator()(double fraction) {
+    stop_if_interrupted();
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
     if (drawn_ && fraction < 1 && now - last_ < std::chrono::milliseconds(100)) return;
@@ -689,7 +711,7 @@ struct PlanCommand {
         refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
           auto [choice, built] = planning::plan_as_asked(
               target, options, all_teams ? 0.0 : planning::kUsefulTeamsFactor);
-          options.progress = {};
+          options.progress = [](std::size_t, std::size_t) { stop_if_interrupted(); };
           options.teams = built.teams;
           bar.finish();
           if (choice.teams < teams) {
@@ -1096,8 +1118,12 @@ int main(int argc, char** argv) {
     std::cerr << "voxplan: " << e.what() << " (see " << help << ")\n";
     return kExitBadInput;
   }
+  std::signal(SIGINT, on_interrupt);
   try {
     return run();
+  } catch (const Cancelled& e) {
+    std::cerr << "voxplan: " << e.what() << "\n";
+    return 130;  // as a shell reports a program ended by SIGINT
   } catch (const UsageError& e) {
     std::cerr << "voxplan: " << e.what() << "\n";
   } catch (const planning::BuildStalled& e) {

@@ -572,3 +572,28 @@ TEST(Cli, ViewerPageMissingOrBad) {
       "view " + example("block_6x6x6.json") + " " + temp("absent.plan.json") + " -o " + html,
       "absent.plan.json");
 }
+
+// Ctrl-C during a long plan: the planner stops at its next progress report, nothing is written,
+// one line, exit code 130.
+TEST(Cli, CtrlCStopsAPlanAndWritesNothing) {
+  std::ostringstream voxels;
+  for (int z = 1; z <= 8; ++z)
+    for (int y = 0; y < 14; ++y)
+      for (int x = 0; x < 14; ++x)
+        voxels << (z + y + x > 1 ? "," : "") << '[' << x << ',' << y << ',' << z << ']';
+  const std::string scenario =
+      write_temp("big.json", "{\"name\": \"big\", \"voxels\": [" + voxels.str() + "]}");
+  const std::string plan = temp("big.plan.json"), err = temp("stderr");
+  const std::string cmd = "sh -c '" + std::string(VOXPLAN_BINARY) + " plan " + scenario +
+                          " --teams 8 --plan " + plan + " 2> " + err +
+                          " > /dev/null & p=$!; sleep 1; kill -INT $p; wait $p; exit $?'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(err);
+  const std::string message = slurp(err);
+  EXPECT_NE(message.find("interrupted (Ctrl-C); nothing was written"), std::string::npos)
+      << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+  EXPECT_FALSE(std::ifstream(plan).good());
+  EXPECT_FALSE(std::ifstream(plan + ".tmp").good());
+}
