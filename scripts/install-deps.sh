@@ -15,6 +15,9 @@ packages=(
   libcli11-dev                       # CLI11: the voxplan command line
   graphviz                           # `dot -Tsvg` renders the DOT files the CLI writes
   chromium                           # the viewer's browser test (tests/viewer, headless)
+  pybind11-dev python3-dev           # the Python module (bindings/python)
+  python3-numpy python3-pytest       # its arrays and its tests, under Debian's /usr/bin/python3
+  freecad-python3                    # FreeCAD 0.20: the macro's test in a real CAD program (freecadcmd)
 )
 # Node.js and npm build the viewer page (viewer/, with esbuild and three.js from the npm registry).
 # A machine may have them from elsewhere (nodesource's nodejs carries its own npm): only a

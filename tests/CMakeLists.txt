@@ -97,3 +97,16 @@ if(VOXPLAN_BUILD_C_API)
   add_test(NAME CApi.FromC COMMAND test_c_api ${PROJECT_SOURCE_DIR}/examples ${c_api_plan})
   set_tests_properties(CApi.FromC PROPERTIES FIXTURES_REQUIRED c_api_plan)
 endif()
+
+# The FreeCAD macro in FreeCAD 0.20 itself (headless freecadcmd, Debian's freecad-python3), with
+# the Python module from this build.
+find_program(VOXPLAN_FREECADCMD freecadcmd)
+if(VOXPLAN_PYTHON_BUILT AND VOXPLAN_FREECADCMD AND EXISTS ${VOXPLAN_CGAL_DATA}/bunny00.off)
+  add_test(NAME FreeCad.MacroBuildsVoxelsInTheDocument
+           COMMAND ${VOXPLAN_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/freecad/test_freecad_macro.py)
+  set_tests_properties(FreeCad.MacroBuildsVoxelsInTheDocument PROPERTIES
+                       ENVIRONMENT "VOXPLAN_MODULE_DIR=${PROJECT_BINARY_DIR}/python;VOXPLAN_MACRO_DIR=${PROJECT_SOURCE_DIR}/bindings/freecad;VOXPLAN_MESH=${VOXPLAN_CGAL_DATA}/bunny00.off;VOXPLAN_FREECAD_WORK=${CMAKE_CURRENT_BINARY_DIR}/freecad"
+                       TIMEOUT 600)
+else()
+  message(STATUS "voxplan: no FreeCAD test (needs the Python module, freecadcmd and libcgal-demo)")
+endif()
