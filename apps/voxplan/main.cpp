@@ -34,6 +34,7 @@
 #include "voxplan/io/sweep_csv.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
+#include "voxplan/io/voxel_mesh.hpp"
 #include "voxplan/planning/construction/construction.hpp"
 #include "voxplan/planning/construction/sweep.hpp"
 #include "voxplan/planning/deliveries/deliveries.hpp"
@@ -497,24 +498,80 @@ struct TargetOutput {
 };
 
 struct ConvertCommand {
-  std::string scenario;
-  TargetOutput out;
+  std::string scenario, out, colour = "none", plan_path;
   MeshOptions mesh;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
-    CLI::App* c =
-        app.add_subcommand("convert", "write the target as a scenario JSON or a voxel file");
+    CLI::App* c = app.add_subcommand(
+        "convert", "write the target as a scenario JSON, a voxel file or a mesh (back into CAD)");
     c->add_option("SCENARIO", scenario, kScenarioHelp)->required();
-    out.add_to(*c);
+    c->add_option("-o,--output", out,
+                  "the file to write: .json scenario, .txt Goxel, .binvox, .vox, or a mesh of the "
+                  "voxels' surface: .obj (+ .mtl, a material per group), .ply (vertex colours), "
+                  ".stl; meshes are in the units of the mesh the target came from")
+        ->required()
+        ->check(CLI::Validator(
+            [](std::string& path) -> std::string {
+              if (io::voxel_format_for(path) || io::voxel_mesh_format_for(path) ||
+                  std::filesystem::path(path).extension() == ".json")
+                return {};
+              return "unknown extension (.json, .txt, .binvox, .vox, .obj, .ply, .stl)";
+            },
+            "FILE"));
+    c->add_option("--colour", colour,
+                  "colour the voxels by G_C node or level, or by the team or build step of "
+                  "--plan (meshes, Goxel and .vox carry colours)")
+        ->check(CLI::IsMember({"none", "node", "level", "team", "step"}))
+        ->capture_default_str();
+    c->add_option("--plan", plan_path, "the plan whose teams and steps --colour team|step shows");
     mesh.add_to(*c);
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
 
   int run() const {
-    refuse_overwrite("-o", out.path, scenario, "input");
+    refuse_overwrite("-o", out, scenario, "input");
+    const bool by_plan = colour == "team" || colour == "step";
+    if (by_plan && plan_path.empty()) throw UsageError("--colour " + colour + " needs --plan");
     const planning::Scenario target = mesh.read(scenario);
-    out.write(target);
-    std::cout << "wrote " << out.path << " (" << target.target.size() << " voxels)\n";
+    std::optional<graphs::BuildOrder> order;
+    if (colour == "node" || colour == "level") order = graphs::compute_build_order(target.target);
+    std::optional<planning::Plan> plan;
+    if (by_plan) plan = io::read_plan(plan_path);
+    const io::VoxelColouring by = colour == "node"    ? io::VoxelColouring::node
+                                  : colour == "level" ? io::VoxelColouring::level
+                                  : colour == "team"  ? io::VoxelColouring::team
+                                  : colour == "step"  ? io::VoxelColouring::step
+                                                      : io::VoxelColouring::none;
+    const io::VoxelGroups groups =
+        io::voxel_groups(target.target, by, order ? &*order : nullptr, plan ? &*plan : nullptr);
+    const std::vector<geometry::Cell> cells(target.target.cells().begin(),
+                                            target.target.cells().end());
+    if (const auto format = io::voxel_mesh_format_for(out)) {
+      std::string mtl;
+      if (*format == io::VoxelMeshFormat::obj) {
+        const std::filesystem::path mtl_path = std::filesystem::path(out).replace_extension(".mtl");
+        mtl = mtl_path.filename().string();
+        write_file(mtl_path.string(), [&](std::ostream& s) { io::write_voxel_mtl(s, groups); });
+      }
+      write_file(out, [&](std::ostream& s) {
+        io::write_voxel_mesh(s, *format, target.target, groups, target.grid, mtl);
+      });
+    } else if (const auto voxel_format = io::voxel_format_for(out)) {
+      write_file(out, [&](std::ostream& s) {
+        if (by == io::VoxelColouring::none) {
+          io::write_voxels(s, *voxel_format, cells, out);
+        } else {
+          std::vector<std::uint32_t> colours;
+          for (geometry::VoxelId v = 0; v < cells.size(); ++v)
+            colours.push_back(groups.colour.at(groups.group.at(v)));
+          io::write_voxels(s, *voxel_format, cells, colours, out);
+        }
+      });
+    } else {
+      write_file(out, [&](std::ostream& s) { io::write_scenario_json(s, target); });
+    }
+    std::cout << "wrote " << out << " (" << target.target.size() << " voxels"
+              << (by == io::VoxelColouring::none ? "" : ", coloured by " + colour) << ")\n";
     return 0;
   }
 };

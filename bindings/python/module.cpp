@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "voxplan/io/scenario_json.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
+#include "voxplan/io/voxel_mesh.hpp"
 #include "voxplan/planning/construction/construction.hpp"
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
@@ -120,6 +122,41 @@ struct VoxelizeResult {
   io::MeshTarget target;
   Cells cells() const { return array_of(target.scenario.target.cells()); }
 };
+
+/// Writes voxels as a mesh (.obj + .mtl, .ply, .stl) coloured by `colour` ("none", "node",
+/// "level", "team" or "step" of `plan_json`), in the units of `grid` when given.
+void write_mesh(const geometry::Configuration& voxels, const std::string& path,
+                const std::string& colour, const std::optional<std::string>& plan_json,
+                const std::optional<planning::GridMapping>& grid) {
+  const auto format = io::voxel_mesh_format_for(path);
+  if (!format) throw py::value_error("the mesh file must end in .obj, .ply or .stl");
+  std::optional<graphs::BuildOrder> order;
+  std::optional<planning::Plan> plan;
+  io::VoxelColouring by = io::VoxelColouring::none;
+  if (colour == "node" || colour == "level") {
+    order = graphs::compute_build_order(voxels);
+    by = colour == "node" ? io::VoxelColouring::node : io::VoxelColouring::level;
+  } else if (colour == "team" || colour == "step") {
+    if (!plan_json) throw py::value_error("colour=\"" + colour + "\" needs plan_json");
+    plan = io::parse_plan(*plan_json, "plan");
+    by = colour == "team" ? io::VoxelColouring::team : io::VoxelColouring::step;
+  } else if (colour != "none") {
+    throw py::value_error("colour must be none, node, level, team or step");
+  }
+  const io::VoxelGroups groups =
+      io::voxel_groups(voxels, by, order ? &*order : nullptr, plan ? &*plan : nullptr);
+  std::string mtl;
+  if (*format == io::VoxelMeshFormat::obj) {
+    const std::filesystem::path mtl_path = std::filesystem::path(path).replace_extension(".mtl");
+    mtl = mtl_path.filename().string();
+    std::ofstream m(mtl_path);
+    io::write_voxel_mtl(m, groups);
+    if (!m) throw io::FormatError(mtl_path.string(), "cannot write");
+  }
+  std::ofstream out(path, std::ios::binary);
+  io::write_voxel_mesh(out, *format, voxels, groups, grid, mtl);
+  if (!out) throw io::FormatError(path, "cannot write");
+}
 
 VoxelizeResult voxelize_with(const std::function<io::MeshTarget(io::MeshTargetOptions&)>& call,
                              io::MeshTargetOptions options, py::object progress) {
@@ -315,7 +352,16 @@ PYBIND11_MODULE(voxplan, m) {
       .def_property_readonly("floating_voxels",
                              [](const VoxelizeResult& r) { return r.target.floating_voxels; })
       .def_property_readonly("dropped_voxels",
-                             [](const VoxelizeResult& r) { return r.target.dropped_voxels; });
+                             [](const VoxelizeResult& r) { return r.target.dropped_voxels; })
+      .def(
+          "write_mesh",
+          [](const VoxelizeResult& r, const std::string& path, const std::string& colour,
+             std::optional<std::string> plan_json) {
+            write_mesh(r.target.scenario.target, path, colour, plan_json, r.target.scenario.grid);
+          },
+          py::arg("path"), py::arg("colour") = "none", py::arg("plan_json") = py::none(),
+          "Writes the voxels' surface as .obj (+ .mtl), .ply or .stl in the mesh's own units and "
+          "frame.");
 
   m.def(
       "voxelize_mesh",
@@ -389,6 +435,18 @@ PYBIND11_MODULE(voxplan, m) {
       py::arg("voxels"), py::arg("path"), py::arg("name") = "voxplan",
       "Writes voxels as a scenario JSON (.json) or a voxel file (.txt, .binvox, .vox) by the "
       "extension.");
+
+  m.def(
+      "write_mesh",
+      [](py::handle voxels, const std::string& path, const std::string& colour,
+         std::optional<std::string> plan_json) {
+        write_mesh(geometry::Configuration(cells_from(voxels)), path, colour, plan_json,
+                   std::nullopt);
+      },
+      py::arg("voxels"), py::arg("path"), py::kw_only(), py::arg("colour") = "none",
+      py::arg("plan_json") = py::none(),
+      "Writes voxels' surface as .obj (+ .mtl, a material per group), .ply (vertex colours) or "
+      ".stl, in cell units.");
 
   py::class_<BuildOrderResult>(m, "BuildOrder", "G_C and a build order (§III.A-B)")
       .def_property_readonly("order", &BuildOrderResult::order_cells,

@@ -37,6 +37,8 @@ class VoxelizeResult:
     def floating_voxels(self) -> int: ...
     @property
     def dropped_voxels(self) -> int: ...
+    def write_mesh(self, path: str, colour: str = "none", plan_json: Optional[str] = None) -> None:
+        """The voxels' surface as .obj (+ .mtl), .ply or .stl, in the mesh's units and frame."""
 
 def voxelize_mesh(vertices: npt.ArrayLike, triangles: npt.ArrayLike, *, resolution: Optional[float] = None,
                   pitch: Optional[float] = None, up: str = "z", repair: bool = False,
@@ -59,6 +61,10 @@ def read_voxels(path: str) -> npt.NDArray[np.int32]:
 
 def write_voxels(voxels: npt.ArrayLike, path: str, name: str = "voxplan") -> None:
     """Writes a scenario JSON or a voxel file, by the extension."""
+
+def write_mesh(voxels: npt.ArrayLike, path: str, *, colour: str = "none", plan_json: Optional[str] = None) -> None:
+    """The voxels' surface as .obj (+ .mtl, a material per group), .ply (vertex colours) or .stl,
+    coloured by "node", "level", "team" or "step" (the last two of plan_json), in cell units."""
 
 class BuildOrder:
     @property

@@ -75,6 +75,11 @@ planning::Scenario parse_scenario(const std::string& text, const std::string& so
       throw FormatError(source, "grid.origin is not an array of 3 numbers");
     }
     for (std::size_t i = 0; i < 3; ++i) mapping.origin[i] = origin[i].get<double>();
+    if (const auto up = it->find("up"); up != it->end()) {
+      if (!up->is_string() || (*up != "y" && *up != "z"))
+        throw FormatError(source, "grid.up is neither \"y\" nor \"z\"");
+      mapping.y_up = *up == "y";
+    }
     grid = mapping;
   }
 
@@ -120,6 +125,7 @@ void write_scenario_json(std::ostream& out, const planning::Scenario& scenario) 
     doc["grid"] = {{"offset", {g.offset.x, g.offset.y, g.offset.z}},
                    {"pitch", g.pitch},
                    {"origin", {g.origin[0], g.origin[1], g.origin[2]}}};
+    if (g.y_up) doc["grid"]["up"] = "y";
   }
   out << doc.dump() << "\n";
 }

@@ -56,7 +56,8 @@ MeshTarget voxelize_loaded(LoadedMesh loaded, const std::string& path, const std
                                 std::to_string(result.grid.pitch) + ")");
   }
 
-  planning::GridMapping mapping{{0, 0, 0}, result.grid.pitch, result.grid.origin};
+  planning::GridMapping mapping{{0, 0, 0}, result.grid.pitch, result.grid.origin,
+                                options.up == UpAxis::y};
   try {
     result.scenario = planning::scenario_from_grid_cells(name, std::move(cells), mapping);
     const geometry::GroundedConnectivity grounding =

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace voxplan::io {
@@ -101,6 +102,16 @@ void write_goxel_text(std::ostream& out, const std::vector<Cell>& cells, std::ui
   std::snprintf(hex, sizeof hex, "%06x", colour & 0xFFFFFFu);
   out << "# Goxel 0.12.0\n# One line per voxel\n# X Y Z RRGGBB\n";
   for (const Cell& c : cells) out << c.x << ' ' << c.y << ' ' << c.z << ' ' << hex << '\n';
+}
+
+void write_goxel_text(std::ostream& out, const std::vector<Cell>& cells,
+                      const std::vector<std::uint32_t>& colours) {
+  out << "# Goxel 0.12.0\n# One line per voxel\n# X Y Z RRGGBB\n";
+  char hex[8];
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    std::snprintf(hex, sizeof hex, "%06x", colours.at(i) & 0xFFFFFFu);
+    out << cells[i].x << ' ' << cells[i].y << ' ' << cells[i].z << ' ' << hex << '\n';
+  }
 }
 
 // ---- binvox
@@ -261,6 +272,11 @@ std::vector<Cell> parse_vox(const std::string& bytes, const std::string& source)
 }
 
 void write_vox(std::ostream& out, const std::vector<Cell>& cells, const std::string& destination) {
+  write_vox(out, cells, {}, destination);
+}
+
+void write_vox(std::ostream& out, const std::vector<Cell>& cells,
+               const std::vector<std::uint32_t>& colours, const std::string& destination) {
   if (cells.empty()) throw FormatError(destination, "nothing to write (no voxels)");
   const Extent e = extent_of(cells);
   const char* axes = "xyz";
@@ -279,23 +295,62 @@ void write_vox(std::ostream& out, const std::vector<Cell>& cells, const std::str
   put_u32(xyzi, static_cast<std::uint32_t>(4 + 4 * cells.size()));
   put_u32(xyzi, 0);
   put_u32(xyzi, static_cast<std::uint32_t>(cells.size()));
-  for (const Cell& c : cells) {
+  // Palette entries 1..255 (MagicaVoxel's index 0 is empty) for the distinct colours.
+  std::map<std::uint32_t, int> entry;
+  std::vector<std::uint32_t> palette;
+  for (const std::uint32_t c : colours) {
+    if (entry.count(c)) continue;
+    entry[c] = static_cast<int>(palette.size() % 255) + 1;
+    if (palette.size() < 255) palette.push_back(c);
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Cell& c = cells[i];
     xyzi.push_back(static_cast<char>(c.x - e.min.x));
     xyzi.push_back(static_cast<char>(c.y - e.min.y));
     xyzi.push_back(static_cast<char>(c.z - e.min.z));
-    xyzi.push_back(static_cast<char>(1));
+    xyzi.push_back(static_cast<char>(colours.empty() ? 1 : entry.at(colours.at(i))));
+  }
+  std::string rgba;
+  if (!colours.empty()) {
+    rgba = "RGBA";
+    put_u32(rgba, 256 * 4);
+    put_u32(rgba, 0);
+    // Entry k of the chunk is colour index k + 1.
+    for (std::size_t k = 0; k < 256; ++k) {
+      const std::uint32_t c = k < palette.size() ? palette[k] : 0x808080u;
+      rgba.push_back(static_cast<char>((c >> 16) & 255));
+      rgba.push_back(static_cast<char>((c >> 8) & 255));
+      rgba.push_back(static_cast<char>(c & 255));
+      rgba.push_back(static_cast<char>(255));
+    }
   }
   std::string file = "VOX ";
   put_u32(file, 150);
   file += "MAIN";
   put_u32(file, 0);
-  put_u32(file, static_cast<std::uint32_t>(size_chunk.size() + xyzi.size()));
+  put_u32(file, static_cast<std::uint32_t>(size_chunk.size() + xyzi.size() + rgba.size()));
   file += size_chunk;
   file += xyzi;
+  file += rgba;
   out.write(file.data(), static_cast<std::streamsize>(file.size()));
 }
 
 // ---- dispatch
+
+void write_voxels(std::ostream& out, VoxelFormat format, const std::vector<Cell>& cells,
+                  const std::vector<std::uint32_t>& colours, const std::string& destination) {
+  switch (format) {
+    case VoxelFormat::goxel_text:
+      write_goxel_text(out, cells, colours);
+      return;
+    case VoxelFormat::binvox:
+      write_binvox(out, cells, destination);
+      return;
+    case VoxelFormat::magicavoxel:
+      write_vox(out, cells, colours, destination);
+      return;
+  }
+}
 
 std::vector<Cell> read_voxel_file(const std::string& path) {
   const auto format = voxel_format_for(path);

@@ -597,3 +597,37 @@ TEST(Cli, CtrlCStopsAPlanAndWritesNothing) {
   EXPECT_FALSE(std::ifstream(plan).good());
   EXPECT_FALSE(std::ifstream(plan + ".tmp").good());
 }
+
+// Results back into CAD: convert writes the voxels' surface as a mesh, coloured by G_C or by the
+// plan's teams and steps, and coloured voxel files.
+TEST(Cli, ConvertWritesColouredMeshesAndVoxelFiles) {
+  const std::string obj = temp("bridge.obj"), ply = temp("bridge.ply"), stl = temp("bridge.stl");
+  const CommandResult r =
+      voxplan("convert " + example("bridge_with_curtain.json") + " -o " + obj + " --colour node");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("coloured by node"), std::string::npos) << r.out;
+  const std::string mtl = obj.substr(0, obj.size() - 4) + ".mtl";
+  EXPECT_NE(slurp(obj).find("mtllib " + mtl.substr(mtl.rfind('/') + 1)), std::string::npos);
+  EXPECT_NE(slurp(mtl).find("newmtl node_1"), std::string::npos) << "G_C of the bridge branches";
+  const std::string plan = temp("bridge.plan.json");
+  ASSERT_EQ(voxplan("plan " + example("bridge_with_curtain.json") + " --teams 2 --no-baseline " +
+                    "--plan " + plan)
+                .exit_code,
+            0);
+  for (const std::string& out : {ply, stl, temp("bridge.txt"), temp("bridge.vox")}) {
+    const CommandResult c = voxplan("convert " + example("bridge_with_curtain.json") + " -o " +
+                                    out + " --colour step --plan " + plan);
+    EXPECT_EQ(c.exit_code, 0) << out << ": " << c.err;
+  }
+  EXPECT_EQ(slurp(ply).rfind("ply\nformat binary_little_endian 1.0", 0), 0u);
+  std::set<std::string> colours;
+  std::istringstream goxel(slurp(temp("bridge.txt")));
+  for (std::string line; std::getline(goxel, line);)
+    if (!line.empty() && line[0] != '#') colours.insert(line.substr(line.rfind(' ') + 1));
+  EXPECT_GT(colours.size(), 3u) << "steps in bands of colour";
+  expect_bad_input(
+      "convert " + example("bridge_with_curtain.json") + " -o " + obj + " --colour team",
+      "--colour team needs --plan");
+  expect_bad_input("convert " + example("bridge_with_curtain.json") + " -o " + temp("x.dxf"),
+                   "unknown extension");
+}

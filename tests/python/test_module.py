@@ -182,3 +182,17 @@ def test_voxel_files_round_trip(tmp_path):
         voxplan.write_voxels(voxels, path)
         back = voxplan.read_voxels(path)
         assert sorted(map(tuple, back - back.min(axis=0))) == sorted(map(tuple, voxels - voxels.min(axis=0)))
+
+
+def test_voxels_go_back_into_cad_as_meshes(tmp_path):
+    v, t = box_mesh(2.0, 5.0, 3.0)
+    v += [10.0, 20.0, 30.0]
+    result = voxplan.voxelize_mesh(v, t, pitch=0.5, up="y")
+    path = str(tmp_path / "box.stl")
+    result.write_mesh(path)
+    back = voxplan.voxelize_file(path, pitch=0.5, up="y")
+    assert sorted(map(tuple, back)) == sorted(map(tuple, result.cells))
+    p = voxplan.plan(result.cells, teams=2)
+    obj = tmp_path / "box.obj"
+    voxplan.write_mesh(result.cells, str(obj), colour="team", plan_json=p.to_json())
+    assert "usemtl team_1" in obj.read_text() and (tmp_path / "box.mtl").exists()

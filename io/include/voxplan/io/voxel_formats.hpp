@@ -37,6 +37,9 @@ std::vector<geometry::Cell> parse_goxel_text(const std::string& text, const std:
 /// Writes Goxel text, one line per cell, all in `colour` (0xRRGGBB). O(n).
 void write_goxel_text(std::ostream& out, const std::vector<geometry::Cell>& cells,
                       std::uint32_t colour = 0x7f8c8d);
+/// Writes Goxel text with colours[i] (0xRRGGBB) for cells[i]. @pre colours.size() == cells.size().
+void write_goxel_text(std::ostream& out, const std::vector<geometry::Cell>& cells,
+                      const std::vector<std::uint32_t>& colours);
 
 /// Parses binvox (version 1 or 2): header "#binvox N", "dim D D D" (equal, as the format requires),
 /// optional "translate tx ty tz" and "scale s", "data", then (value, count) byte pairs covering D^3
@@ -59,6 +62,10 @@ std::vector<geometry::Cell> parse_vox(const std::string& bytes, const std::strin
 /// start at 0. @throws FormatError naming the axis if the model would exceed kMaxVoxExtent. O(n).
 void write_vox(std::ostream& out, const std::vector<geometry::Cell>& cells,
                const std::string& destination);
+/// The same with colours[i] (0xRRGGBB) for cells[i], in an RGBA palette chunk: the first 255
+/// distinct colours get their own entry, later ones reuse entries in turn. O(n log n).
+void write_vox(std::ostream& out, const std::vector<geometry::Cell>& cells,
+               const std::vector<std::uint32_t>& colours, const std::string& destination);
 
 /// Reads a voxel file of any of the formats, by extension. @throws FormatError (also for an unknown
 /// extension or an unreadable file).
@@ -66,5 +73,8 @@ std::vector<geometry::Cell> read_voxel_file(const std::string& path);
 /// Writes `cells` in `format` (dispatching to the writers above). @throws FormatError.
 void write_voxels(std::ostream& out, VoxelFormat format, const std::vector<geometry::Cell>& cells,
                   const std::string& destination);
+/// The same with a colour per cell (Goxel and .vox carry them; binvox has none).
+void write_voxels(std::ostream& out, VoxelFormat format, const std::vector<geometry::Cell>& cells,
+                  const std::vector<std::uint32_t>& colours, const std::string& destination);
 
 }  // namespace voxplan::io

@@ -47,6 +47,9 @@ struct GridMapping {
   geometry::Cell offset;
   double pitch = 1.0;
   std::array<double, 3> origin{0.0, 0.0, 0.0};
+  /// The mesh was y-up and voxelised turned z-up ((x, y, z) -> (x, -z, y)): a point p of the grid's
+  /// frame is (p.x, p.z, -p.y) in the mesh's.
+  bool y_up = false;
 };
 
 /// A scenario: what to build and where.
