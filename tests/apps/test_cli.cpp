@@ -188,7 +188,7 @@ TEST(Cli, BadVoxelFiles) {
   expect_bad_input("order " + write_temp("bad.binvox", "#binvox 1\ndim 2 2 2\ndata\n"),
                    "truncated");
   expect_bad_input("order " + write_temp("bad.txt", "1 2\n"), "line 1");
-  expect_bad_input("convert " + example("block_6x6x6.json") + " -o " + temp("x.stl"),
+  expect_bad_input("convert " + example("block_6x6x6.json") + " -o " + temp("x.dxf"),
                    "unknown extension");
   expect_bad_input("convert " + example("block_6x6x6.json"), "--output is required");
 }
