@@ -84,7 +84,30 @@ std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& 
   return carrying;
 }
 
-void write_poses(std::ostream& out, const planning::RobotTrajectory& robot) {
+/// Calls visit(t) for the steps 0, stride, 2 stride, ... at which the robot's pose differs from the
+/// one at the previous such step (always for t = 0), and at its last step if that differs.
+template <class Visit>
+void for_each_run(const planning::RobotTrajectory& robot, std::size_t stride, Visit&& visit) {
+  const std::size_t steps = robot.steps();
+  auto same = [&](std::size_t a, std::size_t b) {
+    return robot.kind == RobotKind::soll_e ? robot.stances[a] == robot.stances[b]
+                                           : robot.cells[a] == robot.cells[b];
+  };
+  std::size_t previous = 0;
+  for (std::size_t t = 0; t < steps; t += stride) {
+    if (t == 0 || !same(t, previous)) visit(t);
+    previous = t;
+  }
+  if (steps > 0 && previous != steps - 1 && !same(steps - 1, previous)) visit(steps - 1);
+}
+
+std::size_t count_runs(const planning::Plan& plan, std::size_t stride) {
+  std::size_t runs = 0;
+  for (const auto& r : plan.robots) for_each_run(r, stride, [&](std::size_t) { ++runs; });
+  return runs;
+}
+
+void write_poses(std::ostream& out, const planning::RobotTrajectory& robot, std::size_t stride) {
   // Runs: a pose is written with the step it starts at, and only where it differs from the last.
   out << '[';
   bool first = true;
@@ -92,22 +115,17 @@ void write_poses(std::ostream& out, const planning::RobotTrajectory& robot) {
     out << ',' << f.cell.x << ',' << f.cell.y << ',' << f.cell.z << ','
         << geometry::index(f.normal);
   };
-  if (robot.kind == RobotKind::soll_e) {
-    for (std::size_t t = 0; t < robot.stances.size(); ++t) {
-      if (t > 0 && robot.stances[t] == robot.stances[t - 1]) continue;
-      out << (first ? "" : ",") << t;
+  for_each_run(robot, stride, [&](std::size_t t) {
+    out << (first ? "" : ",") << t;
+    if (robot.kind == RobotKind::soll_e) {
       face(robot.stances[t].a);
       face(robot.stances[t].b);
-      first = false;
-    }
-  } else {
-    for (std::size_t t = 0; t < robot.cells.size(); ++t) {
-      if (t > 0 && robot.cells[t] == robot.cells[t - 1]) continue;
+    } else {
       const geometry::Cell& c = robot.cells[t];
-      out << (first ? "" : ",") << t << ',' << c.x << ',' << c.y << ',' << c.z;
-      first = false;
+      out << ',' << c.x << ',' << c.y << ',' << c.z;
     }
-  }
+    first = false;
+  });
   out << ']';
 }
 
@@ -115,7 +133,7 @@ void write_poses(std::ostream& out, const planning::RobotTrajectory& robot) {
 
 void write_plan_view_json(std::ostream& out, const planning::Scenario& target,
                           const planning::Plan& plan, const graphs::BuildOrder* build_order,
-                          const PlanViewFigures& figures) {
+                          const PlanViewFigures& figures, std::size_t max_pose_runs) {
   const geometry::Configuration& voxels = target.target;
   const std::size_t n = voxels.size();
   constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
@@ -186,6 +204,13 @@ void write_plan_view_json(std::ostream& out, const planning::Scenario& target,
   });
   out << '}';
 
+  // The smallest stride whose runs fit (runs shrink about as 1 / stride: start from that guess).
+  std::size_t stride = 1;
+  if (const std::size_t runs = count_runs(plan, 1); runs > max_pose_runs && max_pose_runs > 0) {
+    stride = (runs + max_pose_runs - 1) / max_pose_runs;
+    while (count_runs(plan, stride) > max_pose_runs) stride += std::max<std::size_t>(1, stride / 8);
+  }
+  out << ",\"pose_stride\":" << stride;
   const auto carrying = carrying_intervals(plan);
   out << ",\"robots\":[";
   for (std::size_t i = 0; i < plan.robots.size(); ++i) {
@@ -198,7 +223,7 @@ void write_plan_view_json(std::ostream& out, const planning::Scenario& target,
       out << "null";
     }
     out << ",\"poses\":";
-    write_poses(out, r);
+    write_poses(out, r, stride);
     out << ",\"carrying\":";
     write_integers(out, carrying[i]);
     out << '}';
@@ -241,12 +266,12 @@ void write_plan_view_json(std::ostream& out, const planning::Scenario& target,
 void write_plan_view_html(std::ostream& out, std::string_view viewer_page,
                           const std::string& viewer_source, const planning::Scenario& target,
                           const planning::Plan& plan, const graphs::BuildOrder* build_order,
-                          const PlanViewFigures& figures) {
+                          const PlanViewFigures& figures, std::size_t max_pose_runs) {
   const std::size_t at = viewer_page.find(kViewerDataMarker);
   if (at == std::string_view::npos)
     throw FormatError(viewer_source, "not a voxplan viewer page (no plan view marker)");
   out << viewer_page.substr(0, at);
-  write_plan_view_json(out, target, plan, build_order, figures);
+  write_plan_view_json(out, target, plan, build_order, figures, max_pose_runs);
   out << viewer_page.substr(at + kViewerDataMarker.size());
 }
 

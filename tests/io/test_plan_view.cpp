@@ -211,3 +211,44 @@ TEST(PlanView, ADeliveryRunHasNoBuildTimeAndEveryVoxelFromTheStart) {
 
 }  // namespace
 }  // namespace voxplan::io
+
+namespace voxplan::io {
+namespace {
+
+TEST(PlanView, ALongPlanHasItsRobotsSampledToFitTheBudget) {
+  planning::ConstructionOptions options;
+  options.teams = 2;
+  const auto scenario = planning::make_scenario(
+      "block", geometry::Configuration(voxplan::testing::box(0, 0, 1, 3, 3, 2)));
+  const auto built = planning::plan_construction(scenario, options);
+  std::ostringstream out;
+  write_plan_view_json(out, built.site, built.plan, nullptr, {}, 60);
+  const json view = json::parse(out.str());
+  const std::size_t stride = view["pose_stride"].get<std::size_t>();
+  ASSERT_GT(stride, 1u);
+  std::size_t runs = 0;
+  for (std::size_t i = 0; i < built.plan.robots.size(); ++i) {
+    const planning::RobotTrajectory& robot = built.plan.robots[i];
+    const json& poses = view["robots"][i]["poses"];
+    const std::size_t width = robot.kind == planning::RobotKind::soll_e ? 9 : 4;
+    runs += poses.size() / width;
+    for (std::size_t k = 0; k < poses.size(); k += width) {
+      const std::size_t t = poses[k].get<std::size_t>();
+      EXPECT_TRUE(t % stride == 0 || t + 1 == robot.steps()) << t;  // sampled steps, and the last
+      if (robot.kind == planning::RobotKind::mmic_i) {
+        const geometry::Cell c{poses[k + 1].get<int>(), poses[k + 2].get<int>(),
+                               poses[k + 3].get<int>()};
+        EXPECT_EQ(c, robot.cells[t]);
+      } else {
+        EXPECT_EQ(poses[k + 1].get<int>(), robot.stances[t].a.cell.x);
+      }
+    }
+  }
+  EXPECT_LE(runs, 60u);
+  std::ostringstream full;
+  write_plan_view_json(full, built.site, built.plan, nullptr, {});
+  EXPECT_EQ(json::parse(full.str())["pose_stride"], 1);
+}
+
+}  // namespace
+}  // namespace voxplan::io

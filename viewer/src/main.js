@@ -318,7 +318,8 @@ class Viewer {
     const teams = new Set(p.robots.map((r) => r.team).filter((k) => k !== null));
     $('summary').textContent = `${p.voxelCount.toLocaleString()} voxels, ${p.robots.length} robots` +
       (teams.size ? ` in ${teams.size} teams` : '') + `, ${p.depots.length} depot${p.depots.length === 1 ? '' : 's'}` +
-      (f.order ? `, ${f.order} order` : '');
+      (f.order ? `, ${f.order} order` : '') +
+      (p.poseStride > 1 ? `; a long plan: robots drawn every ${p.poseStride} steps, voxels at every step` : '');
     const number = (x, digits = 0) => (x === null || x === undefined ? '—' : Number(x).toLocaleString(undefined, { maximumFractionDigits: digits }));
     const rows = p.prebuilt ? [
       ['delivery run on a prebuilt structure', ''],

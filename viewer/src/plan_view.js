@@ -57,6 +57,7 @@ export function decodePlanView(raw) {
     directions: raw.directions,
     timings: raw.timings,
     makespan: raw.makespan,
+    poseStride: raw.pose_stride || 1,
     prebuilt: raw.prebuilt,
     figures: raw.figures,
     voxelCount: n,
