@@ -69,6 +69,13 @@ if(VOXPLAN_VIEWER_BUILT AND VOXPLAN_CHROMIUM)
                    ${PROJECT_SOURCE_DIR}/examples/block_6x6x6.json ${CMAKE_CURRENT_BINARY_DIR}/viewer)
   set_tests_properties(Viewer.BrowserShowsThePlan PROPERTIES ENVIRONMENT "VOXPLAN_CHROMIUM=${VOXPLAN_CHROMIUM}"
                        TIMEOUT 300)
+  if(NOT VOXPLAN_SANITIZE)  # a 10^5-voxel plan: too slow under the sanitizers
+    add_test(NAME Viewer.LargePageLoadsAndReportsItsFrameTime
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_large_page.mjs $<TARGET_FILE:voxplan>
+                     ${CMAKE_CURRENT_BINARY_DIR}/viewer_large)
+    set_tests_properties(Viewer.LargePageLoadsAndReportsItsFrameTime PROPERTIES
+                         ENVIRONMENT "VOXPLAN_CHROMIUM=${VOXPLAN_CHROMIUM}" TIMEOUT 900)
+  endif()
 else()
   message(STATUS "voxplan: no browser test of the viewer (needs the viewer built and chromium)")
 endif()
