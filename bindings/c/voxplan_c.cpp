@@ -107,14 +107,9 @@ voxplan_status plan_scenario(planning::Scenario scenario, const voxplan_plan_opt
   options.teams = o->teams;
   options.seed = o->seed;
   const std::string order = o->order == nullptr ? "paper" : o->order;
-  bool known = false;
-  for (const planning::OrderKind kind : planning::kOrderKinds) {
-    if (planning::to_string(kind) == order) {
-      options.order = kind;
-      known = true;
-    }
-  }
-  if (!known) throw std::invalid_argument("order must be \"paper\" or \"sorted\"");
+  const auto kind = planning::order_kind_named(order);
+  if (!kind) throw std::invalid_argument("order must be \"paper\" or \"sorted\"");
+  options.order = *kind;
   if (o->teams == 0) throw std::invalid_argument("teams must be at least 1");
   if (o->depots > 0) scenario = planning::with_default_depots(std::move(scenario), o->depots);
   const Progress progress{callback, context};

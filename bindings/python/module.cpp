@@ -190,6 +190,17 @@ io::MeshArrays mesh_arrays(const py::handle& vertices, const py::handle& triangl
   return mesh;
 }
 
+/// voxelize_mesh: a mesh given as arrays.
+VoxelizeResult voxelize_arrays(py::handle vertices, py::handle triangles,
+                               std::optional<double> resolution, std::optional<double> pitch,
+                               const std::string& up, bool repair, bool keep_grounded,
+                               py::object progress) {
+  io::MeshArrays mesh = mesh_arrays(vertices, triangles);
+  return voxelize_with(
+      [&](io::MeshTargetOptions& o) { return io::voxelize_mesh(std::move(mesh), "mesh", o); },
+      mesh_options(resolution, pitch, up, repair, keep_grounded), std::move(progress));
+}
+
 /// G_C and the order of a target.
 struct BuildOrderResult {
   planning::Scenario scenario;
@@ -300,14 +311,9 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
   planning::ConstructionOptions options;
   options.teams = teams;
   options.seed = seed;
-  bool known = false;
-  for (const planning::OrderKind kind : planning::kOrderKinds) {
-    if (planning::to_string(kind) == order) {
-      options.order = kind;
-      known = true;
-    }
-  }
-  if (!known) throw py::value_error("order must be \"paper\" or \"sorted\"");
+  const auto kind = planning::order_kind_named(order);
+  if (!kind) throw py::value_error("order must be \"paper\" or \"sorted\"");
+  options.order = *kind;
   if (teams == 0) throw py::value_error("teams must be at least 1");
   if (depots > 0) scenario = planning::with_default_depots(std::move(scenario), depots);
   Progress report(std::move(progress));
@@ -364,18 +370,9 @@ PYBIND11_MODULE(voxplan, m) {
           "frame.");
 
   m.def(
-      "voxelize_mesh",
-      [](py::handle vertices, py::handle triangles, std::optional<double> resolution,
-         std::optional<double> pitch, const std::string& up, bool repair, bool keep_grounded,
-         py::object progress) {
-        io::MeshArrays mesh = mesh_arrays(vertices, triangles);
-        return voxelize_with(
-            [&](io::MeshTargetOptions& o) { return io::voxelize_mesh(std::move(mesh), "mesh", o); },
-            mesh_options(resolution, pitch, up, repair, keep_grounded), std::move(progress));
-      },
-      py::arg("vertices"), py::arg("triangles"), py::kw_only(), py::arg("resolution") = py::none(),
-      py::arg("pitch") = py::none(), py::arg("up") = "z", py::arg("repair") = false,
-      py::arg("keep_grounded") = false, py::arg("progress") = py::none(),
+      "voxelize_mesh", &voxelize_arrays, py::arg("vertices"), py::arg("triangles"), py::kw_only(),
+      py::arg("resolution") = py::none(), py::arg("pitch") = py::none(), py::arg("up") = "z",
+      py::arg("repair") = false, py::arg("keep_grounded") = false, py::arg("progress") = py::none(),
       "Voxelises a closed mesh given as arrays, exactly as `voxplan voxelize` does a file; returns "
       "a VoxelizeResult.");
   m.def(
@@ -383,12 +380,8 @@ PYBIND11_MODULE(voxplan, m) {
       [](py::handle vertices, py::handle triangles, std::optional<double> resolution,
          std::optional<double> pitch, const std::string& up, bool repair, bool keep_grounded,
          py::object progress) {
-        io::MeshArrays mesh = mesh_arrays(vertices, triangles);
-        return voxelize_with(
-                   [&](io::MeshTargetOptions& o) {
-                     return io::voxelize_mesh(std::move(mesh), "mesh", o);
-                   },
-                   mesh_options(resolution, pitch, up, repair, keep_grounded), std::move(progress))
+        return voxelize_arrays(vertices, triangles, resolution, pitch, up, repair, keep_grounded,
+                               std::move(progress))
             .cells();
       },
       py::arg("vertices"), py::arg("triangles"), py::kw_only(), py::arg("resolution") = py::none(),

@@ -341,7 +341,11 @@ void write_voxels(std::ostream& out, VoxelFormat format, const std::vector<Cell>
                   const std::vector<std::uint32_t>& colours, const std::string& destination) {
   switch (format) {
     case VoxelFormat::goxel_text:
-      write_goxel_text(out, cells, colours);
+      if (colours.empty()) {
+        write_goxel_text(out, cells);
+      } else {
+        write_goxel_text(out, cells, colours);
+      }
       return;
     case VoxelFormat::binvox:
       write_binvox(out, cells, destination);
@@ -369,17 +373,7 @@ std::vector<Cell> read_voxel_file(const std::string& path) {
 
 void write_voxels(std::ostream& out, VoxelFormat format, const std::vector<Cell>& cells,
                   const std::string& destination) {
-  switch (format) {
-    case VoxelFormat::goxel_text:
-      write_goxel_text(out, cells);
-      return;
-    case VoxelFormat::binvox:
-      write_binvox(out, cells, destination);
-      return;
-    case VoxelFormat::magicavoxel:
-      write_vox(out, cells, destination);
-      return;
-  }
+  write_voxels(out, format, cells, {}, destination);  // no colours: the files as before colours
 }
 
 }  // namespace voxplan::io
