@@ -16,7 +16,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "voxplan/geometry/cgal/kernel.hpp"
 
@@ -46,6 +48,95 @@ std::string count_of(std::size_t n, const std::string& one, const std::string& m
 }
 std::string count_of(std::size_t n, const std::string& one) { return count_of(n, one, one + "s"); }
 
+/// Checks what CGAL 5.5's readers take on trust in an OFF or PLY header, before they run: counts
+/// that promise more than the file can hold (a 30-byte OFF asking for 9·10^8 vertices had the
+/// reader allocate 21 GB), and PLY headers its reader crashes on (a property before any element,
+/// vertex coordinates that are not float or double). @throws FormatError naming the problem.
+void check_header(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".off" && ext != ".ply") return;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return;  // the reader reports it
+  std::ifstream in(path, std::ios::binary);
+  auto too_many = [&](const std::string& what, unsigned long long count, unsigned long long bytes) {
+    if (bytes > 0 && count > size / bytes)
+      throw FormatError(path, "the header promises " + std::to_string(count) + " " + what +
+                                  ", more than its " + std::to_string(size) + " bytes can hold");
+  };
+  if (ext == ".off") {
+    std::string word;
+    std::vector<unsigned long long> counts;
+    while (counts.size() < 2 && in >> word) {
+      if (word[0] == '#') {
+        std::getline(in, word);
+        continue;
+      }
+      if (word.find("OFF") != std::string::npos) continue;
+      try {
+        counts.push_back(std::stoull(word));
+      } catch (const std::exception&) {
+        return;  // not a header this check understands: the reader decides
+      }
+    }
+    if (counts.size() == 2) {
+      too_many("vertices", counts[0], 6);  // "0 0 0\n" at the least
+      too_many("faces", counts[1], 8);     // "3 0 1 2\n"
+    }
+    return;
+  }
+  std::string line;
+  bool binary = false, in_vertex = false, any_element = false;
+  unsigned long long elements = 0;
+  std::size_t element_bytes = 0;
+  auto close_element = [&] {
+    if (any_element) too_many("elements", elements, std::max<std::size_t>(element_bytes, 2));
+  };
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      binary = format != "ascii";
+    } else if (keyword == "element") {
+      close_element();
+      std::string name;
+      words >> name >> elements;
+      any_element = true;
+      in_vertex = name == "vertex";
+      element_bytes = 0;
+    } else if (keyword == "property") {
+      if (!any_element) throw FormatError(path, "a PLY property comes before any element");
+      std::string type, name;
+      words >> type >> name;
+      static const std::map<std::string, std::size_t> kSizes{
+          {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+          {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+          {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+      if (type != "list") {
+        const auto known = kSizes.find(type);
+        if (known == kSizes.end())
+          throw FormatError(path, "unknown PLY property type \"" + type + "\"");
+        element_bytes += binary ? known->second : 2;
+        if (in_vertex && (name == "x" || name == "y" || name == "z") && type != "float" &&
+            type != "float32" && type != "double" && type != "float64")
+          throw FormatError(
+              path, "PLY vertex coordinate " + name + " is " + type + ", not float or double");
+      } else {
+        element_bytes += binary ? 1 : 2;  // at least the list's count
+      }
+    } else if (keyword == "end_header") {
+      close_element();
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
@@ -65,6 +156,7 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw FormatError(path, "cannot open file");
   }
+  check_header(path);
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   std::vector<Point> points;

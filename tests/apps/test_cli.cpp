@@ -266,7 +266,30 @@ TEST(Cli, VoxelizeRefusesBadMeshes) {
   expect_bad_input("voxelize /nonexistent.off --pitch 1 -o " + temp("x.json"), "cannot open file");
   expect_bad_input(
       "voxelize " + write_temp("g.off", "OFF\n3 1 0\n0 0 0\n") + " --pitch 1 -o " + temp("x.json"),
-      "cannot read the mesh");
+      "the header promises 3 vertices, more than its 16 bytes can hold");
+  expect_bad_input("voxelize " + write_temp("g2.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n") +
+                       " --pitch 1 -o " + temp("x.json"),
+                   "cannot read the mesh");
+  // Headers CGAL 5.5's readers trust (they crashed, or allocated 21 GB, on these).
+  expect_bad_input("voxelize " + write_temp("huge.off", "OFF\n900000000 900000000 0\n0 0 0\n") +
+                       " --pitch 1 -o " + temp("x.json"),
+                   "the header promises 900000000 vertices");
+  const std::string ply_tail =
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expect_bad_input("voxelize " +
+                       write_temp("p1.ply",
+                                  "ply\nformat ascii 1.0\nproperty float x\nelement vertex "
+                                  "3\nproperty float y\nproperty float z\nelement face 1\n" +
+                                      ply_tail) +
+                       " --pitch 1 -o " + temp("x.json"),
+                   "a PLY property comes before any element");
+  expect_bad_input("voxelize " +
+                       write_temp("p2.ply",
+                                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty int "
+                                  "x\nproperty float y\nproperty float z\nelement face 1\n" +
+                                      ply_tail) +
+                       " --pitch 1 -o " + temp("x.json"),
+                   "PLY vertex coordinate x is int, not float or double");
   expect_bad_input("voxelize " +
                        write_temp("open.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n") +
                        " --pitch 1 -o " + temp("x.json"),
