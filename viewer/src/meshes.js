@@ -83,10 +83,13 @@ function faceNeighbours(cells, n) {
   return out;
 }
 
-/// The voxels: one merged mesh, drawing the first `placed` voxels with their hidden faces left out.
+/// The voxels: one mesh holding only the parts that can be seen at the step shown — a cube's faces
+/// whose neighbour cell holds no voxel placed by then (nor the base), or a cuboctahedron whose six
+/// neighbours are not all placed — copied from the voxels' vertices into a small buffer at each
+/// step. (An index buffer over every voxel's vertices drew the same triangles, but SwiftShader
+/// then shaded the whole vertex range: 15 ms of a frame for the 10^5-voxel block.)
 export class VoxelSurface {
-  /// shape: 'cube' (faces culled one by one) or 'cuboctahedron' (a voxel is left out when all six
-  /// neighbours are placed).
+  /// shape: 'cube' or 'cuboctahedron'.
   constructor(cells, n, shape) {
     this.n = n;
     this.shape = shape;
@@ -95,77 +98,102 @@ export class VoxelSurface {
     const tp = template.getAttribute('position').array;
     const tn = template.getAttribute('normal').array;
     this.vertsPerVoxel = tp.length / 3;
-    const templateIndex = template.index ? template.index.array : Array.from({ length: this.vertsPerVoxel }, (_, i) => i);
-    this.indicesPerVoxel = templateIndex.length;
-    const position = new Float32Array(n * tp.length);
-    const normal = new Int8Array(n * tp.length);
+    // A part is what is shown or left out as one: a cube's face (4 vertices, two triangles) or a
+    // whole cuboctahedron (60 vertices, 20 triangles, not indexed).
+    if (shape === 'cube') {
+      this.partsPerVoxel = 6;
+      this.vertsPerPart = 4;
+      const ti = template.index.array;
+      this.partIndex = Array.from(ti.slice(0, 6));  // face 0; every face has the same pattern
+    } else {
+      this.partsPerVoxel = 1;
+      this.vertsPerPart = this.vertsPerVoxel;
+      this.partIndex = Array.from({ length: this.vertsPerVoxel }, (_, i) => i);
+    }
+    this.positions = new Float32Array(n * tp.length);
     for (let i = 0; i < n; ++i) {
       const x = cells[3 * i], y = cells[3 * i + 1], z = cells[3 * i + 2];
-      const at = i * tp.length;
-      for (let j = 0; j < tp.length; j += 3) {
-        position[at + j] = tp[j] + x;
-        position[at + j + 1] = tp[j + 1] + y;
-        position[at + j + 2] = tp[j + 2] + z;
-        normal[at + j] = Math.round(127 * tn[j]);
-        normal[at + j + 1] = Math.round(127 * tn[j + 1]);
-        normal[at + j + 2] = Math.round(127 * tn[j + 2]);
+      for (let j = 0, at = i * tp.length; j < tp.length; j += 3, at += 3) {
+        this.positions[at] = tp[j] + x;
+        this.positions[at + 1] = tp[j + 1] + y;
+        this.positions[at + 2] = tp[j + 2] + z;
       }
     }
-    this.templateIndex = Uint32Array.from(templateIndex);
-    this.geometry = new THREE.BufferGeometry();
-    this.geometry.setAttribute('position', new THREE.BufferAttribute(position, 3));
-    this.geometry.setAttribute('normal', new THREE.BufferAttribute(normal, 3, true));
-    this.colour = new THREE.BufferAttribute(new Uint8Array(n * tp.length), 3, true);
-    this.geometry.setAttribute('color', this.colour);
-    this.index = new THREE.BufferAttribute(new Uint32Array(Math.max(3, n * this.indicesPerVoxel)), 1);
-    this.index.setUsage(THREE.DynamicDrawUsage);
-    this.geometry.setIndex(this.index);
-    this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
+    this.colours = new Uint8Array(n * tp.length);
     // Lit once, here: the shade of each template vertex's face (the light is fixed to the
     // lattice), multiplied into the vertex colours, so the fragment shader only copies a colour.
     this.shade = new Float32Array(this.vertsPerVoxel);
     for (let j = 0; j < this.vertsPerVoxel; ++j) this.shade[j] = faceShade(tn[3 * j], tn[3 * j + 1], tn[3 * j + 2]);
-    this.mesh = new THREE.Mesh(this.geometry, new THREE.MeshBasicMaterial({ vertexColors: true }));
+    this.mesh = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ vertexColors: true }));
     this.mesh.frustumCulled = false;
+    this.capacity = 0;
     this.placed = -1;
     this.faces = 0;
     this.setPlaced(0);
   }
 
+  /// Room for `parts` parts in the buffers drawn (grown by doubling).
+  reserve(parts) {
+    if (parts <= this.capacity && this.capacity > 0) return;
+    let capacity = Math.max(1024, this.capacity);
+    while (capacity < parts) capacity *= 2;
+    capacity = Math.min(capacity, Math.max(1, this.n * this.partsPerVoxel));
+    const verts = capacity * this.vertsPerPart, pattern = this.partIndex;
+    const index = new Uint32Array(capacity * pattern.length);
+    for (let p = 0; p < capacity; ++p)
+      for (let j = 0; j < pattern.length; ++j) index[p * pattern.length + j] = p * this.vertsPerPart + pattern[j];
+    const geometry = new THREE.BufferGeometry();
+    this.position = new THREE.BufferAttribute(new Float32Array(verts * 3), 3).setUsage(THREE.DynamicDrawUsage);
+    this.colour = new THREE.BufferAttribute(new Uint8Array(verts * 3), 3, true).setUsage(THREE.DynamicDrawUsage);
+    geometry.setAttribute('position', this.position);
+    geometry.setAttribute('color', this.colour);
+    geometry.setIndex(new THREE.BufferAttribute(index, 1));
+    geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
+    this.mesh.geometry.dispose();
+    this.mesh.geometry = geometry;
+    this.capacity = capacity;
+  }
+
   /// Draws voxels [0, placed): O(placed).
-  setPlaced(placed) {
-    if (placed === this.placed) return;
+  setPlaced(placed, force = false) {
+    if (placed === this.placed && !force) return;
     this.placed = placed;
-    const nb = this.neighbours, out = this.index.array, t = this.templateIndex, v = this.vertsPerVoxel;
+    const nb = this.neighbours, per = this.partsPerVoxel, floats = this.vertsPerPart * 3;
     const seen = (u) => u === kNone || u >= placed;
-    let count = 0;
-    if (this.shape === 'cube') {
-      for (let i = 0; i < placed; ++i) {
+    // Which parts show, first, to size the buffers.
+    const shown = [];
+    for (let i = 0; i < placed; ++i) {
+      if (per === 6) {
+        for (let k = 0; k < 6; ++k) if (seen(nb[6 * i + k])) shown.push(6 * i + k);
+      } else {
         for (let k = 0; k < 6; ++k) {
-          if (!seen(nb[6 * i + k])) continue;
-          const base = i * v;
-          for (let j = 6 * k; j < 6 * k + 6; ++j) out[count++] = base + t[j];
+          if (seen(nb[6 * i + k])) {
+            shown.push(i);
+            break;
+          }
         }
       }
-    } else {
-      for (let i = 0; i < placed; ++i) {
-        let any = false;
-        for (let k = 0; k < 6 && !any; ++k) any = seen(nb[6 * i + k]);
-        if (!any) continue;
-        const base = i * v;
-        for (let j = 0; j < t.length; ++j) out[count++] = base + t[j];
-      }
     }
-    this.faces = count / 3;
-    this.index.clearUpdateRanges();
-    this.index.addUpdateRange(0, Math.max(1, count));
-    this.index.needsUpdate = true;
-    this.geometry.setDrawRange(0, count);
+    this.reserve(shown.length);
+    const position = this.position.array, colour = this.colour.array;
+    for (let q = 0; q < shown.length; ++q) {
+      const from = shown[q] * floats;
+      position.set(this.positions.subarray(from, from + floats), q * floats);
+      colour.set(this.colours.subarray(from, from + floats), q * floats);
+    }
+    const used = Math.max(1, shown.length * floats);
+    for (const attribute of [this.position, this.colour]) {
+      attribute.clearUpdateRanges();
+      attribute.addUpdateRange(0, used);
+      attribute.needsUpdate = true;
+    }
+    this.faces = shown.length * this.partIndex.length / 3;
+    this.mesh.geometry.setDrawRange(0, shown.length * this.partIndex.length);
   }
 
   /// Sets voxel i's colour (call commitColours after).
   setColour(i, c) {
-    const a = this.colour.array, shade = this.shade;
+    const a = this.colours, shade = this.shade;
     for (let k = 0, j = i * this.vertsPerVoxel * 3; k < this.vertsPerVoxel; ++k, j += 3) {
       a[j] = Math.min(255, Math.round(255 * c.r * shade[k]));
       a[j + 1] = Math.min(255, Math.round(255 * c.g * shade[k]));
@@ -173,7 +201,7 @@ export class VoxelSurface {
     }
   }
 
-  commitColours() { this.colour.needsUpdate = true; }
+  commitColours() { if (this.placed >= 0) this.setPlaced(this.placed, true); }
 }
 
 /// The target's outer surface (faces with no target voxel beyond them), per voxel in the plan
