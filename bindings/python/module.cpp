@@ -15,6 +15,7 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "voxplan/error.hpp"
 #include "voxplan/graphs/build_order.hpp"
@@ -23,10 +24,12 @@
 #include "voxplan/io/plan_json.hpp"
 #include "voxplan/io/plan_view.hpp"
 #include "voxplan/io/scenario_json.hpp"
+#include "voxplan/io/sweep_csv.hpp"
 #include "voxplan/io/target.hpp"
 #include "voxplan/io/voxel_formats.hpp"
 #include "voxplan/io/voxel_mesh.hpp"
 #include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/construction/sweep.hpp"
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
 namespace py = pybind11;
@@ -506,6 +509,49 @@ PYBIND11_MODULE(voxplan, m) {
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
+  m.def(
+      "sweep",
+      [](const std::vector<std::string>& paths, std::pair<std::size_t, std::size_t> teams,
+         const std::vector<std::string>& orders, const std::vector<std::uint64_t>& seeds,
+         const std::vector<std::size_t>& depots, std::size_t jobs, py::object progress) {
+        std::vector<planning::Scenario> scenarios;
+        for (const std::string& path : paths) scenarios.push_back(io::read_target(path));
+        planning::SweepAxes axes;
+        axes.orders.clear();
+        for (const std::string& name : orders) {
+          const auto kind = planning::order_kind_named(name);
+          if (!kind) throw py::value_error("orders must be \"paper\" or \"sorted\"");
+          axes.orders.push_back(*kind);
+        }
+        if (teams.first == 0 || teams.second < teams.first)
+          throw py::value_error("teams must be a range (first, last) with 1 <= first <= last");
+        axes.teams_min = teams.first;
+        axes.teams_max = teams.second;
+        axes.seeds = seeds;
+        axes.depots = depots;
+        const auto runs = planning::sweep_runs(scenarios.size(), axes);
+        Progress report(std::move(progress));
+        const auto results = report.run([&] {
+          return planning::run_sweep(
+              scenarios, runs, planning::ConstructionOptions{},
+              jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency()),
+              [&report](std::size_t done, std::size_t total) {
+                report("sweep", static_cast<double>(done) / static_cast<double>(total));
+              });
+        });
+        std::ostringstream csv;
+        io::write_sweep_csv(csv, scenarios, results);
+        return csv.str();
+      },
+      py::arg("paths"), py::kw_only(),
+      py::arg("teams") = std::pair<std::size_t, std::size_t>{1, 16},
+      py::arg("orders") = std::vector<std::string>{"paper", "sorted"},
+      py::arg("seeds") = std::vector<std::uint64_t>{1},
+      py::arg("depots") = std::vector<std::size_t>{0}, py::arg("jobs") = 0,
+      py::arg("progress") = py::none(),
+      "Builds every scenario for teams first..last in each order, seed and depot count, as "
+      "`voxplan "
+      "sweep` does; returns its CSV text.");
   m.def(
       "verify_plan",
       [](const std::string& scenario_json, const std::string& plan_json, bool deliveries) {

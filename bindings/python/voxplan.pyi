@@ -115,5 +115,11 @@ def plan_file(path: str, *, teams: int, order: str = "paper", seed: int = 0, dep
               all_teams: bool = False, progress: Optional[Progress] = None) -> Plan:
     """plan() for a scenario JSON or a voxel file."""
 
+def sweep(paths: Sequence[str], *, teams: tuple[int, int] = (1, 16), orders: Sequence[str] = ("paper", "sorted"),
+          seeds: Sequence[int] = (1,), depots: Sequence[int] = (0,), jobs: int = 0,
+          progress: Optional[Progress] = None) -> str:
+    """Builds every scenario for teams first..last in each order, seed and depot count, as
+    `voxplan sweep` does; returns its CSV (docs/formats.md). jobs 0: one per core."""
+
 def verify_plan(scenario_json_text: str, plan_json_text: str, *, deliveries: bool = False) -> tuple[bool, str]:
     """Checks a plan with the independent verifier."""

@@ -196,3 +196,19 @@ def test_voxels_go_back_into_cad_as_meshes(tmp_path):
     obj = tmp_path / "box.obj"
     voxplan.write_mesh(result.cells, str(obj), colour="team", plan_json=p.to_json())
     assert "usemtl team_1" in obj.read_text() and (tmp_path / "box.mtl").exists()
+
+
+def test_a_sweep_is_the_clis(tmp_path):
+    out = tmp_path / "sweep.csv"
+    cli("sweep", example("four_pillars_3x3x6.json"), "--teams", "1..3", "--csv", str(out), "--jobs", "2")
+    ours = voxplan.sweep([example("four_pillars_3x3x6.json")], teams=(1, 3), jobs=2)
+
+    def rows(text):  # every column but planning_seconds (wall time)
+        lines = text.strip().splitlines()
+        drop = lines[0].split(",").index("planning_seconds")
+        return [[v for k, v in enumerate(line.split(",")) if k != drop] for line in lines]
+
+    assert rows(ours) == rows(out.read_text())
+    assert len(rows(ours)) == 1 + 2 * 3
+    with pytest.raises(voxplan.Cancelled):
+        voxplan.sweep([example("four_pillars_3x3x6.json")], teams=(1, 3), progress=lambda p, f: False)
