@@ -200,7 +200,7 @@ export class VoxelSurface {
 
   /// Cube faces seen, merged into runs: faces of one direction in one row of one plane, next to
   /// each other along the row and of one colour, become one quad (the usual merging of voxel
-  /// renderers, along one axis: the finished 100 x 100 x 10 block draws 440 quads, not 14,000).
+  /// renderers, along one axis: the finished 100 x 100 x 10 block draws 320 quads, not 14,000).
   /// Returns pairs (first face, last face) of each run, in parts (6 i + k).
   mergeRuns(shown) {
     const rows = new Map();
