@@ -48,6 +48,7 @@ voxplan_add_test(test_real_targets planning/construction/test_real_targets.cpp L
 target_compile_definitions(test_real_targets PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 voxplan_add_test(test_apps apps/test_cli.cpp LIBS voxplan::io)
 add_dependencies(test_apps voxplan)
+target_compile_definitions(test_apps PRIVATE VOXPLAN_CGAL_DATA_FOR_CLI="${VOXPLAN_CGAL_DATA}")
 if(VOXPLAN_VIEWER_BUILT)
   target_compile_definitions(test_apps PRIVATE VOXPLAN_VIEWER_BUILT=1)
 endif()

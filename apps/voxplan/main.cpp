@@ -251,6 +251,7 @@ class ProgressBar {
 /// How a mesh given as SCENARIO (or MESH) becomes a target: the grid and the transform.
 struct MeshOptions {
   double resolution = 0, pitch = 0, scale = 1;
+  std::uint64_t max_grid_cells = geometry::VoxelizeOptions{}.max_grid_cells;
   std::vector<double> origin, rotate, translate;
   bool repair = false;
   std::string keep, up = "z";
@@ -287,6 +288,11 @@ struct MeshOptions {
         ->delimiter(',')
         ->expected(3)
         ->check(kFinite);
+    group
+        ->add_option("--max-grid-cells", max_grid_cells,
+                     "refuse a grid over the mesh with more cells than this (columns x layers)")
+        ->capture_default_str()
+        ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
     group->add_flag("--repair", repair,
                     "repair what CGAL can (borders, orientation, degenerate faces) and list it");
     group->add_option("--keep", keep, "'grounded': drop voxels not connected to the base")
@@ -299,6 +305,7 @@ struct MeshOptions {
     if (pitch_option->count() > 0) o.pitch = pitch;
     if (!origin.empty()) o.origin = {origin[0], origin[1], origin[2]};
     o.up = up == "y" ? io::UpAxis::y : io::UpAxis::z;
+    o.max_grid_cells = max_grid_cells;
     o.transform.scale = scale;
     if (!rotate.empty()) o.transform.rotate_degrees = {rotate[0], rotate[1], rotate[2]};
     if (!translate.empty()) o.transform.translate = {translate[0], translate[1], translate[2]};

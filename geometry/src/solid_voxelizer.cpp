@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -262,6 +263,16 @@ std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid
     throw std::invalid_argument("voxel grid too fine for the mesh: " + std::to_string(nx) + " x " +
                                 std::to_string(ny) + " columns, " + std::to_string(k1 - k0 + 1) +
                                 " layers");
+  }
+  const double grid_cells =
+      static_cast<double>(nx) * static_cast<double>(ny) * static_cast<double>(k1 - k0 + 1);
+  if (grid_cells > static_cast<double>(options.max_grid_cells)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", grid_cells);
+    throw std::invalid_argument("the voxel grid would have " + std::string(count) + " cells (" +
+                                std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+                                std::to_string(k1 - k0 + 1) + "), more than the limit of " +
+                                std::to_string(options.max_grid_cells));
   }
   auto column = [&](std::int64_t i, std::int64_t j) {
     return static_cast<std::size_t>((j - j0) * nx + (i - i0));

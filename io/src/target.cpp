@@ -45,7 +45,10 @@ MeshTarget voxelize_loaded(LoadedMesh loaded, const std::string& path, const std
   if (options.origin) result.grid.origin = *options.origin;
   std::vector<geometry::Cell> cells;
   try {
-    cells = geometry::voxelize_solid(loaded.mesh, result.grid, {options.progress});
+    geometry::VoxelizeOptions voxelize;
+    voxelize.progress = options.progress;
+    voxelize.max_grid_cells = options.max_grid_cells;
+    cells = geometry::voxelize_solid(loaded.mesh, result.grid, voxelize);
   } catch (const std::exception& e) {  // NotASolid, a grid too fine
     throw FormatError(path, e.what());
   }
@@ -56,8 +59,8 @@ MeshTarget voxelize_loaded(LoadedMesh loaded, const std::string& path, const std
                                 std::to_string(result.grid.pitch) + ")");
   }
 
-  planning::GridMapping mapping{{0, 0, 0}, result.grid.pitch, result.grid.origin,
-                                options.up == UpAxis::y};
+  planning::GridMapping mapping{
+      {0, 0, 0}, result.grid.pitch, result.grid.origin, options.up == UpAxis::y};
   try {
     result.scenario = planning::scenario_from_grid_cells(name, std::move(cells), mapping);
     const geometry::GroundedConnectivity grounding =

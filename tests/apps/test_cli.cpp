@@ -270,6 +270,19 @@ TEST(Cli, VoxelizeRefusesBadMeshes) {
   expect_bad_input("voxelize " + write_temp("g2.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n") +
                        " --pitch 1 -o " + temp("x.json"),
                    "cannot read the mesh");
+  // A grid no planner could use (a typo's resolution) is refused before any work.
+  const std::string cube = std::string(VOXPLAN_CGAL_DATA_FOR_CLI) + "/cube.off";
+  if (std::ifstream(cube).good()) {
+    expect_bad_input("voxelize " + cube + " --resolution 16000 -o " + temp("x.json"),
+                     "16000 x 16000 x 16000), more than the limit of 268435456");
+    expect_bad_input(
+        "voxelize " + cube + " --resolution 20 --max-grid-cells 1000 -o " + temp("x.json"),
+        "more than the limit of 1000");
+    EXPECT_EQ(
+        voxplan("voxelize " + cube + " --resolution 20 --max-grid-cells 10000 -o " + temp("x.json"))
+            .exit_code,
+        0);
+  }
   // Headers CGAL 5.5's readers trust (they crashed, or allocated 21 GB, on these).
   expect_bad_input("voxelize " + write_temp("huge.off", "OFF\n900000000 900000000 0\n0 0 0\n") +
                        " --pitch 1 -o " + temp("x.json"),

@@ -39,6 +39,11 @@ struct VoxelizeOptions {
   std::function<void(double)> progress;
   /// Worker threads (rows of columns are independent); the result does not depend on it.
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  /// The most cells the grid over the mesh's bounding box may have (columns x layers): a finer
+  /// grid is refused before any work, as a typo's resolution (16,000 on a cube: 4·10^12 cells)
+  /// would otherwise run until memory ends. 2^28 = 268,435,456: a 640^3 grid; a solid that fills it
+  /// would be 3 GB of cells, far past what the planner builds.
+  std::uint64_t max_grid_cells = std::uint64_t{1} << 28;
 };
 
 /// The cells (i, j, k) of `grid` whose exact centre lies inside the closed mesh or on its boundary.

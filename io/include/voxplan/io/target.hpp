@@ -37,6 +37,8 @@ struct MeshTargetOptions {
   bool keep_grounded_only = false;
   /// Progress of the voxelisation, 0..1; may be empty.
   std::function<void(double)> progress;
+  /// The most cells the grid over the mesh may have (geometry::VoxelizeOptions::max_grid_cells).
+  std::uint64_t max_grid_cells = geometry::VoxelizeOptions{}.max_grid_cells;
 };
 
 /// A mesh voxelised into a scenario, with what happened on the way.
