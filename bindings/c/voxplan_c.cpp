@@ -110,7 +110,6 @@ voxplan_status plan_scenario(planning::Scenario scenario, const voxplan_plan_opt
   const auto kind = planning::order_kind_named(order);
   if (!kind) throw std::invalid_argument("order must be \"paper\" or \"sorted\"");
   options.order = *kind;
-  if (o->teams == 0) throw std::invalid_argument("teams must be at least 1");
   if (o->depots > 0) scenario = planning::with_default_depots(std::move(scenario), o->depots);
   const Progress progress{callback, context};
   options.progress = [&progress](std::size_t placed, std::size_t total) {

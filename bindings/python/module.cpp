@@ -238,9 +238,13 @@ struct BuildOrderResult {
   }
 };
 
+/// A team (or any optional int) for Python: the number, or None.
+py::object int_or_none(const std::optional<int>& value) {
+  return value ? py::object(py::int_(*value)) : py::object(py::none());
+}
+
 /// A build: the plan and its figures.
 struct PlanResult {
-  planning::Scenario scenario;
   planning::PlanAsAsked built;
 
   std::string to_json() const {
@@ -255,7 +259,7 @@ struct PlanResult {
       robot["id"] = r.id;
       robot["kind"] = std::string(planning::to_string(r.kind));
       robot["role"] = std::string(planning::to_string(r.role));
-      robot["team"] = r.team ? py::object(py::int_(*r.team)) : py::object(py::none());
+      robot["team"] = int_or_none(r.team);
       if (r.kind == planning::RobotKind::soll_e) {
         // (steps, 2, 4): per step and foot, the foothold cell and the index of its face normal.
         py::array_t<std::int32_t> poses(
@@ -285,7 +289,7 @@ struct PlanResult {
       event["t"] = e.t;
       event["type"] = std::string(planning::to_string(e.type));
       if (e.type == planning::PlanEvent::place) {
-        event["team"] = e.team ? py::object(py::int_(*e.team)) : py::object(py::none());
+        event["team"] = int_or_none(e.team);
       } else {
         event["robot"] = e.robot;
       }
@@ -317,14 +321,13 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
   const auto kind = planning::order_kind_named(order);
   if (!kind) throw py::value_error("order must be \"paper\" or \"sorted\"");
   options.order = *kind;
-  if (teams == 0) throw py::value_error("teams must be at least 1");
   if (depots > 0) scenario = planning::with_default_depots(std::move(scenario), depots);
   Progress report(std::move(progress));
   options.progress = [&report](std::size_t placed, std::size_t total) {
     report("plan",
            static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
   };
-  PlanResult result{scenario, {}};
+  PlanResult result;
   result.order_kind = options.order;
   result.built = report.run([&] {
     return planning::plan_as_asked(scenario, options,

@@ -78,6 +78,8 @@ def test_bad_meshes_and_arrays_raise_clear_errors():
         voxplan.voxelize(*box_mesh(1.0, 1.0, 1.0))
     with pytest.raises(voxplan.Error, match="not connected to the base"):
         voxplan.build_order(np.array([[0, 0, 1], [5, 5, 5]]))
+    with pytest.raises(ValueError, match="teams must be at least 1"):
+        voxplan.plan(np.array([[0, 0, 1]]), teams=0)
 
 
 def test_build_order_is_the_clis(tmp_path):

@@ -240,11 +240,11 @@ export class VoxelSurface {
     for (let q = 0; q < runs.length / 2; ++q) {
       const first = runs[2 * q], last = runs[2 * q + 1];
       const k = first % 6, u = ((k >> 1) + 1) % 3;
+      // A corner is on the high side along u if it lies above its face's centre.
+      let centre = 0;
+      for (let t = 0; t < 4; ++t) centre += p[first * floats + 3 * t + u] / 4;
       for (let v = 0; v < 4; ++v) {
-        // A corner is on the high side along u if it lies above its face's centre.
         const a = first * floats + 3 * v;
-        let centre = 0;
-        for (let t = 0; t < 4; ++t) centre += p[first * floats + 3 * t + u] / 4;
         const from = p[a + u] > centre ? last * floats + 3 * v : a;
         for (let t = 0; t < 3; ++t) {
           position[q * floats + 3 * v + t] = p[from + t];

@@ -88,6 +88,8 @@ namespace voxplan::planning {
 
 PlanAsAsked plan_as_asked(const Scenario& scenario, ConstructionOptions options,
                           double useful_factor) {
+  // choose_teams takes at least one team, so no teams asked for is refused here.
+  if (options.teams == 0) throw std::invalid_argument("teams must be at least 1");
   PlanAsAsked out;
   out.choice = choose_teams(scenario, options.teams, options.model.timings, useful_factor);
   options.teams = out.choice.teams;

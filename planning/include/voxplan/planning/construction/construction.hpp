@@ -146,7 +146,8 @@ struct PlanAsAsked {
 /// Builds `scenario` as `voxplan plan` does, so a binding or a CAD tool gets the CLI's plan for the
 /// same input and seed: `options.teams` is the number asked for; choose_teams with `useful_factor`
 /// (0: every team the site has endpoints for) decides how many build, and a build that stalls is
-/// built again with fewer teams (fewer_teams_on_stall). @throws what plan_construction throws.
+/// built again with fewer teams (fewer_teams_on_stall). @throws std::invalid_argument for no teams;
+/// what plan_construction throws.
 PlanAsAsked plan_as_asked(const Scenario& scenario, ConstructionOptions options,
                           double useful_factor = kUsefulTeamsFactor);
 
