@@ -8,25 +8,35 @@ using geometry::Cell;
 
 namespace {
 
-using Entries = std::vector<std::pair<Tick, RobotId>>;
-
-// The first entry at or after `tick`. Searches look at the present and the future, near the end
-// of a timeline that also holds the whole past: gallop back from the end, then bisect.
-// O(log(entries from the end)).
-inline Entries::const_iterator first_at_or_after(const Entries& ticks, Tick tick) {
-  if (ticks.empty() || ticks.back().first < tick) return ticks.end();  // the common case
-  std::size_t hi = ticks.size(), step = 1;
-  while (hi > 0 && ticks[hi - 1].first >= tick) {
+// The first run that ends at or after `tick` (the run holding it, if one does). Searches look at
+// the present and the future, near the end of a timeline that also holds the whole past: gallop
+// back from the end, then bisect. O(log(runs from the end)).
+template <class Runs>
+inline auto first_ending_at_or_after(Runs& runs, Tick tick) {
+  if (runs.empty() || runs.back().last < tick) return runs.end();  // the common case
+  std::size_t hi = runs.size(), step = 1;
+  while (hi > 0 && runs[hi - 1].last >= tick) {
     const std::size_t lo = hi > step ? hi - step : 0;
-    if (ticks[lo].first < tick) {
-      return std::lower_bound(ticks.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
-                              ticks.begin() + static_cast<std::ptrdiff_t>(hi), tick,
-                              [](const auto& e, Tick t) { return e.first < t; });
+    if (runs[lo].last < tick) {
+      return std::lower_bound(runs.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
+                              runs.begin() + static_cast<std::ptrdiff_t>(hi), tick,
+                              [](const auto& r, Tick t) { return r.last < t; });
     }
     hi = lo;
     step *= 2;
   }
-  return ticks.begin() + static_cast<std::ptrdiff_t>(hi);
+  return runs.begin() + static_cast<std::ptrdiff_t>(hi);
+}
+
+// Appends ticks first..last of `owner`, merged into the last run if it is the owner's and adjacent.
+// @pre every run ends before `first`.
+template <class Runs>
+inline void append_run(Runs& runs, Tick first, Tick last, RobotId owner) {
+  if (!runs.empty() && runs.back().owner == owner && runs.back().last + 1 == first) {
+    runs.back().last = last;
+  } else {
+    runs.push_back({first, last, owner});
+  }
 }
 
 }  // namespace
@@ -61,8 +71,8 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (tick >= line->permanent_from && line->permanent_owner != owner) return false;
-  const auto it = first_at_or_after(line->ticks, tick);
-  return it == line->ticks.end() || it->first != tick || it->second == owner;
+  const auto it = first_ending_at_or_after(line->runs, tick);
+  return it == line->runs.end() || it->first > tick || it->owner == owner;
 }
 
 ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from,
@@ -74,14 +84,14 @@ ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from
                           ? line->permanent_from
                           : kForever;
   FreeRun run{from, closed};
-  auto it = first_at_or_after(line->ticks, from);
-  // One owner per tick: consecutive entries held by others push the start on...
-  for (; it != line->ticks.end() && it->first == run.first && it->second != owner; ++it)
-    ++run.first;
+  auto it = first_ending_at_or_after(line->runs, from);
+  // Runs held by others that hold the start push it on (the owner's own runs do not)...
+  for (; it != line->runs.end() && it->first <= run.first; ++it)
+    if (it->owner != owner) run.first = it->last + 1;
   if (run.first >= closed) return {};
   // ...and the next one held by another owner ends the run.
-  for (; it != line->ticks.end() && it->first < run.end; ++it) {
-    if (it->second != owner) run.end = it->first;
+  for (; it != line->runs.end() && it->first < run.end; ++it) {
+    if (it->owner != owner) run.end = it->first;
   }
   return run;
 }
@@ -91,8 +101,8 @@ bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) 
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
   if (line->permanent_from != kForever && line->permanent_owner != owner) return false;
-  for (auto it = first_at_or_after(line->ticks, from); it != line->ticks.end(); ++it) {
-    if (it->second != owner) return false;
+  for (auto it = first_ending_at_or_after(line->runs, from); it != line->runs.end(); ++it) {
+    if (it->owner != owner) return false;
   }
   return true;
 }
@@ -100,14 +110,31 @@ bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) 
 bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
   if (!is_free(cell, tick, owner)) return false;
   Timeline& line = get(cell);
-  if (line.ticks.empty() || line.ticks.back().first < tick) {
-    line.ticks.emplace_back(tick, owner);
+  auto& runs = line.runs;
+  if (runs.empty() || runs.back().last < tick) {
+    append_run(runs, tick, tick, owner);
   } else {
-    const auto it = first_at_or_after(line.ticks, tick);
-    if (it != line.ticks.end() && it->first == tick) return true;  // already ours
-    line.ticks.insert(it, {tick, owner});
+    const auto it = runs.begin() + (first_ending_at_or_after(runs, tick) - runs.cbegin());
+    if (it->first <= tick) return true;  // already ours (is_free)
+    const bool joins_before =
+        it != runs.begin() && std::prev(it)->owner == owner && std::prev(it)->last + 1 == tick;
+    const bool joins_after = it->owner == owner && it->first == tick + 1;
+    if (joins_before && joins_after) {
+      std::prev(it)->last = it->last;
+      runs.erase(it);
+    } else if (joins_before) {
+      std::prev(it)->last = tick;
+    } else if (joins_after) {
+      it->first = tick;
+    } else {
+      runs.insert(it, {tick, tick, owner});
+    }
   }
-  cells_of_[owner].active.push_back(cell);
+  // A robot standing still reserves the same one or two cells tick after tick: list them once.
+  std::vector<Cell>& active = cells_of_[owner].active;
+  const std::size_t n = active.size();
+  if (!(n >= 1 && active[n - 1] == cell) && !(n >= 2 && active[n - 2] == cell))
+    active.push_back(cell);
   return true;
 }
 
@@ -149,7 +176,7 @@ Tick ReservationTable::free_for_ever_from(const Cell& cell) const {
   const Timeline* line = find(cell);
   if (!line) return 0;
   if (line->endpoint_owner != kStructureOwner || line->permanent_from != kForever) return kForever;
-  return line->ticks.empty() ? 0 : line->ticks.back().first + 1;
+  return line->runs.empty() ? 0 : line->runs.back().last + 1;
 }
 
 void ReservationTable::release_from(RobotId owner, Tick from) {
@@ -167,21 +194,24 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (const Cell& c : cells) {
     Timeline& line = get(c);
-    Entries& ticks = line.ticks;
+    auto& runs = line.runs;
     if (line.permanent_owner == owner && line.permanent_from != kForever) {
-      // From its start on, only the owner holds the cell: what lay before `from` stays, as ticks.
+      // From its start on, only the owner holds the cell: what lay before `from` stays, as a run.
       const Tick start = line.permanent_from;
       line.permanent_from = kForever;
       line.permanent_owner = kStructureOwner;
-      ticks.erase(first_at_or_after(ticks, start), ticks.end());
-      for (Tick t = start; t < from; ++t) ticks.emplace_back(t, owner);
+      auto at = runs.begin() + (first_ending_at_or_after(runs, start) - runs.cbegin());
+      if (at != runs.end() && at->first < start) (at++)->last = start - 1;
+      runs.erase(at, runs.end());
+      if (start < from) append_run(runs, start, from - 1, owner);
     }
     // Only the tail from `from` on changes; the past, however long, is not looked at.
-    const auto tail = ticks.begin() + (first_at_or_after(ticks, from) - ticks.cbegin());
-    ticks.erase(
-        std::remove_if(tail, ticks.end(),
-                       [&](const std::pair<Tick, RobotId>& e) { return e.second == owner; }),
-        ticks.end());
+    auto tail = runs.begin() + (first_ending_at_or_after(runs, from) - runs.cbegin());
+    if (tail != runs.end() && tail->first < from && tail->owner == owner) {
+      (tail++)->last = from - 1;  // the run straddles `from`: its past stays
+    }
+    runs.erase(std::remove_if(tail, runs.end(), [&](const Run& r) { return r.owner == owner; }),
+               runs.end());
     // It may still hold the owner's ticks before `from` (settled may list more cells than that:
     // they are only looked at again by a release further back).
     mine.settled.push_back(c);

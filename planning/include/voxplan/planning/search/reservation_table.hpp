@@ -26,8 +26,10 @@ constexpr Tick instant(std::int64_t t) { return 2 * t; }
 constexpr Tick move_after(std::int64_t t) { return 2 * t + 1; }
 
 /// Reservations of cells at ticks, each by one owner; plus permanent reservations from a tick on.
-/// Each cell keeps a timeline sorted by tick; cells inside an optional box are found by index,
-/// others by hashing.
+/// Each cell keeps a timeline of runs — maximal stretches of consecutive ticks held by one owner,
+/// sorted by tick — so a robot that stands or waits costs one entry, not one per tick; cells inside
+/// an optional box are found by index, others by hashing. Complexities below count k, the runs of
+/// the cell.
 class ReservationTable {
  public:
   ReservationTable() = default;
@@ -48,7 +50,7 @@ class ReservationTable {
   bool is_free(const geometry::Cell& cell, Tick tick, RobotId owner) const;
   /// The first run of ticks from `from` on at which no owner other than `owner` holds `cell` (a
   /// safe interval, for a search with safe intervals): [first, end), end = kForever if the run
-  /// never ends; first = kForever if there is none. O(log k + the ticks scanned).
+  /// never ends; first = kForever if there is none. O(log k + the runs scanned).
   struct FreeRun {
     Tick first = kForever;
     Tick end = kForever;
@@ -69,8 +71,14 @@ class ReservationTable {
   void release_from(RobotId owner, Tick from);
 
  private:
+  /// Ticks first..last (inclusive), all held by `owner`.
+  struct Run {
+    Tick first;
+    Tick last;
+    RobotId owner;
+  };
   struct Timeline {
-    std::vector<std::pair<Tick, RobotId>> ticks;  // sorted by tick, one owner per tick
+    std::vector<Run> runs;  // sorted by tick, disjoint; adjacent runs of one owner are merged
     Tick permanent_from = kForever;
     RobotId permanent_owner = kStructureOwner;
     RobotId endpoint_owner = kStructureOwner;  ///< kStructureOwner: no robot's endpoint
