@@ -1,6 +1,11 @@
 // The reservation table: owners, permanent reservations, endpoints, release.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <map>
+#include <optional>
+#include <random>
+
 #include "voxplan/planning/search/reservation_table.hpp"
 
 namespace voxplan::planning {
@@ -20,6 +25,74 @@ TEST(ReservationTable, OwnersPermanentReservationsAndRelease) {
   EXPECT_FALSE(t.reserve({3, 3, 1}, 12, 2));
   t.release_from(1, 0);
   EXPECT_TRUE(t.is_free({0, 0, 1}, 4, 2));
+}
+
+// The table keeps runs of ticks; a plain map of (cell, tick) -> owner, with permanent reservations
+// beside it, is the reference. Random reservations, parks and releases by three owners on two cells
+// (seeded), every query compared with the reference after each change.
+TEST(ReservationTable, RunsAnswerAsTicksWouldRandomized) {
+  const std::array<geometry::Cell, 2> cells{geometry::Cell{0, 0, 1}, geometry::Cell{1, 0, 1}};
+  constexpr Tick kHorizon = 60;
+  std::mt19937 rng(7);
+  for (int round = 0; round < 200; ++round) {
+    ReservationTable table;
+    std::map<std::pair<int, Tick>, RobotId> ticks;   // (cell index, tick) -> owner
+    std::map<int, std::pair<Tick, RobotId>> parked;  // cell index -> (from, owner)
+    auto holder = [&](int c, Tick t) -> std::optional<RobotId> {
+      if (const auto p = parked.find(c); p != parked.end() && t >= p->second.first)
+        return p->second.second;
+      if (const auto it = ticks.find({c, t}); it != ticks.end()) return it->second;
+      return std::nullopt;
+    };
+    for (int op = 0; op < 80; ++op) {
+      const int c = static_cast<int>(rng() % 2);
+      const auto owner = static_cast<RobotId>(rng() % 3);
+      const Tick t = static_cast<Tick>(rng() % kHorizon);
+      const unsigned kind = rng() % 10;
+      if (kind < 6) {
+        const std::optional<RobotId> h = holder(c, t);
+        EXPECT_EQ(table.reserve(cells[c], t, owner), !h || *h == owner);
+        if (!h) ticks[{c, t}] = owner;
+      } else if (kind < 7) {
+        bool free = true;
+        for (Tick u = t; u < kHorizon + 1; ++u)
+          free = free && (!holder(c, u) || holder(c, u) == owner);
+        free = free && (!parked.count(c) || parked[c].second == owner);
+        EXPECT_EQ(table.reserve_from(cells[c], t, owner), free);
+        if (free) parked[c] = {std::min(t, parked.count(c) ? parked[c].first : t), owner};
+      } else {
+        table.release_from(owner, t);
+        for (int k = 0; k < 2; ++k) {
+          if (const auto p = parked.find(k); p != parked.end() && p->second.second == owner) {
+            for (Tick u = p->second.first; u < t; ++u) ticks[{k, u}] = owner;
+            parked.erase(p);
+          }
+        }
+        std::erase_if(ticks,
+                      [&](const auto& e) { return e.second == owner && e.first.second >= t; });
+      }
+      for (int k = 0; k < 2; ++k) {
+        for (RobotId who = 0; who < 3; ++who) {
+          for (Tick u = 0; u <= kHorizon; ++u) {
+            const std::optional<RobotId> h = holder(k, u);
+            ASSERT_EQ(table.is_free(cells[k], u, who), !h || *h == who) << "round " << round;
+            // The free run from u: its first free tick and the next tick held by another.
+            Tick first = u;
+            while (first <= kHorizon && holder(k, first) && holder(k, first) != who) ++first;
+            Tick end = first;
+            while (end <= kHorizon && (!holder(k, end) || holder(k, end) == who)) ++end;
+            const ReservationTable::FreeRun run = table.free_run(cells[k], u, who);
+            if (first > kHorizon) {
+              ASSERT_EQ(run.first, kForever);  // held by another for good
+            } else {
+              ASSERT_EQ(run.first, first) << "round " << round << " tick " << u;
+              ASSERT_EQ(run.end == kForever ? kHorizon + 1 : run.end, end) << "round " << round;
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
