@@ -7,15 +7,19 @@ option(VOXPLAN_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(VOXPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VOXPLAN_BUILD_SHARED "Build the libraries as shared objects" OFF)
+# libFuzzer harnesses (fuzz/, docs/fuzzing.md): clang only; the whole build is instrumented for
+# coverage and runs under ASan + UBSan.
+option(VOXPLAN_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 # The Python module and the C API (bindings/); not under the sanitizers, whose runtime a Python
 # interpreter does not load.
-if(VOXPLAN_SANITIZE)
+if(VOXPLAN_SANITIZE OR VOXPLAN_BUILD_FUZZERS)
   set(bindings_default OFF)
 else()
   set(bindings_default ON)
 endif()
 option(VOXPLAN_BUILD_PYTHON "Build the Python module (needs pybind11)" ${bindings_default})
 option(VOXPLAN_BUILD_C_API "Build the C API (libvoxplan_c.so, voxplan.h)" ON)
+
 set(BUILD_SHARED_LIBS ${VOXPLAN_BUILD_SHARED})
 # Static or shared, the libraries are position-independent, so they can be linked into a shared
 # object (a Python module, a C API).
@@ -27,6 +31,13 @@ endif()
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+if(VOXPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VOXPLAN_BUILD_FUZZERS needs clang (libFuzzer): CXX=clang++ cmake ...")
+  endif()
+  set(VOXPLAN_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(VOXPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -71,6 +82,9 @@ if(VOXPLAN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(VOXPLAN_BUILD_TESTS OR VOXPLAN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Installation: headers, libraries and a package config so `find_package(voxplan)` works.

@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   g++ cmake ninja-build ccache       # toolchain
+  clang libclang-rt-14-dev           # clang 14 and libFuzzer: the fuzz harnesses (fuzz/, scripts/fuzz.sh)
   libboost-graph-dev                 # Boost.Graph: slice graph, G_C, GraphViz output
   nlohmann-json3-dev                 # scenario / order JSON
   libcgal-dev libgmp-dev libmpfr-dev # CGAL: mesh reading, validation, exact voxelisation

@@ -16,6 +16,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <tuple>
 #include <optional>
 #include <string>
 #include <thread>
@@ -253,10 +254,12 @@ std::vector<Cell> voxelize_solid(const TriangleMesh& mesh, const VoxelGrid& grid
   std::vector<Cell> cells;
   if (mesh.triangles.empty()) return cells;
   const MeshBounds bounds = bounds_of(mesh);
-  const auto [i0, i1] = index_range(bounds.min[0], bounds.max[0], grid.origin[0], grid.pitch);
-  const auto [j0, j1] = index_range(bounds.min[1], bounds.max[1], grid.origin[1], grid.pitch);
+  // Plain variables, not structured bindings: the lambdas below capture them (clang 14 cannot).
+  std::int64_t i0, i1, j0, j1, k0, k1;
+  std::tie(i0, i1) = index_range(bounds.min[0], bounds.max[0], grid.origin[0], grid.pitch);
+  std::tie(j0, j1) = index_range(bounds.min[1], bounds.max[1], grid.origin[1], grid.pitch);
   const std::int64_t nx = i1 - i0 + 1, ny = j1 - j0 + 1;
-  const auto [k0, k1] = index_range(bounds.min[2], bounds.max[2], grid.origin[2], grid.pitch);
+  std::tie(k0, k1) = index_range(bounds.min[2], bounds.max[2], grid.origin[2], grid.pitch);
   if (!(grid.pitch > 0) || nx * ny > (std::int64_t{1} << 28) || k1 - k0 > (std::int64_t{1} << 20) ||
       std::max({std::abs(i0), std::abs(i1), std::abs(j0), std::abs(j1), std::abs(k0),
                 std::abs(k1)}) > kMaxCoordinate) {

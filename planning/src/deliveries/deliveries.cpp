@@ -27,8 +27,11 @@ struct DeliveryTasks {
   std::vector<std::vector<Stance>> handoffs;
 };
 
+// The free cells beside the structure with a hand-off stance a robot can reach from a depot (the
+// structure does not change in deliveries: one breadth-first search from the loading stances says
+// which stances are reachable; a cavity the target seals has none).
 DeliveryTasks delivery_tasks(const Scenario& scenario, const Structure& structure,
-                             const SolleModel& model) {
+                             const SolleModel& model, const LandmarkDistances<SolleSpace>& reach) {
   std::vector<Cell> candidates;
   for (const Cell& v : scenario.target.cells()) {
     for (const Direction d : geometry::kDirections) {
@@ -41,6 +44,7 @@ DeliveryTasks delivery_tasks(const Scenario& scenario, const Structure& structur
   DeliveryTasks tasks;
   for (const Cell& c : candidates) {
     std::vector<Stance> handoffs = handoff_stances(structure, c, model);
+    std::erase_if(handoffs, [&](const Stance& s) { return reach.to(s) < 0; });
     if (handoffs.empty()) continue;
     tasks.cells.push_back(c);
     tasks.handoffs.push_back(std::move(handoffs));
@@ -63,7 +67,8 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
 
   const std::vector<Stance> endpoints = robot_endpoints(scenario, structure, options.robots);
   DepotPacers depot(site_loading_stances(scenario, structure, model), options.depot_lead);
-  const DeliveryTasks tasks = delivery_tasks(scenario, structure, model);
+  const LandmarkDistances<SolleSpace> from_depots(space, depot.loading_stances());
+  const DeliveryTasks tasks = delivery_tasks(scenario, structure, model, from_depots);
   Plan plan;
   plan.scenario = scenario.name;
   plan.base = scenario.base;

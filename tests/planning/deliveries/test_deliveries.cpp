@@ -32,6 +32,30 @@ TEST(Deliveries, PlansOnManySeedsPassTheVerifier) {
   }
 }
 
+// A closed box shuts a 3x3x3 cavity in: its inside faces are footholds with hand-off stances no
+// robot can reach. Tasks go only where a robot can hand off (with one robot this once failed
+// "robot 0, task 19: no path").
+TEST(Deliveries, ASealedCavityGetsNoTasks) {
+  const Scenario s = make_scenario(
+      "hollow box", geometry::Configuration(testing::minus(testing::box(0, 0, 1, 5, 5, 5),
+                                                           testing::box(1, 1, 2, 3, 3, 3))));
+  for (const std::size_t robots : {1, 4}) {
+    const Plan plan = plan_deliveries(s, {robots, 30, 1, {}, {}});
+    const PlanVerdict verdict = verify_plan(s, plan, kDeliveries);
+    ASSERT_TRUE(verdict) << robots << " robots: " << verdict.message;
+    std::size_t handoffs = 0;
+    for (const PlanEvent& e : plan.events) {
+      if (e.type != PlanEvent::handoff) continue;
+      ASSERT_TRUE(e.cell.has_value());
+      ++handoffs;
+      EXPECT_FALSE(e.cell->x >= 1 && e.cell->x <= 3 && e.cell->y >= 1 && e.cell->y <= 3 &&
+                   e.cell->z >= 2 && e.cell->z <= 4)
+          << "a task in the cavity";
+    }
+    EXPECT_EQ(handoffs, robots * 30);
+  }
+}
+
 TEST(Deliveries, SameSeedSamePlan) {
   const Plan a = small_plan(7), b = small_plan(7);
   ASSERT_EQ(a.makespan, b.makespan);

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (fuzz/, docs/fuzzing.md) with clang under ASan + UBSan and runs
+# each for SECONDS (default 30), starting from its seed corpus; prints executions per harness.
+# A finding (crash, hang over 10 s, leak, sanitizer report, an exception other than voxplan::Error)
+# stops that harness and is kept in BUILD/fuzz/findings/<harness>/; once fixed, copy the input to
+# fuzz/regressions/<harness>/ so ctest replays it in the normal build. Exit 1 if any harness found
+# something.
+#   bash scripts/fuzz.sh [SECONDS] [HARNESS...]      (FUZZ_BUILD_DIR, default build-fuzz)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+shift || true
+build=${FUZZ_BUILD_DIR:-build-fuzz}
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVOXPLAN_BUILD_FUZZERS=ON -DVOXPLAN_BUILD_TESTS=OFF -DVOXPLAN_BUILD_EXAMPLES=OFF \
+  -DVOXPLAN_BUILD_BENCHMARKS=OFF -DVOXPLAN_BUILD_C_API=OFF -DVOXPLAN_BUILD_PYTHON=OFF >/dev/null
+cmake --build "$build" --target fuzzers
+if [ $# -gt 0 ]; then
+  harnesses=("$@")
+else
+  harnesses=()
+  for d in fuzz/corpus/*/; do harnesses+=("$(basename "$d")"); done
+fi
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+status=0
+summary=()
+for h in "${harnesses[@]}"; do
+  work="$build/fuzz/work/$h" findings="$build/fuzz/findings/$h"
+  mkdir -p "$work" "$findings"
+  options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+           -artifact_prefix="$findings/")
+  case $h in *json) options+=(-dict=fuzz/json.dict) ;; esac
+  log="$build/fuzz/$h.log"
+  if "$build/fuzz/fuzz_$h" "${options[@]}" "$work" "fuzz/corpus/$h" >"$log" 2>&1; then
+    verdict="no finding"
+  else
+    verdict="FINDING: $(ls -t "$findings" | head -1) (log: $log)"
+    status=1
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  summary+=("$(printf '%-18s %12s executions %8s/s  %s' "$h" "${runs:-?}" "${rate:-?}" "$verdict")")
+  echo "${summary[-1]}"
+done
+echo "== fuzzing, ${seconds} s per harness =="
+printf '%s\n' "${summary[@]}"
+exit $status
