@@ -771,7 +771,8 @@ struct PlanCommand {
     options.progress = [&bar](std::size_t placed, std::size_t total) {
       bar(static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
     };
-    const auto [result, baseline] =
+    // Named members, not a structured binding: lambdas below capture them (clang 14 cannot).
+    const auto built_and_baseline =
         refusing_as_input_error(scenario, std::to_string(options.teams) + " teams", [&] {
           auto [choice, built] = planning::plan_as_asked(
               target, options, all_teams ? 0.0 : planning::kUsefulTeamsFactor);
@@ -795,6 +796,8 @@ struct PlanCommand {
           }
           return std::pair{std::move(built), std::move(base)};
         });
+    const planning::ConstructionResult& result = built_and_baseline.first;
+    const planning::PaperBaseline& baseline = built_and_baseline.second;
     print_summary(target, options, result, baseline);
     if (!plan_path.empty()) {
       write_file(plan_path, [&](std::ostream& out) { io::write_plan_json(out, result.plan); });
@@ -868,6 +871,12 @@ struct PlanCommand {
           "claims in order: %zu relaxed (no team could serve its next voxel and nothing "
           "would change)\n",
           result.relaxed_claims);
+    }
+    if (result.fresh_looks > 0) {
+      std::printf(
+          "stall avoided %zu times: every team was waiting with voxels left, and looked again "
+          "with larger search budgets once every robot was done\n",
+          result.fresh_looks);
     }
     std::fflush(stdout);
   }

@@ -36,6 +36,9 @@ constexpr std::size_t kQuickSearch = 10'000;
 constexpr int kCraneAttempts = 3;
 /// Claims a free team tries and sees undone before it waits for a change (see claim_first_ready).
 constexpr int kClaimAttempts = 3;
+/// How many times the usual expansions a search may take when every team has looked again after
+/// the build would otherwise have stalled (see Builder::claim_every_voxel).
+constexpr std::size_t kFreshLookBudget = 50;
 /// Placements after which the landmark distances are recomputed, at the least (see
 /// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
@@ -198,6 +201,8 @@ class Builder {
   std::vector<Team> teams_;
   std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
   std::size_t relaxed_claims_ = 0;
+  std::size_t fresh_looks_ = 0;   // times every team was idle and looked again
+  std::size_t budget_scale_ = 1;  // search limits times this (kFreshLookBudget in a fresh look)
 
   // The target and the progress of the build.
   std::vector<Cell> cells_;              // by VoxelId
@@ -295,6 +300,7 @@ void Builder::claim_every_voxel() {
   std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
   std::size_t claimed = 0;
   std::int64_t last = 0;  // the latest step a team was free at
+  std::uint64_t fresh_look_epoch = std::numeric_limits<std::uint64_t>::max();
   while (claimed < cells_.size()) {
     if (free_at.empty() && options_.claims == ClaimRule::in_order) {
       // Strictly in order, every team waits for a next voxel nobody can serve, and nothing will
@@ -307,6 +313,24 @@ void Builder::claim_every_voxel() {
         idle.clear();
         continue;
       }
+    }
+    if (free_at.empty() && !idle.empty() && epoch_ != fresh_look_epoch) {
+      // Every team waits for a change and none will come: the voxels left were undone in this
+      // epoch, a robot in the way then or a search out of budget (a long trip over the target).
+      // Every team looks again once, when every robot planned so far is done, with searches
+      // allowed kFreshLookBudget times the expansions; only if that changes nothing has the
+      // build stalled.
+      ++epoch_;
+      fresh_look_epoch = epoch_;
+      budget_scale_ = kFreshLookBudget;
+      std::int64_t quiet = last;
+      for (const Team& team : teams_)
+        quiet =
+            std::max({quiet, team.cargo.available, team.crane.available, team.bolter.available});
+      for (const std::size_t waiting : idle) free_at.emplace(quiet, waiting);
+      idle.clear();
+      ++fresh_looks_;
+      continue;
     }
     if (free_at.empty()) {
       throw BuildStalled("the build stalled with " + std::to_string(cells_.size() - claimed) +
@@ -326,6 +350,7 @@ void Builder::claim_every_voxel() {
     apply_placements_until(now);
     if (try_claim(k, now)) {
       ++claimed;
+      budget_scale_ = 1;
       if (options_.progress) options_.progress(claimed, cells_.size());
       free_at.emplace(teams_[k].cargo.available, k);
       for (const std::size_t waiting : idle) free_at.emplace(pending_.top().first, waiting);
@@ -375,6 +400,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.failed_searches = failed_searches_;
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
+  result.fresh_looks = fresh_looks_;
   if (const graphs::BuildOrder* order = order_->build_order()) result.build_order = *order;
   result.planning_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -742,7 +768,8 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
                           const Member<Pose>& robot, const MultiLabelRequest<Pose>& request) {
   Leg<Pose> leg;
   ++searches_;
-  const SearchLimits& limits = request.goals.empty() ? options_.limits : options_.trip_limits;
+  SearchLimits limits = request.goals.empty() ? options_.limits : options_.trip_limits;
+  limits.max_expansions *= budget_scale_;
   SearchLimits quick = limits;
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
   const LandmarkDistances<Space>* landmark = nullptr;

@@ -185,6 +185,21 @@ TEST(Construction, ABuildThatDoesNotStallKeepsItsTeams) {
   expect_valid(s, r, "3 teams");
 }
 
+// A trip that needs more expansions than its limit (a long walk over a large target) left its
+// voxel for ever once every team was idle: the build stalled (the voxelised knot at 20 and 23
+// teams, one voxel left). Every team now looks again with larger budgets once every robot is done
+// (a fresh look happens exactly where the builder threw BuildStalled before): with trip limits far
+// too small for most trips the build still completes, and verifies.
+TEST(Construction, TeamsLookAgainRatherThanStall) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  ConstructionOptions options;
+  options.teams = 2;
+  options.trip_limits.max_expansions = 60;
+  const ConstructionResult r = plan_construction(s, options);
+  EXPECT_GT(r.fresh_looks, 0u);
+  expect_valid(s, r, "trip limit 60");
+}
+
 TEST(Construction, SameSeedSamePlan) {
   const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
   const auto a = build(s, 3, OrderKind::paper, 7), b = build(s, 3, OrderKind::paper, 7);

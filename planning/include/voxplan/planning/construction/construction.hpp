@@ -79,6 +79,9 @@ struct ConstructionResult {
   /// With ClaimRule::in_order: claims that took a later ready voxel because no team could serve
   /// its next one and nothing would change (the strict rule would have stalled).
   std::size_t relaxed_claims = 0;
+  /// Times every team was idle with voxels left and nothing about to change, and all looked again
+  /// with larger search budgets once every robot was done (instead of stalling).
+  std::size_t fresh_looks = 0;
   double planning_seconds = 0;
   /// The paper's order: G_C and the order inside its nodes that the teams followed.
   std::optional<graphs::BuildOrder> build_order;
