@@ -1,6 +1,7 @@
 #include "voxplan/io/mesh_io.hpp"
 
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -74,6 +75,7 @@ void check_header(const std::string& path) {
         std::getline(in, word);
         continue;
       }
+      if (word.find("BINARY") != std::string::npos) return;  // the reader checks binary OFF
       if (word.find("OFF") != std::string::npos) continue;
       try {
         counts.push_back(std::stoull(word));
@@ -81,9 +83,39 @@ void check_header(const std::string& path) {
         return;  // not a header this check understands: the reader decides
       }
     }
-    if (counts.size() == 2) {
-      too_many("vertices", counts[0], 6);  // "0 0 0\n" at the least
-      too_many("faces", counts[1], 8);     // "3 0 1 2\n"
+    if (counts.size() < 2) return;
+    too_many("vertices", counts[0], 6);  // "0 0 0\n" at the least
+    too_many("faces", counts[1], 8);     // "3 0 1 2\n"
+    // Face indices: CGAL converts each to an unsigned index as it reads it, so a negative one is
+    // undefined behaviour inside the reader (found by fuzz/mesh_off). One face per line, its
+    // vertex count first; comments and blank lines skipped.
+    std::string text;
+    std::getline(in, text);  // the rest of the counts' line
+    auto next_line = [&](std::string& out) {
+      while (std::getline(in, out)) {
+        const auto first = out.find_first_not_of(" \t\r");
+        if (first != std::string::npos && out[first] != '#') return true;
+      }
+      return false;
+    };
+    for (unsigned long long v = 0; v < counts[0]; ++v)
+      if (!next_line(text)) return;  // truncated: the reader reports it
+    for (unsigned long long f = 0; f < counts[1]; ++f) {
+      if (!next_line(text)) return;
+      std::istringstream words(text);
+      std::vector<std::string> tokens;
+      while (words >> word) tokens.push_back(word);
+      // Only a line laid out as a face is checked (a file with another layout is the reader's).
+      if (tokens.empty() || tokens[0].find_first_not_of("0123456789") != std::string::npos) return;
+      const unsigned long long n = std::stoull(tokens[0].substr(0, 9));
+      if (n < 3 || tokens.size() < n + 1) return;
+      for (std::size_t k = 1; k <= n; ++k) {
+        const std::string& index = tokens[k];
+        if (index.size() > 1 && index[0] == '-' &&
+            index.find_first_not_of("0123456789", 1) == std::string::npos)
+          throw FormatError(path, "face " + std::to_string(f) + " refers to vertex " + index +
+                                      ", which does not exist");
+      }
     }
     return;
   }
@@ -243,6 +275,7 @@ LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const st
 
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+
   std::size_t polygonal = 0;
   for (const auto f : mesh.faces()) polygonal += mesh.degree(f) != 3;
   if (polygonal > 0) {
@@ -254,6 +287,12 @@ LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const st
   if (const std::size_t border = count_border_edges(mesh); border > 0) {
     if (!options.repair)
       throw MeshDefect(path, "not closed: " + count_of(border, "border edge"), true);
+    // On an invalid halfedge structure (one CGAL's orientation repair can leave) stitching loops
+    // for ever (found by fuzz/mesh_obj).
+    if (!CGAL::is_valid_polygon_mesh(mesh)) {
+      throw FormatError(path, "not closed: " + count_of(border, "border edge") +
+                                  ", and the faces do not form a mesh whose borders can be stitched");
+    }
     const std::size_t stitched = PMP::stitch_borders(mesh);
     if (const std::size_t left = count_border_edges(mesh); left > 0) {
       throw FormatError(path, "not closed: " + count_of(left, "border edge") +
