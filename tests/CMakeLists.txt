@@ -24,6 +24,7 @@ voxplan_add_test(test_graphs
 voxplan_add_test(test_planning
   planning/model/test_pose_graph.cpp planning/site/test_scenario.cpp planning/site/test_lattice_distance.cpp
   planning/search/test_reservation_table.cpp planning/search/test_multi_label_astar.cpp
+  planning/search/test_reachability.cpp
   planning/construction/test_team_assignment.cpp planning/construction/test_construction.cpp
   planning/construction/test_sweep.cpp planning/deliveries/test_deliveries.cpp
   planning/verify/test_plan_verifier.cpp

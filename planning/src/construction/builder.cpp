@@ -39,6 +39,9 @@ constexpr int kClaimAttempts = 3;
 /// How many times the usual expansions a search may take when every team has looked again after
 /// the build would otherwise have stalled (see Builder::claim_every_voxel).
 constexpr std::size_t kFreshLookBudget = 50;
+/// Poses a hand-off stance's surroundings are searched for a way home before the stance counts as
+/// one the cargo robot can leave (see can_leave, Builder::send_cargo).
+constexpr std::size_t kEscapePoses = 64;
 /// Placements after which the landmark distances are recomputed, at the least (see
 /// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
@@ -650,14 +653,27 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
 Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
                                 std::int64_t now) {
   const Timings& time = timings();
+  // A hand-off stance the crane's park and the closed cell wall in would leave the cargo robot no
+  // way home: the search would exhaust every safe interval around it to find that out (41 % of
+  // the expansions of a 4,000-voxel build with 32 teams and 4 depots). Such stances are dropped.
+  std::vector<Stance> open_handoffs;
+  for (const Stance& h : handoffs)
+    if (can_leave(solle_space_, h, ready, team.cargo.endpoint, soll_, team.cargo.id, kEscapePoses))
+      open_handoffs.push_back(h);
+  if (open_handoffs.empty()) {
+    Leg<Stance> walled;
+    walled.outcome = SearchOutcome::walled_in;
+    ++failed_searches_;
+    return walled;
+  }
   const std::vector<Stance>& loading = depot_.loading_stances();
   const Stance from = team.cargo.at(now);
   const std::int64_t to_depot = fewest_moves({&from, 1}, loading);
-  const std::int64_t to_handoff = fewest_moves(loading, handoffs);
+  const std::int64_t to_handoff = fewest_moves(loading, open_handoffs);
   const std::int64_t start =
       std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
   MultiLabelRequest<Stance> request;
-  request.goals = {{loading, time.load}, {handoffs, time.handoff, ready}};
+  request.goals = {{loading, time.load}, {std::move(open_handoffs), time.handoff, ready}};
   return plan(solle_space_, soll_, team.cargo, start, request, false);
 }
 

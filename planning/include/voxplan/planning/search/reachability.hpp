@@ -70,4 +70,44 @@ bool reachable_eventually(const Space& space,
   return left == 0;
 }
 
+/// False if a robot at `from` from step `t` on is walled into a region of fewer than `limit` poses
+/// that does not hold `endpoint`: every way out passes a cell another robot holds for ever (a
+/// parked crane, a cell about to receive a voxel) from the earliest step the robot could get there,
+/// as in reachable_eventually. True once the search meets the endpoint or `limit` poses. A cheap
+/// test for a pose a robot must stop at and then leave (a hand-off stance): a dead end is found
+/// after a few poses, where a search in space and time would have to exhaust every safe interval
+/// of the region before it gave up. O(min(limit, poses of the region) · moves per pose).
+template <PoseSpace Space>
+bool can_leave(const Space& space, const typename Space::Pose& from, std::int64_t t,
+               const typename Space::Pose& endpoint, const ReservationTable& table, RobotId robot,
+               std::size_t limit) {
+  using Pose = typename Space::Pose;
+  std::vector<geometry::Cell> cells;
+  auto open = [&](const Pose& p, std::int64_t depth) {
+    const Tick arrival = instant(t + depth);
+    cells.clear();
+    space.cells(p, cells);
+    return std::all_of(cells.begin(), cells.end(), [&](const geometry::Cell& c) {
+      return table.held_for_ever_from(c, robot) > arrival;
+    });
+  };
+  if (from == endpoint) return true;
+  std::vector<Pose> seen{from}, frontier{from}, next, around;
+  for (std::int64_t depth = 1; !frontier.empty(); ++depth) {
+    next.clear();
+    for (const Pose& p : frontier) {
+      around.clear();
+      space.neighbours(p, around);
+      for (const Pose& q : around) {
+        if (std::find(seen.begin(), seen.end(), q) != seen.end() || !open(q, depth)) continue;
+        if (q == endpoint || seen.size() + 1 >= limit) return true;
+        seen.push_back(q);
+        next.push_back(q);
+      }
+    }
+    frontier.swap(next);
+  }
+  return false;
+}
+
 }  // namespace voxplan::planning

@@ -1,0 +1,83 @@
+// Reachability without time: can_leave finds dead ends, and whatever it calls a dead end MLA*
+// cannot leave either.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/configurations.hpp"
+#include "voxplan/planning/search/multi_label_astar.hpp"
+#include "voxplan/planning/search/reachability.hpp"
+#include "voxplan/planning/search/robot_spaces.hpp"
+
+namespace voxplan::planning {
+
+using geometry::Cell;
+namespace {
+
+struct Site {
+  Scenario scenario;
+  Structure structure;
+  explicit Site(const std::vector<Cell>& cells)
+      : scenario(make_scenario("site", geometry::Configuration(cells))), structure(scenario) {
+    for (const Cell& c : scenario.target.cells()) structure.place(c);
+  }
+};
+
+constexpr RobotId kRobot = 0, kOther = 1;
+
+TEST(CanLeave, AWalledInCellIsADeadEndAndALaterWallIsNot) {
+  // An MMIC-I in a 5-cell row on the base: walls on both sides of the middle cell and under it
+  // (the base is part of the structure) wall it in for good.
+  const Site site(testing::box(0, 0, 1, 5, 1, 1));
+  const CrawlerSpace space{site.structure};
+  const Cell start{2, 0, 1}, home{0, 0, 1};
+  ReservationTable table;
+  EXPECT_TRUE(can_leave(space, start, 0, home, table, kRobot, 64));
+  ASSERT_TRUE(table.reserve_from({1, 0, 1}, instant(0), kOther));
+  ASSERT_TRUE(table.reserve_from({3, 0, 1}, instant(0), kOther));
+  ASSERT_TRUE(table.reserve_from({2, 0, 0}, instant(0), kOther));
+  EXPECT_FALSE(can_leave(space, start, 0, home, table, kRobot, 64));
+  // From step 10 on: a robot there at step 0 gets through first.
+  ReservationTable later;
+  ASSERT_TRUE(later.reserve_from({1, 0, 1}, instant(10), kOther));
+  ASSERT_TRUE(later.reserve_from({3, 0, 1}, instant(10), kOther));
+  ASSERT_TRUE(later.reserve_from({2, 0, 0}, instant(10), kOther));
+  EXPECT_TRUE(can_leave(space, start, 0, home, later, kRobot, 64));
+  EXPECT_FALSE(can_leave(space, start, 10, home, later, kRobot, 64));
+  // The limit: a region of at least `limit` poses counts as a way out.
+  EXPECT_TRUE(can_leave(space, start, 0, Cell{9, 9, 9}, ReservationTable{}, kRobot, 3));
+}
+
+// Seeded: random permanent walls on a 4x4x2 block; from every cell, a dead end by can_leave (any
+// limit) has no path home for MLA* either, and with a limit above the block's size can_leave is
+// exactly "MLA* finds a path".
+TEST(CanLeave, AgreesWithTheSearchOnRandomWalls) {
+  const Site site(testing::box(0, 0, 1, 4, 4, 2));
+  const CrawlerSpace space{site.structure};
+  const std::vector<Cell> cells(site.scenario.target.cells().begin(),
+                                site.scenario.target.cells().end());
+  std::mt19937 rng(11);
+  int dead_ends = 0;
+  for (int round = 0; round < 60; ++round) {
+    ReservationTable table;
+    const Cell home = cells[rng() % cells.size()];
+    for (const Cell& c : cells)
+      if (c != home && rng() % 3 == 0) ASSERT_TRUE(table.reserve_from(c, instant(0), kOther));
+    for (const Cell& start : cells) {
+      if (!table.is_free(start, instant(0), kRobot)) continue;
+      MultiLabelRequest<Cell> request;
+      request.start = start;
+      request.endpoint = home;
+      const bool path = static_cast<bool>(multi_label_astar(space, request, table, kRobot).status);
+      EXPECT_EQ(can_leave(space, start, 0, home, table, kRobot, 1000), path);
+      if (!can_leave(space, start, 0, home, table, kRobot, 4)) {
+        ++dead_ends;
+        EXPECT_FALSE(path);
+      }
+    }
+  }
+  EXPECT_GT(dead_ends, 0);  // the test saw some
+}
+
+}  // namespace
+}  // namespace voxplan::planning
