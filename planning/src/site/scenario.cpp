@@ -79,6 +79,13 @@ Scenario make_scenario(std::string name, geometry::Configuration target,
     throw InvalidScenario("base min " + name_of(scenario.base.min) + " exceeds max " +
                           name_of(scenario.base.max));
   }
+  const std::int64_t base_cells = (std::int64_t{scenario.base.max.x} - scenario.base.min.x + 1) *
+                                  (std::int64_t{scenario.base.max.y} - scenario.base.min.y + 1);
+  if (base_cells > kMaxBaseCells) {
+    throw InvalidScenario("the base " + name_of(scenario.base.min) + " - " +
+                          name_of(scenario.base.max) + " has " + std::to_string(base_cells) +
+                          " cells, more than the limit of " + std::to_string(kMaxBaseCells));
+  }
   for (const geometry::Cell& c : target.cells()) {
     if (c.z == 1 && !scenario.base.contains(c.x, c.y)) {
       throw InvalidScenario("voxel " + geometry::to_string(c) +

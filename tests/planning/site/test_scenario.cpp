@@ -30,6 +30,12 @@ TEST(Scenario, RejectsInconsistentSites) {
   EXPECT_THROW(make_scenario("s", c, std::nullopt, {{3, 3}}, {{2, 2}, {2, 2}}), InvalidScenario);
   EXPECT_THROW(make_scenario("s", c, std::nullopt, {{3, 3}}, {{3, 3}}), InvalidScenario);
   EXPECT_NO_THROW(make_scenario("s", c, std::nullopt, {{3, 3}}, {{2, 2}, {-1, -1}}));
+  // The largest base (2048 x 2048) is accepted, one column more is refused before anything is
+  // allocated for it (a base of 2·10^6 x 2·10^6 cells from a file ran out of memory).
+  EXPECT_NO_THROW(make_scenario("s", c, BaseRectangle{{-1024, -1024}, {1023, 1023}}));
+  EXPECT_THROW(make_scenario("s", c, BaseRectangle{{-1024, -1024}, {1024, 1023}}), InvalidScenario);
+  EXPECT_THROW(make_scenario("s", c, BaseRectangle{{-1000000, -1000000}, {1000000, 1000000}}),
+               InvalidScenario);
 }
 
 TEST(Scenario, DefaultDepotsSpreadAroundTheBaseOneCellInsideTheRim) {

@@ -33,6 +33,9 @@ struct BaseRectangle {
 /// Margin, in cells, by which the default base extends the structure's footprint on every side:
 /// room for robots standing beside the structure and for their endpoints on the rim.
 inline constexpr std::int32_t kDefaultBaseMargin = 4;
+/// The largest base make_scenario accepts, in cells (2048 x 2048): the planners hold the base's
+/// columns densely, and a base of 2·10^6 x 2·10^6 cells from a file ran out of memory.
+inline constexpr std::int64_t kMaxBaseCells = std::int64_t{1} << 22;
 
 /// Thrown when a scenario's site is inconsistent; the message names the problem.
 class InvalidScenario : public Error {
@@ -101,10 +104,10 @@ std::vector<BaseCell> default_depots(const BaseRectangle& base, std::size_t coun
 Scenario with_default_depots(Scenario scenario, std::size_t count);
 
 /// Builds a scenario, filling the defaults for what is not given (no depots: the default depot),
-/// and checks the site: min <= max on the base; every voxel at z = 1 stands on the base; the depots
-/// and the endpoints lie on the base, are not covered by a voxel at z = 1, and are pairwise
-/// distinct. @throws InvalidScenario naming the first problem. O(n + k^2) for k depots and
-/// endpoints.
+/// and checks the site: min <= max on the base, at most kMaxBaseCells cells; every voxel at z = 1
+/// stands on the base; the depots and the endpoints lie on the base, are not covered by a voxel at
+/// z = 1, and are pairwise distinct. @throws InvalidScenario naming the first problem. O(n + k^2)
+/// for k depots and endpoints.
 Scenario make_scenario(std::string name, geometry::Configuration target,
                        std::optional<BaseRectangle> base = std::nullopt,
                        std::vector<BaseCell> depots = {}, std::vector<BaseCell> endpoints = {});
