@@ -1,7 +1,6 @@
 #include "voxplan/io/mesh_io.hpp"
 
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -10,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <cctype>
@@ -102,19 +102,21 @@ void check_header(const std::string& path) {
       if (!next_line(text)) return;  // truncated: the reader reports it
     for (unsigned long long f = 0; f < counts[1]; ++f) {
       if (!next_line(text)) return;
-      std::istringstream words(text);
-      std::vector<std::string> tokens;
-      while (words >> word) tokens.push_back(word);
-      // Only a line laid out as a face is checked (a file with another layout is the reader's).
-      if (tokens.empty() || tokens[0].find_first_not_of("0123456789") != std::string::npos) return;
-      const unsigned long long n = std::stoull(tokens[0].substr(0, 9));
-      if (n < 3 || tokens.size() < n + 1) return;
+      // As CGAL reads a face: the numbers on its line, the vertex count first.
+      std::istringstream numbers(text);
+      std::vector<double> values;
+      for (double x; numbers >> x;) values.push_back(x);
+      if (values.empty() || !(values[0] >= 3) || std::floor(values[0]) != values[0] ||
+          values[0] + 1 > static_cast<double>(values.size()))
+        return;  // not laid out one face per line: the reader's to judge
+      const auto n = static_cast<std::size_t>(values[0]);
       for (std::size_t k = 1; k <= n; ++k) {
-        const std::string& index = tokens[k];
-        if (index.size() > 1 && index[0] == '-' &&
-            index.find_first_not_of("0123456789", 1) == std::string::npos)
-          throw FormatError(path, "face " + std::to_string(f) + " refers to vertex " + index +
+        if (!(values[k] >= 0 && values[k] < static_cast<double>(counts[0]))) {
+          std::ostringstream index;
+          index << values[k];
+          throw FormatError(path, "face " + std::to_string(f) + " refers to vertex " + index.str() +
                                       ", which does not exist");
+        }
       }
     }
     return;
@@ -279,7 +281,10 @@ LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const st
   std::size_t polygonal = 0;
   for (const auto f : mesh.faces()) polygonal += mesh.degree(f) != 3;
   if (polygonal > 0) {
-    if (!PMP::triangulate_faces(mesh))
+    // By hole filling, not CGAL's 2D constrained triangulation, which crashed (SIGSEGV in
+    // Constrained_triangulation_2) on a non-planar pentagon found by fuzz/mesh_obj; quads are
+    // split along a diagonal either way.
+    if (!PMP::triangulate_faces(mesh, CGAL::parameters::use_delaunay_triangulation(false)))
       throw FormatError(path, "a polygonal face cannot be triangulated");
     report.notes.push_back("triangulated " + count_of(polygonal, "polygonal face"));
   }
@@ -290,8 +295,9 @@ LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const st
     // On an invalid halfedge structure (one CGAL's orientation repair can leave) stitching loops
     // for ever (found by fuzz/mesh_obj).
     if (!CGAL::is_valid_polygon_mesh(mesh)) {
-      throw FormatError(path, "not closed: " + count_of(border, "border edge") +
-                                  ", and the faces do not form a mesh whose borders can be stitched");
+      throw FormatError(path,
+                        "not closed: " + count_of(border, "border edge") +
+                            ", and the faces do not form a mesh whose borders can be stitched");
     }
     const std::size_t stitched = PMP::stitch_borders(mesh);
     if (const std::size_t left = count_border_edges(mesh); left > 0) {
