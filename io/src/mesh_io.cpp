@@ -102,21 +102,22 @@ void check_header(const std::string& path) {
       if (!next_line(text)) return;  // truncated: the reader reports it
     for (unsigned long long f = 0; f < counts[1]; ++f) {
       if (!next_line(text)) return;
-      // As CGAL reads a face: the numbers on its line, the vertex count first.
+      // As CGAL 5.5's scanner reads a face: the numbers on its line, the vertex count first,
+      // each converted to an unsigned index (a negative one is undefined behaviour there).
       std::istringstream numbers(text);
       std::vector<double> values;
       for (double x; numbers >> x;) values.push_back(x);
-      if (values.empty() || !(values[0] >= 3) || std::floor(values[0]) != values[0] ||
-          values[0] + 1 > static_cast<double>(values.size()))
-        return;  // not laid out one face per line: the reader's to judge
-      const auto n = static_cast<std::size_t>(values[0]);
+      if (values.empty()) continue;
+      auto refuse = [&](const std::string& what, double x) {
+        std::ostringstream number;
+        number << x;
+        throw FormatError(path, "face " + std::to_string(f) + " " + what + " " + number.str());
+      };
+      if (!(values[0] >= 0 && values[0] < 1e9)) refuse("has a vertex count of", values[0]);
+      const std::size_t n = std::min(static_cast<std::size_t>(values[0]), values.size() - 1);
       for (std::size_t k = 1; k <= n; ++k) {
-        if (!(values[k] >= 0 && values[k] < static_cast<double>(counts[0]))) {
-          std::ostringstream index;
-          index << values[k];
-          throw FormatError(path, "face " + std::to_string(f) + " refers to vertex " + index.str() +
-                                      ", which does not exist");
-        }
+        if (!(values[k] >= 0 && values[k] < static_cast<double>(counts[0])))
+          refuse("refers to a vertex that does not exist:", values[k]);
       }
     }
     return;
