@@ -6,10 +6,19 @@
 # fuzz/regressions/<harness>/ so ctest replays it in the normal build. Exit 1 if any harness found
 # something.
 #   bash scripts/fuzz.sh [SECONDS] [HARNESS...]      (FUZZ_BUILD_DIR, default build-fuzz)
+#   bash scripts/fuzz.sh --runs N [HARNESS...]       N executions each from the seeds alone, with
+#                                                    a fixed seed: the same run every time (.ci/run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-30}
-shift || true
+runs=""
+if [ "${1:-}" = "--runs" ]; then
+  runs=$2
+  shift 2
+  seconds=0
+else
+  seconds=${1:-30}
+  shift || true
+fi
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVOXPLAN_BUILD_FUZZERS=ON -DVOXPLAN_BUILD_TESTS=OFF -DVOXPLAN_BUILD_EXAMPLES=OFF \
@@ -27,9 +36,15 @@ status=0
 summary=()
 for h in "${harnesses[@]}"; do
   work="$build/fuzz/work/$h" findings="$build/fuzz/findings/$h"
+  options=(-timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/")
+  if [ -n "$runs" ]; then
+    # Reproducible: the seeds only (a fresh working corpus), a fixed seed, a count of executions.
+    rm -rf "$work"
+    options+=(-runs="$runs" -seed=1)
+  else
+    options+=(-max_total_time="$seconds")
+  fi
   mkdir -p "$work" "$findings"
-  options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
-           -artifact_prefix="$findings/")
   case $h in *json) options+=(-dict=fuzz/json.dict) ;; esac
   log="$build/fuzz/$h.log"
   if "$build/fuzz/fuzz_$h" "${options[@]}" "$work" "fuzz/corpus/$h" >"$log" 2>&1; then
@@ -43,6 +58,6 @@ for h in "${harnesses[@]}"; do
   summary+=("$(printf '%-18s %12s executions %8s/s  %s' "$h" "${runs:-?}" "${rate:-?}" "$verdict")")
   echo "${summary[-1]}"
 done
-echo "== fuzzing, ${seconds} s per harness =="
+if [ -n "$runs" ]; then echo "== fuzzing, $runs executions per harness (seed 1) =="; else echo "== fuzzing, ${seconds} s per harness =="; fi
 printf '%s\n' "${summary[@]}"
 exit $status

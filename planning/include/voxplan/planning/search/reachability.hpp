@@ -11,6 +11,22 @@
 
 namespace voxplan::planning {
 
+namespace detail {
+/// A pose reached at step `step` at the earliest is open if none of its cells is held for ever by
+/// another robot from then on: a cell closing later (a voxel about to be placed) may still be
+/// passed in time; one closed by the earliest arrival stays closed. `cells` is scratch space.
+template <PoseSpace Space>
+bool open_at(const Space& space, const ReservationTable& table, RobotId robot,
+             const typename Space::Pose& p, std::int64_t step, std::vector<geometry::Cell>& cells) {
+  const Tick arrival = instant(step);
+  cells.clear();
+  space.cells(p, cells);
+  return std::all_of(cells.begin(), cells.end(), [&](const geometry::Cell& c) {
+    return table.held_for_ever_from(c, robot) > arrival;
+  });
+}
+}  // namespace detail
+
 /// True if `request` may be served: some pose of every goal and some pose to end at lie in the
 /// connected part of the start in the pose graph when every other pose with a cell that another
 /// robot holds for ever (an endpoint, a parked robot, a cell about to receive a voxel) from the
@@ -24,16 +40,8 @@ bool reachable_eventually(const Space& space,
                           const ReservationTable& table, RobotId robot) {
   using Pose = typename Space::Pose;
   std::vector<geometry::Cell> cells;
-  // A pose first reached after `depth` moves is open if none of its cells is held for ever from
-  // that step on: a cell closing later (a voxel about to be placed) may still be passed in time;
-  // one closed by the earliest arrival stays closed.
   auto open = [&](const Pose& p, std::int64_t depth) {
-    const Tick arrival = instant(request.start_time + depth);
-    cells.clear();
-    space.cells(p, cells);
-    return std::all_of(cells.begin(), cells.end(), [&](const geometry::Cell& c) {
-      return table.held_for_ever_from(c, robot) > arrival;
-    });
+    return detail::open_at(space, table, robot, p, request.start_time + depth, cells);
   };
   std::vector<const std::vector<Pose>*> sets;
   for (const auto& goal : request.goals) sets.push_back(&goal.poses);
@@ -84,12 +92,7 @@ bool can_leave(const Space& space, const typename Space::Pose& from, std::int64_
   using Pose = typename Space::Pose;
   std::vector<geometry::Cell> cells;
   auto open = [&](const Pose& p, std::int64_t depth) {
-    const Tick arrival = instant(t + depth);
-    cells.clear();
-    space.cells(p, cells);
-    return std::all_of(cells.begin(), cells.end(), [&](const geometry::Cell& c) {
-      return table.held_for_ever_from(c, robot) > arrival;
-    });
+    return detail::open_at(space, table, robot, p, t + depth, cells);
   };
   if (from == endpoint) return true;
   std::vector<Pose> seen{from}, frontier{from}, next, around;
