@@ -6,6 +6,8 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "voxplan/planning/search/multi_label_astar.hpp"
 #include "voxplan/planning/search/reserve_path.hpp"
@@ -58,6 +60,11 @@ DeliveryTasks delivery_tasks(const Scenario& scenario, const Structure& structur
 
 Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, DeliveryStats* stats) {
   const auto started = std::chrono::steady_clock::now();
+  if (options.tasks_per_robot > 0 && options.robots > kMaxDeliveries / options.tasks_per_robot) {
+    throw std::invalid_argument(
+        std::to_string(options.robots) + " robots x " + std::to_string(options.tasks_per_robot) +
+        " tasks are more deliveries than the limit of " + std::to_string(kMaxDeliveries));
+  }
   const Scenario scenario = site_for_robots(given, options.robots);
   Structure structure(scenario);
   for (const Cell& c : scenario.target.cells()) structure.place(c);

@@ -56,6 +56,12 @@ TEST(Deliveries, ASealedCavityGetsNoTasks) {
   }
 }
 
+TEST(Deliveries, RefusesMoreDeliveriesThanTheLimitBeforeAnyWork) {
+  EXPECT_THROW(plan_deliveries(block(), {3000, 100000, 1, {}, {}}), std::invalid_argument);
+  EXPECT_THROW(plan_deliveries(block(), {2, kMaxDeliveries / 2 + 1, 1, {}, {}}),
+               std::invalid_argument);
+}
+
 TEST(Deliveries, SameSeedSamePlan) {
   const Plan a = small_plan(7), b = small_plan(7);
   ASSERT_EQ(a.makespan, b.makespan);

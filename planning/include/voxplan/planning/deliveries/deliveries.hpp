@@ -23,6 +23,11 @@ struct DeliveryOptions {
   std::int64_t depot_lead = 8;
 };
 
+/// The most deliveries (robots x tasks per robot) plan_deliveries takes: 3,000 robots with 100,000
+/// tasks each (3·10^8, each a search) ran on for half an hour before it was stopped; 10^6 is about
+/// a quarter of an hour on this project's machine.
+inline constexpr std::size_t kMaxDeliveries = 1'000'000;
+
 /// Figures of a run.
 struct DeliveryStats {
   std::size_t expansions = 0;
@@ -36,7 +41,8 @@ struct DeliveryStats {
 /// is planned by Multi-Label A* around the reservations of all paths planned before and avoids
 /// every other robot's endpoint, so a robot at its endpoint can always wait and every request on a
 /// well-formed scenario succeeds.
-/// @throws IllFormedScenario; std::runtime_error if a search hits its limits.
+/// @throws IllFormedScenario; std::invalid_argument for more than kMaxDeliveries deliveries;
+///         std::runtime_error if a search hits its limits.
 Plan plan_deliveries(const Scenario& scenario, const DeliveryOptions& options,
                      DeliveryStats* stats = nullptr);
 
