@@ -75,7 +75,10 @@ void check_header(const std::string& path) {
         std::getline(in, word);
         continue;
       }
-      if (word.find("BINARY") != std::string::npos) return;  // the reader checks binary OFF
+      // CGAL 5.5 reads a binary OFF's counts without checking them (an int overflow inside its
+      // header parser, found by fuzz/mesh_off); the format is rare outside geomview.
+      if (word.find("BINARY") != std::string::npos)
+        throw FormatError(path, "binary OFF is not supported: write ASCII OFF, or STL, PLY or OBJ");
       if (word.find("OFF") != std::string::npos) continue;
       try {
         counts.push_back(std::stoull(word));
