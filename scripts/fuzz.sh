@@ -53,9 +53,9 @@ for h in "${harnesses[@]}"; do
     verdict="FINDING: $(ls -t "$findings" | head -1) (log: $log)"
     status=1
   fi
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  executed=$(sed -n "s/^stat::number_of_executed_units: *//p" "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  summary+=("$(printf '%-18s %12s executions %8s/s  %s' "$h" "${runs:-?}" "${rate:-?}" "$verdict")")
+  summary+=("$(printf '%-18s %12s executions %8s/s  %s' "$h" "${executed:-?}" "${rate:-?}" "$verdict")")
   echo "${summary[-1]}"
 done
 if [ -n "$runs" ]; then echo "== fuzzing, $runs executions per harness (seed 1) =="; else echo "== fuzzing, ${seconds} s per harness =="; fi

@@ -129,8 +129,15 @@ void check_header(const std::string& path) {
   bool binary = false, in_vertex = false, any_element = false;
   unsigned long long elements = 0;
   std::size_t element_bytes = 0;
+  std::set<std::string> coordinates;  // of the vertex element: CGAL 5.5 assumes x, y and z
   auto close_element = [&] {
     if (any_element) too_many("elements", elements, std::max<std::size_t>(element_bytes, 2));
+    if (in_vertex) {
+      for (const char* axis : {"x", "y", "z"})
+        if (!coordinates.count(axis))
+          throw FormatError(path, std::string("the PLY vertex element has no ") + axis +
+                                      " property (CGAL's reader needs x, y and z)");
+    }
   };
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -161,10 +168,12 @@ void check_header(const std::string& path) {
         if (known == kSizes.end())
           throw FormatError(path, "unknown PLY property type \"" + type + "\"");
         element_bytes += binary ? known->second : 2;
-        if (in_vertex && (name == "x" || name == "y" || name == "z") && type != "float" &&
-            type != "float32" && type != "double" && type != "float64")
-          throw FormatError(
-              path, "PLY vertex coordinate " + name + " is " + type + ", not float or double");
+        if (in_vertex && (name == "x" || name == "y" || name == "z")) {
+          if (type != "float" && type != "float32" && type != "double" && type != "float64")
+            throw FormatError(
+                path, "PLY vertex coordinate " + name + " is " + type + ", not float or double");
+          coordinates.insert(name);
+        }
       } else {
         element_bytes += binary ? 1 : 2;  // at least the list's count
       }
