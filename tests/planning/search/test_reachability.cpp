@@ -61,8 +61,11 @@ TEST(CanLeave, AgreesWithTheSearchOnRandomWalls) {
   for (int round = 0; round < 60; ++round) {
     ReservationTable table;
     const Cell home = cells[rng() % cells.size()];
-    for (const Cell& c : cells)
-      if (c != home && rng() % 3 == 0) ASSERT_TRUE(table.reserve_from(c, instant(0), kOther));
+    for (const Cell& c : cells) {
+      if (c != home && rng() % 3 == 0) {
+        ASSERT_TRUE(table.reserve_from(c, instant(0), kOther));
+      }
+    }
     for (const Cell& start : cells) {
       if (!table.is_free(start, instant(0), kRobot)) continue;
       MultiLabelRequest<Cell> request;
