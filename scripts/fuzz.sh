@@ -3,7 +3,7 @@
 # each for SECONDS (default 30), starting from its seed corpus; prints executions per harness.
 # A finding (crash, hang over 10 s, leak, sanitizer report, an exception other than voxplan::Error)
 # stops that harness and is kept in BUILD/fuzz/findings/<harness>/; once fixed, copy the input to
-# fuzz/regressions/<harness>/ so ctest replays it in the normal build. Exit 1 if any harness found
+# fuzz/regressions/<harness>/ so ctest replays it in the normal build. Exit 3 if any harness found
 # something.
 #   bash scripts/fuzz.sh [SECONDS] [HARNESS...]      (FUZZ_BUILD_DIR, default build-fuzz)
 #   bash scripts/fuzz.sh --runs N [HARNESS...]       N executions each from the seeds alone, with
@@ -51,7 +51,7 @@ for h in "${harnesses[@]}"; do
     verdict="no finding"
   else
     verdict="FINDING: $(ls -t "$findings" | head -1) (log: $log)"
-    status=1
+    status=3
   fi
   executed=$(sed -n "s/^stat::number_of_executed_units: *//p" "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)

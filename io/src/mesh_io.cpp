@@ -117,7 +117,11 @@ void check_header(const std::string& path) {
         throw FormatError(path, "face " + std::to_string(f) + " " + what + " " + number.str());
       };
       if (!(values[0] >= 0 && values[0] < 1e9)) refuse("has a vertex count of", values[0]);
-      const std::size_t n = std::min(static_cast<std::size_t>(values[0]), values.size() - 1);
+      // CGAL reserves the whole count before it reads the indices (a face line "222222227" had it
+      // allocate 1.7 GB; found by fuzz/mesh_off).
+      if (values[0] > static_cast<double>(values.size() - 1))
+        refuse("lists fewer vertices than its count of", values[0]);
+      const auto n = static_cast<std::size_t>(values[0]);
       for (std::size_t k = 1; k <= n; ++k) {
         if (!(values[k] >= 0 && values[k] < static_cast<double>(counts[0])))
           refuse("refers to a vertex that does not exist:", values[k]);
