@@ -294,7 +294,6 @@ LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const st
 
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-
   std::size_t polygonal = 0;
   for (const auto f : mesh.faces()) polygonal += mesh.degree(f) != 3;
   if (polygonal > 0) {

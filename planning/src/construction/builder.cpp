@@ -663,6 +663,7 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
   if (open_handoffs.empty()) {
     Leg<Stance> walled;
     walled.outcome = SearchOutcome::walled_in;
+    ++searches_;  // counted as a search given up, as reachable_eventually's walled-in ones are
     ++failed_searches_;
     return walled;
   }
