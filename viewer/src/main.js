@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { decodePlanView, upperBound } from './plan_view.js';
 import { colourOf, teamColour } from './colours.js';
-import { BoxBatch, GhostShell, VoxelSurface, shadedBox } from './meshes.js';
+import { BoxBatch, GhostShell, VoxelSurface, kNoEndsY, kNoMinusY, kPlusY, shadedBox } from './meshes.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -20,6 +20,10 @@ function readPlanView() {
 
 const kCuboctahedronLimit = 30000;  // above this many voxels, cubes: faces culled one by one
 const kBoxesPerSolle = 6;            // two feet, two legs, the body, the carried voxel
+// Below this many pixels per cell on screen a SOLL-E is drawn simply: its feet as plates seen from
+// outside and its body as one bar, legs left out (6 faces instead of 22; software WebGL pays per
+// vertex, and at that size the legs are a pixel wide). docs/viewer.md, "How it draws fast".
+const kSimpleRobotPixels = 12;
 
 /// True when WebGL is drawn by a CPU rasteriser.
 function isSoftwareRenderer() {
@@ -152,8 +156,18 @@ class Viewer {
   }
 
   /// Where every robot stands at `this.step`, drawn.
+  /// Whether a cell at the camera's target spans fewer than kSimpleRobotPixels pixels: then the
+  /// robots are drawn simply (placeRobots).
+  robotsSmallOnScreen() {
+    const distance = this.camera.position.distanceTo(this.controls.target);
+    const height = this.renderer.domElement.height;
+    const pixelsPerCell = height / (2 * distance * Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)));
+    return pixelsPerCell < kSimpleRobotPixels;
+  }
+
   placeRobots() {
     const t = this.step;
+    const simple = this.simpleRobots = this.robotsSmallOnScreen();
     const p = this.plan;
     const boxes = this.solleBoxes;
     const m = new THREE.Matrix4();
@@ -168,7 +182,8 @@ class Viewer {
       const length = d.length();
       if (length < 1e-6) return boxes.setMatrix(box, zero);
       q.setFromUnitVectors(yAxis, d.divideScalar(length));
-      boxes.setMatrix(box, m.compose(mid.addVectors(from, to).multiplyScalar(0.5), q, s.set(0.16, length + 0.12, 0.16)));
+      boxes.setMatrix(box, m.compose(mid.addVectors(from, to).multiplyScalar(0.5), q, s.set(0.16, length + 0.12, 0.16)),
+        kNoEndsY);  // the ends lie inside the joints
     };
     this.solle.forEach((robot, i) => {
       const pose = p.soll_ePose(robot, t);  // [ax, ay, az, ad, bx, by, bz, bd]
@@ -178,15 +193,20 @@ class Viewer {
         normal.set(dir[0], dir[1], dir[2]);
         centre.set(pose[4 * k], pose[4 * k + 1], pose[4 * k + 2]).addScaledVector(normal, 0.55);
         q.setFromUnitVectors(yAxis, normal);
-        boxes.setMatrix(at + k, m.compose(centre, q, s.set(0.56, 0.1, 0.56)));
+        boxes.setMatrix(at + k, m.compose(centre, q, s.set(0.56, 0.1, 0.56)), simple ? kPlusY : kNoMinusY);
       };
       foot(0, a, na);
       foot(1, b, nb);
       ka.copy(a).addScaledVector(na, 0.5);
       kb.copy(b).addScaledVector(nb, 0.5);
-      segment(at + 2, a, ka);
+      if (simple) {
+        boxes.setMatrix(at + 2, zero);
+        boxes.setMatrix(at + 4, zero);
+      } else {
+        segment(at + 2, a, ka);
+        segment(at + 4, kb, b);
+      }
       segment(at + 3, ka, kb);
-      segment(at + 4, kb, b);
       if (p.isCarrying(robot, t)) {
         d.addVectors(na, nb).normalize();
         mid.addVectors(ka, kb).multiplyScalar(0.5).addScaledVector(d, 0.3);
@@ -232,6 +252,7 @@ class Viewer {
 
   render() {
     const start = performance.now();
+    if (this.robotsSmallOnScreen() !== this.simpleRobots) this.placeRobots();  // zoomed across
     this.renderer.render(this.scene, this.camera);
     this.lastRenderMs = performance.now() - start;
     this.dirty = false;

@@ -302,26 +302,43 @@ export class GhostShell {
   }
 }
 
+/// Which faces of a box are drawn (BoxBatch.setMatrix): bit k for face k in THREE.BoxGeometry's
+/// order (+x, -x, +y, -y, +z, -z). A face that is never seen — a foot's sole on the voxel it stands
+/// on, a leg's ends inside the joints — is left out: software WebGL pays per triangle.
+export const kAllFaces = 0b111111;
+export const kNoMinusY = kAllFaces & ~(1 << 3);
+export const kNoEndsY = kAllFaces & ~(1 << 2) & ~(1 << 3);
+export const kPlusY = 1 << 2;
+
 /// Boxes written into one buffer: `capacity` boxes, each placed by a matrix per step (a zero matrix
-/// hides one), each with a fixed colour, lit by faceShade as it is placed.
+/// hides one) with the faces it shows, each with a fixed colour, lit by faceShade as it is placed.
+/// commit packs the faces shown into the front of the drawn buffers: SwiftShader shades every vertex
+/// in an index buffer's range, so hidden faces must not lie in it. O(capacity) per commit.
 export class BoxBatch {
   constructor(capacity, material) {
     const box = new THREE.BoxGeometry(1, 1, 1);
     this.tp = box.getAttribute('position').array;
     this.tn = box.getAttribute('normal').array;
     const ti = box.index.array;
-    this.vertsPerBox = this.tp.length / 3;
-    const index = new Uint32Array(Math.max(1, capacity) * ti.length);
-    for (let b = 0; b < capacity; ++b) for (let j = 0; j < ti.length; ++j) index[b * ti.length + j] = b * this.vertsPerBox + ti[j];
+    this.vertsPerBox = this.tp.length / 3;  // 24: 4 per face
+    this.capacity = Math.max(1, capacity);
+    this.faces = new Uint8Array(this.capacity);
+    // Per box, as placed: positions and colours of its 24 vertices.
+    this.placedPosition = new Float32Array(this.capacity * this.tp.length);
+    this.placedColour = new Float32Array(this.capacity * this.tp.length);
+    // Drawn: the faces shown, packed; face f of the packed list uses vertices 4f .. 4f + 3.
+    const faces = 6 * this.capacity;
+    const index = new Uint32Array(6 * faces);
+    for (let f = 0; f < faces; ++f) for (let j = 0; j < 6; ++j) index[6 * f + j] = 4 * f + ti[j];
     this.geometry = new THREE.BufferGeometry();
-    const size = Math.max(1, capacity) * this.tp.length;
-    this.position = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
-    this.colour = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
+    this.position = new THREE.BufferAttribute(new Float32Array(12 * faces), 3).setUsage(THREE.DynamicDrawUsage);
+    this.colour = new THREE.BufferAttribute(new Float32Array(12 * faces), 3).setUsage(THREE.DynamicDrawUsage);
     this.geometry.setAttribute('position', this.position);
     this.geometry.setAttribute('color', this.colour);
     this.geometry.setIndex(new THREE.BufferAttribute(index, 1));
+    this.geometry.setDrawRange(0, 0);
     this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), Infinity);
-    this.baseColour = new Float32Array(Math.max(1, capacity) * 3);
+    this.baseColour = new Float32Array(this.capacity * 3);
     material.vertexColors = true;
     this.mesh = new THREE.Mesh(this.geometry, material);
     this.mesh.frustumCulled = false;
@@ -335,24 +352,46 @@ export class BoxBatch {
     this.baseColour[3 * b + 2] = c.b;
   }
 
-  /// Places box b by matrix m (a unit box centred at the origin, transformed).
-  setMatrix(b, m) {
-    const p = this.position.array, col = this.colour.array, v = this.v;
+  /// Places box b by matrix m (a unit box centred at the origin, transformed), showing `faces` (a
+  /// mask as kAllFaces); a matrix of determinant 0 hides it.
+  setMatrix(b, m, faces = kAllFaces) {
+    if (m.determinant() === 0) {
+      this.faces[b] = 0;
+      return;
+    }
+    this.faces[b] = faces;
+    const p = this.placedPosition, col = this.placedColour, v = this.v;
     const r = this.baseColour[3 * b], g = this.baseColour[3 * b + 1], bl = this.baseColour[3 * b + 2];
     this.normalMatrix.getNormalMatrix(m);
-    const hidden = m.determinant() === 0;
     for (let j = 0, at = b * this.vertsPerBox * 3; j < this.tp.length; j += 3, at += 3) {
       v.set(this.tp[j], this.tp[j + 1], this.tp[j + 2]).applyMatrix4(m);
       p[at] = v.x; p[at + 1] = v.y; p[at + 2] = v.z;
-      if (hidden) continue;
       v.set(this.tn[j], this.tn[j + 1], this.tn[j + 2]).applyMatrix3(this.normalMatrix).normalize();
       const shade = faceShade(v.x, v.y, v.z);
       col[at] = r * shade; col[at + 1] = g * shade; col[at + 2] = bl * shade;
     }
   }
 
+  /// Uploads the boxes as placed: the faces shown, packed, and only they are drawn.
   commit() {
-    this.position.needsUpdate = true;
-    this.colour.needsUpdate = true;
+    const p = this.position.array, col = this.colour.array;
+    let used = 0;  // faces packed
+    for (let b = 0; b < this.capacity; ++b) {
+      const faces = this.faces[b];
+      if (!faces) continue;
+      for (let k = 0; k < 6; ++k) {
+        if (!(faces & (1 << k))) continue;
+        const from = (b * this.vertsPerBox + 4 * k) * 3;
+        p.set(this.placedPosition.subarray(from, from + 12), 12 * used);
+        col.set(this.placedColour.subarray(from, from + 12), 12 * used);
+        ++used;
+      }
+    }
+    this.geometry.setDrawRange(0, 6 * used);
+    for (const attribute of [this.position, this.colour]) {
+      attribute.clearUpdateRanges();
+      attribute.addUpdateRange(0, 12 * used);
+      attribute.needsUpdate = true;
+    }
   }
 }
