@@ -26,7 +26,8 @@ voxplan_add_test(test_planning
   planning/search/test_reservation_table.cpp planning/search/test_multi_label_astar.cpp
   planning/search/test_reachability.cpp
   planning/construction/test_team_assignment.cpp planning/construction/test_construction.cpp
-  planning/construction/test_sweep.cpp planning/deliveries/test_deliveries.cpp
+  planning/construction/test_sweep.cpp planning/construction/test_faults.cpp
+  planning/deliveries/test_deliveries.cpp
   planning/verify/test_plan_verifier.cpp
   LIBS voxplan::planning)
 # Real meshes: a few of CGAL's sample meshes from Debian's libcgal-demo, extracted at configure time.

@@ -654,6 +654,7 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
   double search_weight = 1.0;
+  double fault_rate = 0;
   ModelOption model;
 
   /// The order and claim-rule names, from the library's tables.
@@ -674,8 +675,15 @@ struct BuildOptions {
           ->capture_default_str();
     }
     if (one_build) {
-      command.add_option("--seed", seed, "draws the robots' endpoints on the rim")
+      command.add_option("--seed", seed, "draws the robots' endpoints on the rim (and the faults)")
           ->capture_default_str();
+      command
+          .add_option("--fault-rate", fault_rate,
+                      "each bolting fails with this probability: the crane carries the voxel "
+                      "back to a depot and it is placed again later (docs/robot-model.md, "
+                      "\"Faults\")")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 0.9));
     }
     command
         .add_option("--depot-lead", depot_lead,
@@ -697,6 +705,7 @@ struct BuildOptions {
     o.claims = *planning::claim_rule_named(claims);
     o.seed = seed;
     o.depot_lead = depot_lead;
+    o.placement_failure_rate = fault_rate;
     o.limits.heuristic_weight = o.trip_limits.heuristic_weight = search_weight;
     o.model = model.read();
     return o;
@@ -871,6 +880,13 @@ struct PlanCommand {
           "claims in order: %zu relaxed (no team could serve its next voxel and nothing "
           "would change)\n",
           result.relaxed_claims);
+    }
+    if (result.failed_placements > 0) {
+      std::printf(
+          "faults: %zu boltings failed; %zu voxels carried back to a depot and placed again, %zu "
+          "bolted again in place\n",
+          result.failed_placements, result.returned_voxels,
+          result.failed_placements - result.returned_voxels);
     }
     if (result.fresh_looks > 0) {
       std::printf(

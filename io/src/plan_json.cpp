@@ -71,9 +71,9 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
       cell(*e.cell);
       out << ',';
     }
-    if (e.type != PlanEvent::place) out << "\"robot\":" << e.robot << ',';
+    if (!e.is_team_event()) out << "\"robot\":" << e.robot << ',';
     out << "\"t\":" << e.t;
-    if (e.type == PlanEvent::place) team(e.team);
+    if (e.is_team_event()) team(e.team);
     out << ",\"type\":";
     text(planning::to_string(e.type));
     out << '}';
@@ -190,9 +190,10 @@ planning::Plan parse_plan(const std::string& text, const std::string& source) {
     const Json& type = detail::member(events[i], "type", path, source);
     const auto type_value =
         type.is_string() ? planning::event_type_named(type.get<std::string>()) : std::nullopt;
-    if (!type_value) throw FormatError(source, path + ".type is not load, handoff or place");
+    if (!type_value)
+      throw FormatError(source, path + ".type is not load, handoff, place, fail or unload");
     e.type = *type_value;
-    if (e.type != PlanEvent::place) {
+    if (!e.is_team_event()) {
       e.robot = static_cast<planning::RobotId>(
           integer(detail::member(events[i], "robot", path, source), path + ".robot", source));
     } else if (const auto it = events[i].find("team");

@@ -59,6 +59,7 @@ std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& 
   std::vector<std::int64_t> load_start(plan.robots.size(), -1);
   std::unordered_map<int, std::int64_t> crane_since;  // team -> end of its last hand-off
   for (const PlanEvent& e : plan.events) {            // sorted by step (finish_plan)
+    if (e.type == PlanEvent::fail) continue;  // the crane holds on: it bolts again or unloads
     if (e.type == PlanEvent::place) {
       if (!e.team) continue;
       const auto crane = crane_of_team.find(*e.team);
@@ -74,6 +75,13 @@ std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& 
     const std::size_t r = robot->second;
     if (e.type == PlanEvent::load) {
       load_start[r] = e.t;
+    } else if (e.type == PlanEvent::unload) {  // a crane brings back a voxel whose bolt failed
+      if (const auto team = plan.robots[r].team) {
+        if (const auto since = crane_since.find(*team); since != crane_since.end()) {
+          carrying[r].insert(carrying[r].end(), {since->second, e.t + plan.timings.load});
+          crane_since.erase(since);
+        }
+      }
     } else {  // handoff
       const std::int64_t end = e.t + plan.timings.handoff;
       carrying[r].insert(carrying[r].end(), {load_start[r] >= 0 ? load_start[r] : e.t, end});

@@ -9,6 +9,7 @@
 #include <queue>
 #include <random>
 #include <span>
+#include <tuple>
 #include <type_traits>
 
 #include "order_policy.hpp"
@@ -45,6 +46,11 @@ constexpr std::size_t kEscapePoses = 64;
 /// Placements after which the landmark distances are recomputed, at the least (see
 /// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
+/// The highest placement_failure_rate accepted: above it a build is mostly carrying voxels back.
+constexpr double kMaxPlacementFailureRate = 0.9;
+/// Bolts a team tries in place, one after another, before the build gives up on a voxel (only
+/// when its crane cannot carry it back; at the highest rate 0.9^1000 ~ 10^-46).
+constexpr int kMaxBoltsInPlace = 1000;
 
 /// How a search for one robot ended (docs/robot-model.md, "Never blocked for good").
 enum class SearchOutcome : std::uint8_t {
@@ -134,7 +140,8 @@ class Builder {
         crawl_(structure_.bounds().first, structure_.bounds().second),
         solle_space_{structure_, options.model.soll_e},
         crawler_space_{structure_},
-        depot_() {}
+        depot_(),
+        faults_(options.seed ^ 0x6661756c74730aULL) {}
 
   ConstructionResult run();
 
@@ -170,6 +177,9 @@ class Builder {
   Leg<Stance> send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
                          std::int64_t now);
   void record_bolting(std::size_t team, VoxelId voxel, const Delivery& delivery);
+  bool bolt_fails();
+  bool carry_back(Team& team, const Cell& cell, std::int64_t from);
+  void reopen(VoxelId voxel);
   void undo_claim(const Cell& cell);
   bool send_home(std::size_t team, std::int64_t now);
   void apply_placements_until(std::int64_t t);
@@ -206,6 +216,8 @@ class Builder {
   std::size_t relaxed_claims_ = 0;
   std::size_t fresh_looks_ = 0;   // times every team was idle and looked again
   std::size_t budget_scale_ = 1;  // search limits times this (kFreshLookBudget in a fresh look)
+  std::mt19937_64 faults_;        // draws of the fault model
+  std::size_t failed_placements_ = 0, returned_voxels_ = 0;
 
   // The target and the progress of the build.
   std::vector<Cell> cells_;              // by VoxelId
@@ -218,9 +230,20 @@ class Builder {
   // Something changed — a placement, a claim, robots sent home — since epoch_ began; a voxel
   // whose claim was undone in the current epoch is not tried again in it.
   std::uint64_t epoch_ = 0;
-  std::vector<std::uint64_t> failed_in_epoch_;       // by VoxelId
-  using Pending = std::pair<std::int64_t, VoxelId>;  // placed at, voxel
+  std::vector<std::uint64_t> failed_in_epoch_;  // by VoxelId
+  // What changes the structure or the claims next: a voxel placed at t, or, with faults, a voxel
+  // claimable again from t (its bolt failed then).
+  struct Pending {
+    std::int64_t t = 0;
+    VoxelId voxel = 0;
+    bool reopen = false;
+    bool operator>(const Pending& other) const {
+      return std::tie(t, voxel, reopen) > std::tie(other.t, other.voxel, other.reopen);
+    }
+  };
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending_;
+  std::size_t claimed_count_ = 0;    // voxels claimed and not reopened
+  std::size_t reopens_pending_ = 0;  // failed voxels not yet claimable again
   std::int64_t build_time_ = 0;
 };
 
@@ -285,6 +308,9 @@ ConstructionResult Builder::run() {
   const auto started = std::chrono::steady_clock::now();
   if (timings().move != 1)
     throw std::invalid_argument("the planner supports moves of one step only (timings.move = 1)");
+  if (!(options_.placement_failure_rate >= 0 &&
+        options_.placement_failure_rate <= kMaxPlacementFailureRate))
+    throw std::invalid_argument("the placement failure rate must be in [0, 0.9]");
   set_up_order();
   set_up_teams();
   claim_every_voxel();
@@ -301,18 +327,16 @@ void Builder::claim_every_voxel() {
   std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
   for (std::size_t k = 0; k < teams_.size(); ++k) free_at.emplace(0, k);
   std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
-  std::size_t claimed = 0;
-  std::int64_t last = 0;  // the latest step a team was free at
+  std::int64_t last = 0;          // the latest step a team was free at
   std::uint64_t fresh_look_epoch = std::numeric_limits<std::uint64_t>::max();
-  while (claimed < cells_.size()) {
+  while (claimed_count_ < cells_.size() || reopens_pending_ > 0) {
     if (free_at.empty() && options_.claims == ClaimRule::in_order) {
       // Strictly in order, every team waits for a next voxel nobody can serve, and nothing will
       // change: instead of stalling, one team takes a later ready voxel (relaxed_claims).
       if (const auto k = relax_one_claim(idle, last)) {
-        ++claimed;
         free_at.emplace(teams_[*k].cargo.available, *k);
         for (const std::size_t waiting : idle)
-          if (waiting != *k) free_at.emplace(pending_.top().first, waiting);
+          if (waiting != *k) free_at.emplace(pending_.top().t, waiting);
         idle.clear();
         continue;
       }
@@ -336,9 +360,10 @@ void Builder::claim_every_voxel() {
       continue;
     }
     if (free_at.empty()) {
-      throw BuildStalled("the build stalled with " + std::to_string(cells_.size() - claimed) +
+      throw BuildStalled("the build stalled with " +
+                             std::to_string(cells_.size() - claimed_count_) +
                              " voxels unclaimed: no team can place any of them",
-                         cells_.size() - claimed);
+                         cells_.size() - claimed_count_);
     }
     const auto [now, k] = free_at.top();
     free_at.pop();
@@ -352,11 +377,10 @@ void Builder::claim_every_voxel() {
     }
     apply_placements_until(now);
     if (try_claim(k, now)) {
-      ++claimed;
       budget_scale_ = 1;
-      if (options_.progress) options_.progress(claimed, cells_.size());
+      if (options_.progress) options_.progress(claimed_count_, cells_.size());
       free_at.emplace(teams_[k].cargo.available, k);
-      for (const std::size_t waiting : idle) free_at.emplace(pending_.top().first, waiting);
+      for (const std::size_t waiting : idle) free_at.emplace(pending_.top().t, waiting);
       idle.clear();
       continue;
     }
@@ -367,7 +391,7 @@ void Builder::claim_every_voxel() {
       idle.clear();
       free_at.emplace(now, k);  // its own robots may have been in its way
     } else if (!pending_.empty()) {
-      free_at.emplace(pending_.top().first, k);  // the structure changes next then
+      free_at.emplace(pending_.top().t, k);  // the structure changes next then
     } else {
       idle.push_back(k);
     }
@@ -404,6 +428,8 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
   result.fresh_looks = fresh_looks_;
+  result.failed_placements = failed_placements_;
+  result.returned_voxels = returned_voxels_;
   if (const graphs::BuildOrder* order = order_->build_order()) result.build_order = *order;
   result.planning_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -687,18 +713,73 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
   const Cell cell = cells_[voxel];
   const Timings& time = timings();
   depot_.record_load(delivery.loaded_from, delivery.loaded_at, time.load);
-  const std::int64_t placed_at = delivery.handed_at + time.handoff + time.bolt;
-  team.crane.available = team.bolter.available = placed_at;
+  std::int64_t placed_at = delivery.handed_at + time.handoff + time.bolt;
   team.cargo.available = delivery.handed_at + time.handoff;
   plan_.events.push_back({delivery.loaded_at, PlanEvent::load, team.cargo.id, std::nullopt, cell});
   plan_.events.push_back(
       {delivery.handed_at, PlanEvent::handoff, team.cargo.id, std::nullopt, cell});
-  plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
-  pending_.emplace(placed_at, voxel);
-  placed_at_[voxel] = placed_at;
-  ++epoch_;
-  build_time_ = std::max(build_time_, placed_at);
   claimed_[voxel] = 1;
+  ++claimed_count_;
+  ++epoch_;
+  // The fault model: a bolt that does not take leaves the voxel in the crane's grip when the
+  // bolting ends. The crane carries it back to a depot if it can, and the voxel is claimed again
+  // from then; else the team bolts again in place.
+  for (int bolts = 1; bolt_fails(); ++bolts) {
+    ++failed_placements_;
+    plan_.events.push_back({placed_at, PlanEvent::fail, 0, static_cast<int>(k), cell});
+    if (carry_back(team, cell, placed_at)) {
+      team.bolter.available = placed_at;
+      pending_.push({placed_at, voxel, true});
+      ++reopens_pending_;
+      return;
+    }
+    if (bolts == kMaxBoltsInPlace)
+      throw BuildStalled("team " + std::to_string(k) + " cannot bolt " + geometry::to_string(cell) +
+                             " and cannot carry it back",
+                         cells_.size() - claimed_count_);
+    placed_at += time.bolt;
+  }
+  team.crane.available = team.bolter.available = placed_at;
+  plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
+  pending_.push({placed_at, voxel, false});
+  placed_at_[voxel] = placed_at;
+  build_time_ = std::max(build_time_, placed_at);
+}
+
+// A draw of the fault model: true if a bolting fails. Draws nothing at rate 0, so a fault-free
+// build is the same with and without the model.
+bool Builder::bolt_fails() {
+  if (options_.placement_failure_rate <= 0) return false;
+  return std::bernoulli_distribution(options_.placement_failure_rate)(faults_);
+}
+
+// A failed bolt: from `from` (the end of the bolting) the crane carries the voxel to a depot,
+// unloads it there for `load` steps, and goes home; the cell is open again once the crane has
+// lifted the voxel out. False (and nothing changed) if no such path can be planned now.
+bool Builder::carry_back(Team& team, const Cell& cell, std::int64_t from) {
+  MultiLabelRequest<Stance> request;
+  request.goals = {{depot_.loading_stances(), timings().load}};
+  const Leg<Stance> leg = plan(solle_space_, soll_, team.crane, from, request, false);
+  if (!leg) return false;
+  const std::int64_t unloaded_at = leg.path.goal_times[0];
+  depot_.record_load(leg.at(unloaded_at), unloaded_at, timings().load);
+  plan_.events.push_back({unloaded_at, PlanEvent::unload, team.crane.id, std::nullopt, cell});
+  team.crane.available = leg.arrival();
+  const Tick closed_from = soll_.held_for_ever_from(cell, kStructureOwner);
+  soll_.cancel_permanent(cell, kStructureOwner);
+  for (Tick u = closed_from; u <= instant(from); ++u) soll_.reserve(cell, u, kStructureOwner);
+  ++returned_voxels_;
+  return true;
+}
+
+// A voxel whose bolt failed may be claimed again (by any team): from the step the failure is
+// known, as the robots would learn of it.
+void Builder::reopen(VoxelId voxel) {
+  claimed_[voxel] = 0;
+  --claimed_count_;
+  --reopens_pending_;
+  order_->unclaimed(voxel);
+  ++epoch_;
 }
 
 // Release: a claim given up opens its cell again.
@@ -724,9 +805,14 @@ bool Builder::send_home(std::size_t k, std::int64_t now) {
 }
 
 void Builder::apply_placements_until(std::int64_t t) {
-  while (!pending_.empty() && pending_.top().first <= t) {
-    const VoxelId v = pending_.top().second;
+  while (!pending_.empty() && pending_.top().t <= t) {
+    const Pending next = pending_.top();
     pending_.pop();
+    if (next.reopen) {
+      reopen(next.voxel);
+      continue;
+    }
+    const VoxelId v = next.voxel;
     structure_.place(cells_[v]);
     placed_[v] = 1;
     ++placed_total_;

@@ -17,6 +17,8 @@ class SortedOrder final : public OrderPolicy {
   SortedOrder(const geometry::Configuration& target, const std::vector<char>& placed)
       : OrderPolicy(placed), target_(target) {
     for (const geometry::Cell& c : sorted_build_order(target)) order_.push_back(target.find(c));
+    position_.resize(order_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) position_[order_[i]] = i;
   }
   std::optional<ClaimList> claimable(std::size_t) override {
     return ClaimList{order_, &first_unclaimed_};
@@ -27,10 +29,14 @@ class SortedOrder final : public OrderPolicy {
       if (u != geometry::kNoVoxel) out.push_back(u);
     }
   }
+  void unclaimed(VoxelId v) override {
+    first_unclaimed_ = std::min(first_unclaimed_, position_[v]);
+  }
 
  private:
   const geometry::Configuration& target_;
   std::vector<VoxelId> order_;
+  std::vector<std::size_t> position_;  // by VoxelId: its index in order_
   std::size_t first_unclaimed_ = 0;
 };
 
@@ -88,6 +94,11 @@ class PaperOrder final : public OrderPolicy {
   }
 
   void claimed(std::size_t team) override { --progress_[*node_of_team_[team]].unclaimed; }
+  void unclaimed(VoxelId v) override {
+    const graphs::NodeId node = node_of_voxel_[v];
+    ++progress_[node].unclaimed;
+    first_unclaimed_in_node_[node] = std::min(first_unclaimed_in_node_[node], rank_in_node_[v]);
+  }
 
   void placed(VoxelId v) override {
     const graphs::NodeId node = node_of_voxel_[v];

@@ -43,6 +43,9 @@ class OrderPolicy {
   }
   /// Team `team` claimed a voxel of its last claimable() list.
   virtual void claimed(std::size_t /*team*/) {}
+  /// `voxel`, claimed before, may be claimed again (its bolt failed and it went back to the
+  /// depot: docs/robot-model.md, "Faults"): it is offered again by claimable().
+  virtual void unclaimed(geometry::VoxelId voxel) = 0;
   /// `voxel` became part of the structure.
   virtual void placed(geometry::VoxelId /*voxel*/) {}
   /// The paper's order has G_C; others have none.

@@ -327,48 +327,67 @@ class PlanChecker {
       if (e.t < 0 || e.t >= steps_)
         return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
       PlanVerdict verdict;
-      if (e.type == PlanEvent::place) {
+      if (e.is_team_event()) {
         verdict = placement(e);
       } else {
         const RobotTrajectory* r = robot_of(e.robot);
         if (!r || r->kind != RobotKind::soll_e)
           return fault(PlanFault::load, e.t, {e.robot},
-                       "a load or handoff by a robot that is no SOLL-E");
-        verdict = e.type == PlanEvent::load ? load(e, *r) : handoff(e, *r);
+                       "a load, handoff or unload by a robot that is no SOLL-E");
+        verdict = e.type == PlanEvent::load      ? load(e, *r)
+                  : e.type == PlanEvent::handoff ? handoff(e, *r)
+                                                 : unload(e, *r);
       }
       if (!verdict) return verdict;
+    }
+    // A voxel whose bolt failed is bolted again or unloaded at a depot: none may vanish.
+    if (!held_.empty()) {
+      const auto& [crane, cell] = *held_.begin();
+      return fault(PlanFault::placement, steps_ - 1, {crane},
+                   "a crane keeps " + geometry::to_string(cell) +
+                       " after its bolt failed: never bolted again nor unloaded at a depot");
     }
     return {};
   }
 
-  // A placement: with a team, the team's cargo robot handed this voxel to the team's crane at least
-  // hand-off + bolt steps before; the crane held still beside the cell (a body cell face-adjacent
+  // A placement, or a bolting that failed (fail): with a team, the team's cargo robot handed this
+  // voxel to the team's crane at least hand-off + bolt steps before (and bolt steps after an
+  // earlier failed bolting of it); the crane held still beside the cell (a body cell face-adjacent
   // to it, or a foot it could swing the voxel in with) from the hand-off on, and the bolter still
-  // in an occupied cell beside it while bolting.
+  // in an occupied cell beside it while bolting. After a failure the crane holds the voxel until it
+  // is bolted again or unloaded at a depot.
   PlanVerdict placement(const PlanEvent& e) {
-    if (!e.cell) return fault(PlanFault::event, e.t, {}, "a place event without a cell");
-    placements_.push_back(*e.cell);
+    const bool failed = e.type == PlanEvent::fail;
+    if (!e.cell) return fault(PlanFault::event, e.t, {}, "a place or fail event without a cell");
+    if (failed && !e.team) return fault(PlanFault::event, e.t, {}, "a fail event without a team");
+    if (!failed) placements_.push_back(*e.cell);
     if (!e.team) return {};
-    const std::string what =
-        "team " + std::to_string(*e.team) + " places " + geometry::to_string(*e.cell);
+    const std::string what = "team " + std::to_string(*e.team) +
+                             (failed ? " fails to bolt " : " places ") +
+                             geometry::to_string(*e.cell);
     const auto handed = handed_to_team_.find({*e.team, geometry::pack(*e.cell)});
     if (handed == handed_to_team_.end())
       return fault(PlanFault::placement, e.t, {}, what + " without a hand-off by its cargo robot");
-    const std::int64_t from = handed->second;
-    if (from + plan_.timings.handoff + plan_.timings.bolt > e.t)
+    const auto [from, last_failure] = handed->second;
+    if (from + plan_.timings.handoff + plan_.timings.bolt > e.t ||
+        (last_failure && *last_failure + plan_.timings.bolt > e.t))
       return fault(PlanFault::placement, e.t, {},
                    what + " before the hand-off and the bolting are done");
-    bool crane = false, bolter = false;
+    std::optional<RobotId> crane;
+    bool bolter = false;
     for (const RobotTrajectory& r : plan_.robots) {
       if (r.team != e.team) continue;
       if (r.role == Role::crane && r.kind == RobotKind::soll_e && still(r, from, e.t)) {
         const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
-        for (const Cell& c : body(s)) crane = crane || beside(c, *e.cell);
+        bool beside_cell = false;
+        for (const Cell& c : body(s)) beside_cell = beside_cell || beside(c, *e.cell);
         for (const Direction d : geometry::kDirections) {
           const Face into{geometry::neighbour(*e.cell, geometry::opposite(d)), d};
           if (!structure_.occupied(into.cell, e.t)) continue;
-          crane = crane || edge_adjacent(s.a, into, model_) || edge_adjacent(s.b, into, model_);
+          beside_cell =
+              beside_cell || edge_adjacent(s.a, into, model_) || edge_adjacent(s.b, into, model_);
         }
+        if (beside_cell && !crane) crane = r.id;
       }
       if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
           still(r, e.t - plan_.timings.bolt, e.t))
@@ -379,19 +398,35 @@ class PlanChecker {
                    what + " without its crane holding still beside it");
     if (!bolter)
       return fault(PlanFault::placement, e.t, {}, what + " without its bolter still beside it");
-    handed_to_team_.erase(handed);
+    if (failed) {
+      handed->second.second = e.t;
+      held_[*crane] = *e.cell;
+    } else {
+      held_.erase(*crane);
+      handed_to_team_.erase(handed);
+    }
+    return {};
+  }
+
+  // An unload: a voxel the robot (a crane) holds after its bolt failed, at a depot, holding still.
+  PlanVerdict unload(const PlanEvent& e, const RobotTrajectory& r) {
+    const auto held = held_.find(e.robot);
+    if (!e.cell || held == held_.end() || !(held->second == *e.cell))
+      return fault(PlanFault::load, e.t, {e.robot},
+                   "unloads a voxel it does not hold after a failed bolt");
+    if (!at_a_depot(r.stances[static_cast<std::size_t>(e.t)]))
+      return fault(PlanFault::load, e.t, {e.robot}, "unloads away from the depots");
+    if (!still(r, e.t, e.t + plan_.timings.load))
+      return fault(PlanFault::load, e.t, {e.robot}, "moves while unloading");
+    held_.erase(held);
+    handed_to_team_.erase({*r.team, geometry::pack(*e.cell)});
     return {};
   }
 
   // A load: at a depot, holding still, into an empty backpack.
   PlanVerdict load(const PlanEvent& e, const RobotTrajectory& r) {
-    const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
-    const bool at_a_depot =
-        std::any_of(plan_.depots.begin(), plan_.depots.end(), [&](const BaseCell& d) {
-          const Face top{{d.x, d.y, 0}, Direction::plus_z};
-          return s.a == top || s.b == top;
-        });
-    if (!at_a_depot) return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depots");
+    if (!at_a_depot(r.stances[static_cast<std::size_t>(e.t)]))
+      return fault(PlanFault::load, e.t, {e.robot}, "loads away from the depots");
     if (!still(r, e.t, e.t + plan_.timings.load))
       return fault(PlanFault::load, e.t, {e.robot}, "moves while loading");
     if (loaded_[e.robot])
@@ -419,9 +454,13 @@ class PlanChecker {
         return fault(PlanFault::handoff, e.t, {e.robot},
                      "hands off away from " + geometry::to_string(*e.cell));
     } else if (e.cell) {
-      bool to_crane = false;
+      bool to_crane = false, hands_full = false;
       for (const RobotTrajectory& k : plan_.robots) {
         if (k.team != r.team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
+        if (held_.count(k.id)) {  // its hands are full: a voxel whose bolt failed
+          hands_full = true;
+          continue;
+        }
         if (!still(k, e.t, e.t + plan_.timings.handoff)) continue;
         for (const Cell& a : body(s))
           for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
@@ -430,8 +469,9 @@ class PlanChecker {
       if (!to_crane)
         return fault(PlanFault::handoff, e.t, {e.robot},
                      "hands off " + geometry::to_string(*e.cell) +
-                         " with no crane of its team holding still beside it");
-      handed_to_team_[{*r.team, geometry::pack(*e.cell)}] = e.t;
+                         (hands_full ? " to a crane still holding a voxel whose bolt failed"
+                                     : " with no crane of its team holding still beside it"));
+      handed_to_team_[{*r.team, geometry::pack(*e.cell)}] = {e.t, std::nullopt};
     }
     loaded_[e.robot] = false;
     return {};
@@ -447,6 +487,14 @@ class PlanChecker {
       return result;
     }
     return {};
+  }
+
+  // True if stance s has a foot on a depot's top face.
+  bool at_a_depot(const Stance& s) const {
+    return std::any_of(plan_.depots.begin(), plan_.depots.end(), [&](const BaseCell& d) {
+      const Face top{{d.x, d.y, 0}, Direction::plus_z};
+      return s.a == top || s.b == top;
+    });
   }
 
   const RobotTrajectory* robot_of(RobotId id) const {
@@ -472,8 +520,12 @@ class PlanChecker {
   const SolleModel& model_;
   const Occupancy structure_;
   const std::int64_t steps_;
-  // Construction: hand-offs not yet placed, by (team, packed cell), with their step.
-  std::map<std::pair<int, std::uint64_t>, std::int64_t> handed_to_team_;
+  // Construction: hand-offs not yet placed, by (team, packed cell), with their step and the step
+  // of the last failed bolting of that voxel, if any.
+  std::map<std::pair<int, std::uint64_t>, std::pair<std::int64_t, std::optional<std::int64_t>>>
+      handed_to_team_;
+  // Cranes holding a voxel whose bolt failed, and its cell.
+  std::map<RobotId, Cell> held_;
   std::map<RobotId, bool> loaded_;
   std::vector<Cell> placements_;
 };

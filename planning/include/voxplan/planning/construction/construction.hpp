@@ -56,6 +56,12 @@ struct ConstructionOptions {
   /// teams (rounded down), until one builds or a single team stalls too; the result lists the team
   /// counts that stalled. Off: a stall throws (a sweep measures the team counts asked for).
   bool fewer_teams_on_stall = false;
+  /// The fault model (docs/robot-model.md, "Faults"): each bolting fails with this probability,
+  /// drawn with `seed` (an independent stream). A failed bolt leaves the voxel in the crane's grip;
+  /// the crane carries it back to a depot and unloads it there, and the voxel is claimed again (by
+  /// any team) from the step the bolt failed; if no path back can be found then, the team bolts
+  /// again in place. 0 (the default) draws nothing: the build is the fault-free one. In [0, 0.9].
+  double placement_failure_rate = 0;
   /// If set, called after each claim with the voxels claimed so far and the target's size (a
   /// claim is planned in full, so claimed voxels are done planning), on the calling thread.
   std::function<void(std::size_t claimed, std::size_t total)> progress;
@@ -82,6 +88,10 @@ struct ConstructionResult {
   /// Times every team was idle with voxels left and nothing about to change, and all looked again
   /// with larger search budgets once every robot was done (instead of stalling).
   std::size_t fresh_looks = 0;
+  /// With placement_failure_rate > 0: boltings that failed; of them, voxels carried back to a
+  /// depot (the rest were bolted again in place).
+  std::size_t failed_placements = 0;
+  std::size_t returned_voxels = 0;
   double planning_seconds = 0;
   /// The paper's order: G_C and the order inside its nodes that the teams followed.
   std::optional<graphs::BuildOrder> build_order;
@@ -110,8 +120,9 @@ struct ConstructionResult {
 ///
 /// @throws IllFormedScenario if the site cannot hold the robots; SortedOrderCannotBuild for the
 ///         sorted order on an overhang; graphs::UnbuildableConfiguration for the paper order on a
-///         configuration with no valid order; std::invalid_argument for no teams or moves longer
-///         than one step; BuildStalled if the build cannot be finished.
+///         configuration with no valid order; std::invalid_argument for no teams, moves longer
+///         than one step or a placement_failure_rate outside [0, 0.9]; BuildStalled if the build
+///         cannot be finished.
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
 
 /// How many of the teams asked for a build takes (choose_teams), and why fewer.

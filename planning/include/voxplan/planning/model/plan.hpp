@@ -16,7 +16,7 @@ enum class RobotKind : std::uint8_t { soll_e, mmic_i };
 enum class Role : std::uint8_t { cargo, crane, bolter, free };
 
 /// The names of robot kinds, roles and event types in plan files and summaries: "soll-e",
-/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place".
+/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place", "fail", "unload".
 std::string_view to_string(RobotKind kind);
 std::string_view to_string(Role role);
 /// The value named `name`, or nullopt.
@@ -30,21 +30,26 @@ struct RobotTrajectory {
   RobotKind kind = RobotKind::soll_e;
   Role role = Role::free;
   std::optional<int> team;
-  std::vector<Stance> stances;  ///< SOLL-E poses, one per step
+  std::vector<Stance> stances;        ///< SOLL-E poses, one per step
   std::vector<geometry::Cell> cells;  ///< MMIC-I poses, one per step
   std::size_t steps() const { return kind == RobotKind::soll_e ? stances.size() : cells.size(); }
 };
 
 /// Something that happens at a step: a SOLL-E loads a voxel at the depot (for `load` steps from t),
 /// hands it off (for `handoff` steps from t), or a team's voxel becomes part of the structure at t.
+/// With faults (docs/robot-model.md, "Faults"): a team's bolting ends at t without the bolt taking
+/// (`fail`: the crane still holds the voxel; it bolts again or carries it back), or a SOLL-E
+/// unloads a voxel it holds at a depot (`unload`, for `load` steps from t).
 struct PlanEvent {
-  enum Type : std::uint8_t { load, handoff, place };
+  enum Type : std::uint8_t { load, handoff, place, fail, unload };
   std::int64_t t = 0;
   Type type = load;
-  RobotId robot = 0;         ///< load, handoff
-  std::optional<int> team;   ///< place
+  RobotId robot = 0;        ///< load, handoff, unload
+  std::optional<int> team;  ///< place, fail
   std::optional<geometry::Cell>
-      cell;  ///< place; for a delivery's handoff, the cell it was brought next to
+      cell;  ///< place, fail, unload; for a delivery's handoff, the cell it was brought next to
+  /// True for the events of a team (place, fail), false for those of a robot.
+  bool is_team_event() const { return type == place || type == fail; }
 };
 
 /// A plan for a scenario.

@@ -1,0 +1,170 @@
+// The fault model (docs/robot-model.md, "Faults"): boltings that fail, voxels carried back to a
+// depot and placed again; every plan checked by the independent plan verifier, which must also
+// refuse plans whose faults are handled wrongly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "support/builds.hpp"
+#include "support/configurations.hpp"
+#include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/verify/plan_verifier.hpp"
+
+namespace voxplan::planning {
+namespace {
+
+using geometry::Cell;
+
+Scenario paper_block() {
+  return make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 6, 6, 6)));
+}
+
+ConstructionResult build(const Scenario& s, std::size_t teams, double rate, std::uint64_t seed,
+                         OrderKind order = OrderKind::paper) {
+  ConstructionOptions options;
+  options.teams = teams;
+  options.placement_failure_rate = rate;
+  options.seed = seed;
+  options.order = order;
+  return plan_construction(s, options);
+}
+
+std::size_t count(const Plan& plan, PlanEvent::Type type) {
+  return static_cast<std::size_t>(std::count_if(
+      plan.events.begin(), plan.events.end(), [&](const PlanEvent& e) { return e.type == type; }));
+}
+
+// Every robot waits `by` steps at step `at`, and every later event is `by` steps later: a plan
+// that stays valid if it was (a time dilation, to make room for a bolt tried again).
+Plan dilate(const Plan& plan, std::int64_t at, std::int64_t by) {
+  Plan out = plan;
+  const auto i = static_cast<std::ptrdiff_t>(at);
+  const auto n = static_cast<std::size_t>(by);
+  for (RobotTrajectory& r : out.robots) {
+    if (r.kind == RobotKind::soll_e)
+      r.stances.insert(r.stances.begin() + i, n, r.stances[static_cast<std::size_t>(at)]);
+    else
+      r.cells.insert(r.cells.begin() + i, n, r.cells[static_cast<std::size_t>(at)]);
+  }
+  for (PlanEvent& e : out.events)
+    if (e.t > at) e.t += by;
+  out.makespan += by;
+  return out;
+}
+
+TEST(Faults, ThePapersBlockBuildsWithFivePercentOfBoltsFailing) {
+  const Scenario s = paper_block();
+  const ConstructionResult r = build(s, 4, 0.05, 1);
+  testing::expect_valid_build(s, r, "5 % failed bolts, 4 teams");
+  EXPECT_GT(r.failed_placements, 0u);
+  EXPECT_EQ(count(r.plan, PlanEvent::fail), r.failed_placements);
+  EXPECT_EQ(count(r.plan, PlanEvent::unload), r.returned_voxels);
+  // Every failed voxel was loaded again: one load per placement and per failure.
+  EXPECT_EQ(count(r.plan, PlanEvent::load), s.target.size() + r.returned_voxels);
+  const ConstructionResult fault_free = build(s, 4, 0, 1);
+  EXPECT_EQ(fault_free.failed_placements, 0u);
+  EXPECT_GT(r.build_time, fault_free.build_time) << "failures cost time";
+}
+
+TEST(Faults, ManySeedsRatesTeamsAndBothOrdersGiveValidPlans) {
+  const Scenario small =
+      make_scenario("small", geometry::Configuration(testing::box(0, 0, 1, 4, 4, 3)));
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (const double rate : {0.1, 0.3, 0.6}) {
+      const std::size_t teams = 1 + seed % 4;
+      const OrderKind order = seed % 2 ? OrderKind::paper : OrderKind::sorted;
+      const ConstructionResult r = build(small, teams, rate, seed, order);
+      const std::string what = "seed " + std::to_string(seed) + ", rate " + std::to_string(rate) +
+                               ", " + std::to_string(teams) + " teams";
+      testing::expect_valid_build(small, r, what);
+      EXPECT_EQ(count(r.plan, PlanEvent::fail), r.failed_placements) << what;
+    }
+  }
+}
+
+TEST(Faults, TheSameSeedDrawsTheSameFaults) {
+  const Scenario s =
+      make_scenario("small", geometry::Configuration(testing::box(0, 0, 1, 4, 4, 2)));
+  const ConstructionResult a = build(s, 2, 0.2, 7), b = build(s, 2, 0.2, 7);
+  EXPECT_EQ(a.plan.makespan, b.plan.makespan);
+  EXPECT_EQ(a.failed_placements, b.failed_placements);
+  EXPECT_EQ(a.plan.events.size(), b.plan.events.size());
+}
+
+TEST(Faults, RatesOutsideTheModelAreRefused) {
+  const Scenario s = make_scenario("one", geometry::Configuration(testing::box(0, 0, 1, 1, 1, 1)));
+  for (const double rate : {-0.1, 0.95, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(build(s, 1, rate, 1), std::invalid_argument) << rate;
+}
+
+// The verifier on plans with faults: each handled wrongly in one way is refused.
+TEST(Faults, TheVerifierRefusesAFailedVoxelThatVanishesOrIsUnloadedByTheWrongRobot) {
+  const Scenario s =
+      make_scenario("small", geometry::Configuration(testing::box(0, 0, 1, 3, 3, 2)));
+  ConstructionResult r = build(s, 2, 0.3, 3);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  const auto unload = std::find_if(r.plan.events.begin(), r.plan.events.end(),
+                                   [](const PlanEvent& e) { return e.type == PlanEvent::unload; });
+  ASSERT_NE(unload, r.plan.events.end()) << "no voxel carried back with this seed";
+  {
+    // The crane never unloads it: refused at its next hand-off or, if it has none, at the end.
+    Plan broken = r.plan;
+    broken.events.erase(broken.events.begin() + (unload - r.plan.events.begin()));
+    const PlanVerdict v = verify_plan(r.site, broken);
+    EXPECT_TRUE(v.fault == PlanFault::handoff || v.fault == PlanFault::placement) << v.message;
+    EXPECT_NE(v.message.find("bolt failed"), std::string::npos) << v.message;
+  }
+  {
+    Plan broken = r.plan;  // the cargo robot, which does not hold it, unloads it
+    auto& e = broken.events[static_cast<std::size_t>(unload - r.plan.events.begin())];
+    e.robot -= 1;  // team k: cargo 3k, crane 3k + 1
+    const PlanVerdict v = verify_plan(r.site, broken);
+    EXPECT_EQ(v.fault, PlanFault::load) << v.message;
+    EXPECT_NE(v.message.find("does not hold"), std::string::npos) << v.message;
+  }
+  {
+    Plan broken = r.plan;  // unloaded on the spot, away from the depot
+    auto& e = broken.events[static_cast<std::size_t>(unload - r.plan.events.begin())];
+    const auto fail =
+        std::find_if(r.plan.events.begin(), r.plan.events.end(), [&](const PlanEvent& f) {
+          return f.type == PlanEvent::fail && f.cell == e.cell && f.t <= e.t;
+        });
+    ASSERT_NE(fail, r.plan.events.end());
+    e.t = fail->t;
+    EXPECT_FALSE(verify_plan(r.site, broken));
+  }
+}
+
+// A bolt tried again in place: valid if the crane and the bolter hold still for another bolting,
+// refused if the voxel is placed sooner.
+TEST(Faults, ABoltTriedAgainInPlaceTakesAnotherBolting) {
+  const Scenario s =
+      make_scenario("small", geometry::Configuration(testing::box(0, 0, 1, 2, 2, 1)));
+  const ConstructionResult r = build(s, 1, 0, 1);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  const auto place = std::find_if(r.plan.events.begin(), r.plan.events.end(),
+                                  [](const PlanEvent& e) { return e.type == PlanEvent::place; });
+  const std::int64_t t = place->t, bolt = r.plan.timings.bolt;
+  Plan retried = dilate(r.plan, t, bolt);
+  auto at = retried.events.begin() + (place - r.plan.events.begin());
+  at->type = PlanEvent::fail;
+  PlanEvent again = *at;
+  again.type = PlanEvent::place;
+  again.t = t + bolt;
+  retried.events.insert(at + 1, again);
+  const PlanVerdict valid = verify_plan(r.site, retried);
+  EXPECT_TRUE(valid) << valid.message;
+
+  Plan hurried = retried;
+  for (PlanEvent& e : hurried.events)
+    if (e.type == PlanEvent::place && e.t == t + bolt && e.cell == place->cell) e.t -= 1;
+  const PlanVerdict v = verify_plan(r.site, hurried);
+  EXPECT_EQ(v.fault, PlanFault::placement) << v.message;
+  EXPECT_NE(v.message.find("before the hand-off and the bolting are done"), std::string::npos)
+      << v.message;
+}
+
+}  // namespace
+}  // namespace voxplan::planning
