@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -655,6 +656,7 @@ struct BuildOptions {
   std::int64_t depot_lead = 8;
   double search_weight = 1.0;
   double fault_rate = 0;
+  std::vector<std::string> stops;  // "ROBOT@STEP"
   ModelOption model;
 
   /// The order and claim-rule names, from the library's tables.
@@ -684,6 +686,14 @@ struct BuildOptions {
                       "\"Faults\")")
           ->capture_default_str()
           ->check(CLI::Range(0.0, 0.9));
+      command
+          .add_option("--stop", stops,
+                      "ROBOT@STEP: that robot stops for good at that step; its team takes no "
+                      "more work and the others take its work (repeatable; docs/robot-model.md, "
+                      "\"Faults\")")
+          ->check([](const std::string& text) -> std::string {
+            return parse_stop(text) ? "" : "expected ROBOT@STEP, two integers";
+          });
     }
     command
         .add_option("--depot-lead", depot_lead,
@@ -698,6 +708,19 @@ struct BuildOptions {
         ->check(CLI::Range(1.0, 10.0));
     model.add_to(command);
   }
+  /// "ROBOT@STEP" as a stop, or nullopt.
+  static std::optional<planning::RobotStop> parse_stop(const std::string& text) {
+    const auto at = text.find('@');
+    if (at == std::string::npos) return std::nullopt;
+    planning::RobotStop stop;
+    const char* end = text.data() + text.size();
+    const auto robot = std::from_chars(text.data(), text.data() + at, stop.robot);
+    const auto step = std::from_chars(text.data() + at + 1, end, stop.t);
+    if (robot.ec != std::errc() || robot.ptr != text.data() + at || step.ec != std::errc() ||
+        step.ptr != end || stop.t < 0)
+      return std::nullopt;
+    return stop;
+  }
   planning::ConstructionOptions construction(std::size_t teams) const {
     planning::ConstructionOptions o;
     o.teams = teams;
@@ -706,6 +729,7 @@ struct BuildOptions {
     o.seed = seed;
     o.depot_lead = depot_lead;
     o.placement_failure_rate = fault_rate;
+    for (const std::string& text : stops) o.robot_stops.push_back(*parse_stop(text));
     o.limits.heuristic_weight = o.trip_limits.heuristic_weight = search_weight;
     o.model = model.read();
     return o;
@@ -881,12 +905,14 @@ struct PlanCommand {
           "would change)\n",
           result.relaxed_claims);
     }
-    if (result.failed_placements > 0) {
+    for (const planning::RobotStop& s : result.stops)
+      std::printf("fault: robot %u stopped for good at step %lld; its team took no more work\n",
+                  static_cast<unsigned>(s.robot), static_cast<long long>(s.t));
+    if (result.failed_placements > 0 || result.returned_voxels > 0) {
       std::printf(
-          "faults: %zu boltings failed; %zu voxels carried back to a depot and placed again, %zu "
-          "bolted again in place\n",
-          result.failed_placements, result.returned_voxels,
-          result.failed_placements - result.returned_voxels);
+          "faults: %zu boltings failed; %zu voxels carried back to a depot (after a failed bolt "
+          "or a stop) and placed again\n",
+          result.failed_placements, result.returned_voxels);
     }
     if (result.fresh_looks > 0) {
       std::printf(

@@ -191,7 +191,7 @@ planning::Plan parse_plan(const std::string& text, const std::string& source) {
     const auto type_value =
         type.is_string() ? planning::event_type_named(type.get<std::string>()) : std::nullopt;
     if (!type_value)
-      throw FormatError(source, path + ".type is not load, handoff, place, fail or unload");
+      throw FormatError(source, path + ".type is not load, handoff, place, fail, unload or stop");
     e.type = *type_value;
     if (!e.is_team_event()) {
       e.robot = static_cast<planning::RobotId>(

@@ -82,7 +82,7 @@ std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& 
           crane_since.erase(since);
         }
       }
-    } else {  // handoff
+    } else if (e.type == PlanEvent::handoff) {
       const std::int64_t end = e.t + plan.timings.handoff;
       carrying[r].insert(carrying[r].end(), {load_start[r] >= 0 ? load_start[r] : e.t, end});
       load_start[r] = -1;

@@ -46,6 +46,12 @@ constexpr std::size_t kEscapePoses = 64;
 /// Placements after which the landmark distances are recomputed, at the least (see
 /// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
+/// The owner of a claimed cell's closure when it is no longer for ever (its voxel goes back: see
+/// Builder::open_cell_after): one per voxel, below kStructureOwner and far above any robot, so a
+/// stop can withdraw it (release_from) without touching other closures.
+constexpr RobotId closing_owner(geometry::VoxelId voxel) {
+  return kStructureOwner - 1 - static_cast<RobotId>(voxel);
+}
 /// The highest placement_failure_rate accepted: above it a build is mostly carrying voxels back.
 constexpr double kMaxPlacementFailureRate = 0.9;
 /// Bolts a team tries in place, one after another, before the build gives up on a voxel (only
@@ -153,7 +159,7 @@ class Builder {
   void set_up_teams();
 
   // The build: teams claim voxels until every voxel is claimed, then everyone goes home.
-  void claim_every_voxel();
+  void claim_every_voxel(std::int64_t from);
   void send_everyone_home();
   ConstructionResult result(std::chrono::steady_clock::time_point started);
 
@@ -168,7 +174,7 @@ class Builder {
   // One placement, step by step (the steps of docs/robot-model.md).
   bool place(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now,
              std::int64_t handoff_after);
-  std::int64_t close_cell(const Cell& cell);
+  std::int64_t close_cell(VoxelId voxel);
   Leg<Cell> send_bolter(Team& team, const PlacementSite& site, std::int64_t start);
   std::optional<Delivery> send_crane_and_cargo(Team& team, const PlacementSite& site,
                                                std::int64_t bolter_arrival, std::int64_t cell_ready,
@@ -178,8 +184,18 @@ class Builder {
                          std::int64_t now);
   void record_bolting(std::size_t team, VoxelId voxel, const Delivery& delivery);
   bool bolt_fails();
-  bool carry_back(Team& team, const Cell& cell, std::int64_t from);
+  bool carry_back(Member<Stance>& robot, const Cell& cell, std::int64_t from);
+  void open_cell_after(VoxelId voxel, std::int64_t t);
   void reopen(VoxelId voxel);
+  // Robot stops (docs/robot-model.md, "Faults").
+  void set_up_stops();
+  bool stop_due(std::int64_t now) const {
+    return next_stop_ < stops_.size() && stops_[next_stop_].t <= now;
+  }
+  void stop_robot(const RobotStop& stop);
+  void carry_held_voxels(std::int64_t now);
+  bool holds_a_voxel(std::size_t team) const;
+  std::int64_t horizon() const;
   void undo_claim(const Cell& cell);
   bool send_home(std::size_t team, std::int64_t now);
   void apply_placements_until(std::int64_t t);
@@ -217,13 +233,34 @@ class Builder {
   std::size_t fresh_looks_ = 0;   // times every team was idle and looked again
   std::size_t budget_scale_ = 1;  // search limits times this (kFreshLookBudget in a fresh look)
   std::mt19937_64 faults_;        // draws of the fault model
-  std::size_t failed_placements_ = 0, returned_voxels_ = 0;
+  // Faults: the placements planned (a claim's steps), the voxels carried back, the robot stops.
+  struct Attempt {
+    std::size_t team = 0;
+    VoxelId voxel = 0;
+    std::int64_t loaded_at = 0, handed_at = 0;
+    std::int64_t bolted_at = 0;  // the end of its last bolting: a place or a fail
+  };
+  struct Return {
+    RobotId robot = 0;
+    Cell cell;
+    std::int64_t held_from = 0;  // the step it set out with the voxel (a crane: the failed bolt)
+    std::int64_t unloaded_at = 0;
+  };
+  std::vector<Attempt> attempts_;
+  std::vector<Return> returns_;
+  std::vector<RobotStop> stops_;  // by step
+  std::size_t next_stop_ = 0;
+  std::vector<char> stopped_;  // by robot
+  std::vector<char> retired_;  // by team: a member stopped
+  std::vector<RobotStop> stops_done_;
+  std::vector<std::pair<RobotId, Cell>> holding_;  // running robots still to carry a voxel back
 
   // The target and the progress of the build.
   std::vector<Cell> cells_;              // by VoxelId
   std::vector<char> placed_;             // by VoxelId: part of the structure
   std::vector<char> claimed_;            // by VoxelId
   std::vector<std::int64_t> placed_at_;  // by VoxelId: the step it is placed at, once claimed
+  std::vector<Tick> closed_from_;        // by VoxelId: the tick its claim closed its cell from
   // The empty cells the finished target shuts in: a crane parked there could be sealed in.
   geometry::Configuration enclosed_;
   std::unique_ptr<OrderPolicy> order_;
@@ -244,7 +281,6 @@ class Builder {
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending_;
   std::size_t claimed_count_ = 0;    // voxels claimed and not reopened
   std::size_t reopens_pending_ = 0;  // failed voxels not yet claimable again
-  std::int64_t build_time_ = 0;
 };
 
 // --- Setting up ---------------------------------------------------------------------------
@@ -255,6 +291,7 @@ void Builder::set_up_order() {
   placed_.assign(cells_.size(), 0);
   claimed_.assign(cells_.size(), 0);
   placed_at_.assign(cells_.size(), kNever);
+  closed_from_.assign(cells_.size(), 0);
   failed_in_epoch_.assign(cells_.size(), std::numeric_limits<std::uint64_t>::max());
   enclosed_ = geometry::Configuration(geometry::enclosed_cells(target));
   order_ = make_order_policy(options_.order, target, options_.teams, placed_);
@@ -302,6 +339,25 @@ void Builder::set_up_teams() {
   }
 }
 
+// The robot stops asked for, checked and sorted by step.
+void Builder::set_up_stops() {
+  stopped_.assign(plan_.robots.size(), 0);
+  retired_.assign(teams_.size(), 0);
+  stops_ = options_.robot_stops;
+  std::vector<char> seen(plan_.robots.size(), 0);
+  for (const RobotStop& s : stops_) {
+    if (s.robot >= plan_.robots.size())
+      throw std::invalid_argument("a robot stop of robot " + std::to_string(s.robot) +
+                                  ", but the teams have robots 0 to " +
+                                  std::to_string(plan_.robots.size() - 1));
+    if (s.t < 0) throw std::invalid_argument("a robot stop before step 0");
+    if (seen[s.robot]++)
+      throw std::invalid_argument("robot " + std::to_string(s.robot) + " stops twice");
+  }
+  std::stable_sort(stops_.begin(), stops_.end(),
+                   [](const RobotStop& a, const RobotStop& b) { return a.t < b.t; });
+}
+
 // --- The build ----------------------------------------------------------------------------
 
 ConstructionResult Builder::run() {
@@ -313,8 +369,16 @@ ConstructionResult Builder::run() {
     throw std::invalid_argument("the placement failure rate must be in [0, 0.9]");
   set_up_order();
   set_up_teams();
-  claim_every_voxel();
+  set_up_stops();
+  claim_every_voxel(0);
   send_everyone_home();
+  // Stops the claims did not reach: during the last placements or on the way home.
+  while (next_stop_ < stops_.size() && stops_[next_stop_].t < horizon()) {
+    const std::int64_t at = stops_[next_stop_].t;
+    stop_robot(stops_[next_stop_++]);
+    claim_every_voxel(at);
+    send_everyone_home();
+  }
   apply_placements_until(kNever);
   finish_plan(plan_);
   return result(started);
@@ -322,14 +386,15 @@ ConstructionResult Builder::run() {
 
 // Teams in the order they become free (ties by index) claim voxels; teams with nothing to do wait
 // for the next placement, which may make a voxel or a node available.
-void Builder::claim_every_voxel() {
+void Builder::claim_every_voxel(std::int64_t from) {
   using Free = std::pair<std::int64_t, std::size_t>;
   std::priority_queue<Free, std::vector<Free>, std::greater<>> free_at;
-  for (std::size_t k = 0; k < teams_.size(); ++k) free_at.emplace(0, k);
+  for (std::size_t k = 0; k < teams_.size(); ++k)
+    if (!retired_[k]) free_at.emplace(std::max(from, teams_[k].cargo.available), k);
   std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
   std::int64_t last = 0;          // the latest step a team was free at
   std::uint64_t fresh_look_epoch = std::numeric_limits<std::uint64_t>::max();
-  while (claimed_count_ < cells_.size() || reopens_pending_ > 0) {
+  while (claimed_count_ < cells_.size() || reopens_pending_ > 0 || !holding_.empty()) {
     if (free_at.empty() && options_.claims == ClaimRule::in_order) {
       // Strictly in order, every team waits for a next voxel nobody can serve, and nothing will
       // change: instead of stalling, one team takes a later ready voxel (relaxed_claims).
@@ -359,6 +424,18 @@ void Builder::claim_every_voxel() {
       ++fresh_looks_;
       continue;
     }
+    if (free_at.empty() && holding_.empty() &&
+        std::all_of(retired_.begin(), retired_.end(), [](char r) { return r; }))
+      throw BuildStalled(
+          "every team has a stopped robot: " + std::to_string(cells_.size() - claimed_count_) +
+              " voxels are left unbuilt",
+          cells_.size() - claimed_count_);
+    if (free_at.empty() && !holding_.empty()) {
+      throw BuildStalled("robot " + std::to_string(holding_.front().first) +
+                             " cannot carry the voxel it holds back to a depot: a stopped robot "
+                             "walls it or the depots in",
+                         cells_.size() - claimed_count_);
+    }
     if (free_at.empty()) {
       throw BuildStalled("the build stalled with " +
                              std::to_string(cells_.size() - claimed_count_) +
@@ -367,6 +444,35 @@ void Builder::claim_every_voxel() {
     }
     const auto [now, k] = free_at.top();
     free_at.pop();
+    if (stop_due(now)) {  // a robot stops: what was planned after that step is planned again
+      const std::int64_t at = stops_[next_stop_].t;
+      stop_robot(stops_[next_stop_++]);
+      free_at = {};
+      for (std::size_t j = 0; j < teams_.size(); ++j)
+        if (!retired_[j] || holds_a_voxel(j))
+          free_at.emplace(std::max(at, teams_[j].cargo.available), j);
+      idle.clear();
+      last = std::max(last, at);
+      continue;
+    }
+    if (holds_a_voxel(k)) {  // a voxel to carry back first (after a stop)
+      apply_placements_until(now);
+      carry_held_voxels(now);
+      if (holds_a_voxel(k)) {
+        if (!pending_.empty()) {
+          free_at.emplace(std::max(now + 1, pending_.top().t), k);
+        } else {
+          idle.push_back(k);
+        }
+        continue;
+      }
+      if (retired_[k]) send_home(k, now);
+      for (const std::size_t waiting : idle) free_at.emplace(now, waiting);
+      idle.clear();
+      free_at.emplace(std::max(now, teams_[k].cargo.available), k);
+      continue;
+    }
+    if (retired_[k]) continue;
     last = std::max(last, now);
     // The depot serves one cargo robot at a time: a team claims its next voxel only when its
     // cargo robot could reach the depot about when it frees up — claiming earlier would only
@@ -421,15 +527,20 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.bounds = build_time_bounds(site_, cargo_endpoints, teams_.size(), timings());
   result.plan = std::move(plan_);
   result.site = std::move(site_);
-  result.build_time = build_time_;
   result.searches = searches_;
   result.expansions = expansions_;
   result.failed_searches = failed_searches_;
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
   result.fresh_looks = fresh_looks_;
-  result.failed_placements = failed_placements_;
-  result.returned_voxels = returned_voxels_;
+  result.failed_placements = result.returned_voxels = 0;
+  result.build_time = 0;
+  for (const PlanEvent& e : result.plan.events) {  // from the plan: stops undo what was planned
+    result.failed_placements += e.type == PlanEvent::fail;
+    result.returned_voxels += e.type == PlanEvent::unload;
+    if (e.type == PlanEvent::place) result.build_time = std::max(result.build_time, e.t);
+  }
+  result.stops = stops_done_;
   if (const graphs::BuildOrder* order = order_->build_order()) result.build_order = *order;
   result.planning_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -593,7 +704,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
                     std::int64_t handoff_after) {
   Team& team = teams_[k];
   const Cell cell = cells_[voxel];
-  const std::int64_t cell_ready = close_cell(cell);
+  const std::int64_t cell_ready = close_cell(voxel);
   const std::int64_t bolter_start = std::max(now, team.bolter.available);
   const Saved<Cell> bolter_before(team.bolter, bolter_start);
   const Saved<Stance> crane_before(team.crane, std::max(now, team.crane.available));
@@ -614,9 +725,11 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
 
 // Claim: the cell is closed to SOLL-E bodies from the first tick nobody holds it any more (so no
 // later path puts a foot on a face it will cover). Returns the first step it is free for the voxel.
-std::int64_t Builder::close_cell(const Cell& cell) {
+std::int64_t Builder::close_cell(VoxelId voxel) {
+  const Cell& cell = cells_[voxel];
   const Tick closed_from = soll_.free_for_ever_from(cell);
   soll_.reserve_from(cell, closed_from, kStructureOwner);
+  closed_from_[voxel] = closed_from;
   return (closed_from + 1) / 2;
 }
 
@@ -724,13 +837,15 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
   // The fault model: a bolt that does not take leaves the voxel in the crane's grip when the
   // bolting ends. The crane carries it back to a depot if it can, and the voxel is claimed again
   // from then; else the team bolts again in place.
+  attempts_.push_back({k, voxel, delivery.loaded_at, delivery.handed_at, placed_at});
   for (int bolts = 1; bolt_fails(); ++bolts) {
-    ++failed_placements_;
     plan_.events.push_back({placed_at, PlanEvent::fail, 0, static_cast<int>(k), cell});
-    if (carry_back(team, cell, placed_at)) {
+    if (carry_back(team.crane, cell, placed_at)) {
+      open_cell_after(voxel, placed_at);
       team.bolter.available = placed_at;
       pending_.push({placed_at, voxel, true});
       ++reopens_pending_;
+      attempts_.back().bolted_at = placed_at;
       return;
     }
     if (bolts == kMaxBoltsInPlace)
@@ -740,10 +855,10 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
     placed_at += time.bolt;
   }
   team.crane.available = team.bolter.available = placed_at;
+  attempts_.back().bolted_at = placed_at;
   plan_.events.push_back({placed_at, PlanEvent::place, 0, static_cast<int>(k), cell});
   pending_.push({placed_at, voxel, false});
   placed_at_[voxel] = placed_at;
-  build_time_ = std::max(build_time_, placed_at);
 }
 
 // A draw of the fault model: true if a bolting fails. Draws nothing at rate 0, so a fault-free
@@ -753,23 +868,232 @@ bool Builder::bolt_fails() {
   return std::bernoulli_distribution(options_.placement_failure_rate)(faults_);
 }
 
-// A failed bolt: from `from` (the end of the bolting) the crane carries the voxel to a depot,
-// unloads it there for `load` steps, and goes home; the cell is open again once the crane has
-// lifted the voxel out. False (and nothing changed) if no such path can be planned now.
-bool Builder::carry_back(Team& team, const Cell& cell, std::int64_t from) {
+// A voxel held by a SOLL-E that cannot place it (a crane after a failed bolt, a cargo robot after a
+// stop): from `from` the robot carries it to a depot, unloads it there for `load` steps (an unload
+// event), and goes home. False (and nothing changed) if no such path can be planned now.
+bool Builder::carry_back(Member<Stance>& robot, const Cell& cell, std::int64_t from) {
   MultiLabelRequest<Stance> request;
   request.goals = {{depot_.loading_stances(), timings().load}};
-  const Leg<Stance> leg = plan(solle_space_, soll_, team.crane, from, request, false);
+  const Leg<Stance> leg = plan(solle_space_, soll_, robot, from, request, false);
   if (!leg) return false;
   const std::int64_t unloaded_at = leg.path.goal_times[0];
   depot_.record_load(leg.at(unloaded_at), unloaded_at, timings().load);
-  plan_.events.push_back({unloaded_at, PlanEvent::unload, team.crane.id, std::nullopt, cell});
-  team.crane.available = leg.arrival();
-  const Tick closed_from = soll_.held_for_ever_from(cell, kStructureOwner);
-  soll_.cancel_permanent(cell, kStructureOwner);
-  for (Tick u = closed_from; u <= instant(from); ++u) soll_.reserve(cell, u, kStructureOwner);
-  ++returned_voxels_;
+  plan_.events.push_back({unloaded_at, PlanEvent::unload, robot.id, std::nullopt, cell});
+  robot.available = leg.arrival();
+  returns_.push_back({robot.id, cell, from, unloaded_at});
   return true;
+}
+
+// A claimed cell whose voxel will not be placed: open to SOLL-E bodies again after step t (the
+// crane lifts the voxel out then).
+void Builder::open_cell_after(VoxelId voxel, std::int64_t t) {
+  const Cell& cell = cells_[voxel];
+  soll_.cancel_permanent(cell, kStructureOwner);
+  const RobotId owner = closing_owner(voxel);
+  soll_.release_from(owner, move_after(t));
+  for (Tick u = closed_from_[voxel]; u <= instant(t); ++u) soll_.reserve(cell, u, owner);
+}
+
+// The step after which no robot has anything planned.
+std::int64_t Builder::horizon() const {
+  std::int64_t last = 0;
+  for (const RobotTrajectory& r : plan_.robots)
+    last = std::max(last, static_cast<std::int64_t>(r.steps()) - 1);
+  return last;
+}
+
+// Robot `stop.robot` stops for good at step t = stop.t (docs/robot-model.md, "Faults"). What every
+// robot does up to t stands; so does what it has in hand at t and can finish without moving —
+// a load, a hand-off between two running robots, a bolting with a running bolter, an unload —
+// and everything else planned after t is given up: claims whose hand-off has not happened are
+// undone (their voxels claimable again), a voxel a running robot then holds is carried back to a
+// depot, one the stopped robot holds is lost with it. Every running robot is parked where its
+// kept plan ends, to be planned again; the stopped one stands where it is for ever; its team
+// takes no more work. O(attempts + events + robots · their reservations after t).
+void Builder::stop_robot(const RobotStop& stop) {
+  const std::int64_t t = stop.t;
+  const Timings& time = timings();
+  apply_placements_until(t);
+  stopped_[stop.robot] = 1;
+  const std::size_t retired_team = stop.robot / 3;
+  retired_[retired_team] = 1;
+  order_->retire(retired_team);
+  stops_done_.push_back(stop);
+  auto alive = [&](RobotId id) { return !stopped_[id]; };
+
+  std::vector<std::int64_t> keep(plan_.robots.size(), t);  // each robot's plan stands up to this
+  struct Drop {  // events of this cell (and robot, for a robot's) after a step are given up
+    PlanEvent::Type type;
+    Cell cell;
+    std::int64_t after;
+  };
+  std::vector<Drop> drops;
+  auto drop_after = [&](const Cell& cell, std::int64_t after,
+                        std::initializer_list<PlanEvent::Type> types) {
+    for (const PlanEvent::Type type : types) drops.push_back({type, cell, after});
+  };
+  std::vector<std::pair<RobotId, Cell>> carry;            // running robots left holding a voxel
+  std::vector<VoxelId> undone;                            // claims given up
+  std::vector<std::pair<VoxelId, std::int64_t>> failing;  // boltings failing: voxel, step
+
+  std::vector<Attempt> kept_attempts;
+  for (const Attempt& a : attempts_) {
+    if (a.bolted_at <= t) {
+      kept_attempts.push_back(a);
+      continue;
+    }
+    const RobotId cargo = static_cast<RobotId>(3 * a.team), crane = cargo + 1, bolter = cargo + 2;
+    const Cell cell = cells_[a.voxel];
+    const bool handed =
+        a.handed_at <= t && (a.handed_at + time.handoff <= t || (alive(cargo) && alive(crane)));
+    if (!handed) {  // the hand-off has not happened: the claim is given up
+      drop_after(cell, t, {PlanEvent::place, PlanEvent::fail, PlanEvent::unload});
+      drop_after(cell, t - 1, {PlanEvent::handoff});  // one begun at t does not finish either
+      if (a.loaded_at > t) {
+        drop_after(cell, t, {PlanEvent::load});
+      } else if (alive(cargo)) {  // it has (or is loading) the voxel: it takes it back
+        keep[cargo] = std::max(keep[cargo], a.handed_at <= t ? t : a.loaded_at + time.load);
+        carry.emplace_back(cargo, cell);
+      }
+      undone.push_back(a.voxel);
+      continue;
+    }
+    if (alive(cargo)) keep[cargo] = std::max(keep[cargo], a.handed_at + time.handoff);
+    if (alive(bolter)) {  // the bolting ends as planned; a failed one's voxel is carried back
+      keep[crane] = std::max(keep[crane], a.bolted_at);
+      keep[bolter] = std::max(keep[bolter], a.bolted_at);
+      kept_attempts.push_back(a);
+      const bool fails = std::any_of(returns_.begin(), returns_.end(), [&](const Return& r) {
+        return r.robot == crane && r.cell == cell && r.held_from == a.bolted_at;
+      });
+      if (fails) {  // its carry-back is planned again from then (or lost with a stopped crane)
+        drop_after(cell, t, {PlanEvent::unload});
+        if (alive(crane)) carry.emplace_back(crane, cell);
+      }
+      continue;
+    }
+    // The bolter stopped while bolting: the bolting in progress ends without the bolt taking.
+    std::int64_t end = a.handed_at + time.handoff + time.bolt;
+    while (end <= t) end += time.bolt;
+    drop_after(cell, t, {PlanEvent::place, PlanEvent::fail, PlanEvent::unload});
+    failing.emplace_back(a.voxel, end);
+    if (alive(crane)) {
+      keep[crane] = std::max(keep[crane], end);
+      carry.emplace_back(crane, cell);
+    }
+    Attempt failed = a;
+    failed.bolted_at = end;
+    kept_attempts.push_back(failed);
+  }
+  attempts_ = std::move(kept_attempts);
+  std::vector<Return> kept_returns;
+  for (const Return& r : returns_) {
+    // One that sets out after t belongs to a bolting above (its unload given up with it).
+    if (r.held_from > t) continue;
+    if (r.unloaded_at + time.load <= t || (r.unloaded_at <= t && alive(r.robot))) {
+      if (r.unloaded_at + time.load > t)
+        keep[r.robot] = std::max(keep[r.robot], r.unloaded_at + time.load);
+      kept_returns.push_back(r);
+      continue;
+    }
+    if (r.unloaded_at > t) {  // on its way with the voxel: planned again from t (or lost with it)
+      drop_after(r.cell, t, {PlanEvent::unload});
+      if (alive(r.robot)) carry.emplace_back(r.robot, r.cell);
+    }
+  }
+  returns_ = std::move(kept_returns);
+
+  // The events given up, and the claims: their cells open, their voxels claimable again.
+  std::erase_if(plan_.events, [&](const PlanEvent& e) {
+    return e.cell && std::any_of(drops.begin(), drops.end(), [&](const Drop& d) {
+             return d.type == e.type && d.cell == *e.cell && e.t > d.after;
+           });
+  });
+  std::vector<Pending> pending;
+  for (; !pending_.empty(); pending_.pop()) pending.push_back(pending_.top());
+  for (const Pending& p : pending) {
+    const bool gone = std::find(undone.begin(), undone.end(), p.voxel) != undone.end() ||
+                      std::any_of(failing.begin(), failing.end(),
+                                  [&](const auto& f) { return f.first == p.voxel; });
+    if (!gone) {
+      pending_.push(p);
+    } else if (p.reopen) {
+      --reopens_pending_;
+    }
+  }
+  for (const VoxelId v : undone) {
+    soll_.cancel_permanent(cells_[v], kStructureOwner);
+    soll_.release_from(closing_owner(v), instant(t));
+    claimed_[v] = 0;
+    placed_at_[v] = kNever;
+    --claimed_count_;
+    order_->unclaimed(v);
+  }
+  for (const auto& [v, end] : failing) {
+    plan_.events.push_back({end, PlanEvent::fail, 0, static_cast<int>(retired_team), cells_[v]});
+    open_cell_after(v, end);
+    placed_at_[v] = kNever;
+    pending_.push({end, v, true});
+    ++reopens_pending_;
+  }
+
+  // Every robot's plan cut where it stands, then parked there (the stopped one for ever).
+  auto cut = [&](auto& member, ReservationTable& table) {
+    const std::int64_t at = alive(member.id) ? keep[member.id] : t;
+    auto& line = *member.line;
+    while (static_cast<std::int64_t>(line.size()) < at + 1) line.push_back(line.back());
+    line.resize(static_cast<std::size_t>(at) + 1);
+    table.release_from(member.id, move_after(at));
+  };
+  auto park = [&](auto& member, ReservationTable& table) {
+    const std::int64_t at = alive(member.id) ? keep[member.id] : t;
+    park_at(table, member, member.line->back(), at);
+    member.parked = alive(member.id);  // the stopped one is never planned again
+    member.available = at;
+  };
+  for (Team& team : teams_) {
+    cut(team.cargo, soll_);
+    cut(team.crane, soll_);
+    cut(team.bolter, crawl_);
+  }
+  for (Team& team : teams_) {
+    park(team.cargo, soll_);
+    park(team.crane, soll_);
+    park(team.bolter, crawl_);
+  }
+  plan_.events.push_back({t, PlanEvent::stop, stop.robot, std::nullopt, std::nullopt});
+  refresh_landmark();
+  ++epoch_;
+
+  holding_.insert(holding_.end(), carry.begin(), carry.end());
+  carry_held_voxels(t);
+  if (!holds_a_voxel(retired_team)) send_home(retired_team, t);
+}
+
+// The voxels running robots hold after a stop go back to a depot, in rounds (one robot's path
+// back may be open only once another's is planned); those that cannot for now stay held, and
+// their teams try again when free (claim_every_voxel). O(held² searches).
+void Builder::carry_held_voxels(std::int64_t now) {
+  const std::size_t scale = std::exchange(budget_scale_, kFreshLookBudget);
+  for (bool progress = true; progress && !holding_.empty();) {
+    progress = false;
+    for (auto it = holding_.begin(); it != holding_.end();) {
+      Team& team = teams_[it->first / 3];
+      Member<Stance>& robot = it->first % 3 == 0 ? team.cargo : team.crane;
+      if (carry_back(robot, it->second, std::max(now, robot.available))) {
+        it = holding_.erase(it);
+        progress = true;
+      } else {
+        ++it;
+      }
+    }
+  }
+  budget_scale_ = scale;
+}
+
+bool Builder::holds_a_voxel(std::size_t team) const {
+  return std::any_of(holding_.begin(), holding_.end(),
+                     [&](const auto& held) { return held.first / 3 == team; });
 }
 
 // A voxel whose bolt failed may be claimed again (by any team): from the step the failure is
@@ -906,7 +1230,9 @@ void Builder::park_at(ReservationTable& table, const Member<Pose>& robot, const 
   }
   for (const Cell& c : cells) {
     if (!table.reserve_from(c, instant(from), robot.id))
-      throw std::logic_error("robot " + std::to_string(robot.id) + " cannot park where planned");
+      throw std::logic_error("robot " + std::to_string(robot.id) +
+                             " cannot park where planned, in " + geometry::to_string(c) +
+                             " from step " + std::to_string(from));
   }
 }
 

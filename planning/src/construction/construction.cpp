@@ -21,7 +21,9 @@ ConstructionResult plan_construction(const Scenario& scenario, const Constructio
       result.stalled_team_counts = std::move(stalled);
       return result;
     } catch (const BuildStalled&) {
-      if (!options.fewer_teams_on_stall || attempt.teams == 1) throw;
+      // With robot stops a stall is theirs to report: fewer teams would stop other robots.
+      if (!options.fewer_teams_on_stall || attempt.teams == 1 || !options.robot_stops.empty())
+        throw;
       stalled.push_back(attempt.teams);
     }
   }

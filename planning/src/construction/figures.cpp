@@ -103,14 +103,15 @@ std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
   // The last hand-off of each team's cargo robot, to find the crane's holding interval.
   std::unordered_map<int, std::int64_t> last_handoff;
   for (const PlanEvent& e : plan.events) {
-    if (!e.is_team_event()) {  // load, handoff, unload
+    if (e.type == PlanEvent::load || e.type == PlanEvent::handoff ||
+        e.type == PlanEvent::unload) {
       const auto it = by_id.find(e.robot);
       if (it == by_id.end()) continue;
       const int duration = e.type == PlanEvent::handoff ? plan.timings.handoff : plan.timings.load;
       mark(it->second, e.t, e.t + duration);
       if (e.type == PlanEvent::handoff && plan.robots[it->second].team)
         last_handoff[*plan.robots[it->second].team] = e.t;
-    } else if (e.team) {
+    } else if (e.is_team_event() && e.team) {
       const std::int64_t start =
           last_handoff.count(*e.team) ? last_handoff[*e.team] : e.t - plan.timings.bolt;
       for (std::size_t i = 0; i < plan.robots.size(); ++i) {

@@ -94,6 +94,12 @@ class PaperOrder final : public OrderPolicy {
   }
 
   void claimed(std::size_t team) override { --progress_[*node_of_team_[team]].unclaimed; }
+  void retire(std::size_t team) override {
+    if (std::optional<graphs::NodeId>& node = node_of_team_[team]) {
+      --progress_[*node].teams;
+      node.reset();
+    }
+  }
   void unclaimed(VoxelId v) override {
     const graphs::NodeId node = node_of_voxel_[v];
     ++progress_[node].unclaimed;

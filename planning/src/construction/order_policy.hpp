@@ -46,6 +46,8 @@ class OrderPolicy {
   /// `voxel`, claimed before, may be claimed again (its bolt failed and it went back to the
   /// depot: docs/robot-model.md, "Faults"): it is offered again by claimable().
   virtual void unclaimed(geometry::VoxelId voxel) = 0;
+  /// Team `team` takes no more work (a robot of it stopped): it leaves its node.
+  virtual void retire(std::size_t /*team*/) {}
   /// `voxel` became part of the structure.
   virtual void placed(geometry::VoxelId /*voxel*/) {}
   /// The paper's order has G_C; others have none.

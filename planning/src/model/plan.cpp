@@ -20,12 +20,13 @@ constexpr std::array<std::pair<Role, std::string_view>, 4> kRoleNames{{{Role::ca
                                                                        {Role::crane, "crane"},
                                                                        {Role::bolter, "bolter"},
                                                                        {Role::free, "free"}}};
-constexpr std::array<std::pair<PlanEvent::Type, std::string_view>, 5> kEventNames{
+constexpr std::array<std::pair<PlanEvent::Type, std::string_view>, 6> kEventNames{
     {{PlanEvent::load, "load"},
      {PlanEvent::handoff, "handoff"},
      {PlanEvent::place, "place"},
      {PlanEvent::fail, "fail"},
-     {PlanEvent::unload, "unload"}}};
+     {PlanEvent::unload, "unload"},
+     {PlanEvent::stop, "stop"}}};
 
 }  // namespace
 

@@ -230,13 +230,17 @@ class PlanChecker {
 
   // Every pose valid on the structure of its step, every change of pose a move, every robot home.
   PlanVerdict poses_and_moves() const {
+    std::set<RobotId> stops;  // a robot that stops for good need not end at its endpoint (events()
+                              // checks it stands still from then on)
+    for (const PlanEvent& e : plan_.events)
+      if (e.type == PlanEvent::stop) stops.insert(e.robot);
     for (const RobotTrajectory& robot : plan_.robots) {
       for (std::int64_t t = 0; t < steps_; ++t) {
         const PlanVerdict verdict =
             robot.kind == RobotKind::soll_e ? solle_pose(robot, t) : crawler_pose(robot, t);
         if (!verdict) return verdict;
       }
-      if (robot.steps() > 0) {
+      if (robot.steps() > 0 && !stops.count(robot.id)) {
         const bool home = robot.kind == RobotKind::soll_e
                               ? robot.stances.front() == robot.stances.back()
                               : robot.cells.front() == robot.cells.back();
@@ -331,17 +335,26 @@ class PlanChecker {
         verdict = placement(e);
       } else {
         const RobotTrajectory* r = robot_of(e.robot);
+        if (e.type == PlanEvent::stop && r) {
+          if (const PlanVerdict v = stop(e, *r); !v) return v;
+          continue;
+        }
         if (!r || r->kind != RobotKind::soll_e)
           return fault(PlanFault::load, e.t, {e.robot},
                        "a load, handoff or unload by a robot that is no SOLL-E");
+        if (const auto s = stopped_at_.find(e.robot); s != stopped_at_.end() && e.t > s->second)
+          return fault(PlanFault::event, e.t, {e.robot},
+                       "acts after it stopped at step " + std::to_string(s->second));
         verdict = e.type == PlanEvent::load      ? load(e, *r)
                   : e.type == PlanEvent::handoff ? handoff(e, *r)
-                                                 : unload(e, *r);
+                  : e.type == PlanEvent::unload  ? unload(e, *r)
+                                                 : stop(e, *r);
       }
       if (!verdict) return verdict;
     }
     // A voxel whose bolt failed is bolted again or unloaded at a depot: none may vanish.
-    if (!held_.empty()) {
+    std::erase_if(held_, [&](const auto& held) { return stopped_at_.count(held.first) > 0; });
+    if (!held_.empty()) {  // (one a crane held when it stopped is lost with it)
       const auto& [crane, cell] = *held_.begin();
       return fault(PlanFault::placement, steps_ - 1, {crane},
                    "a crane keeps " + geometry::to_string(cell) +
@@ -408,8 +421,27 @@ class PlanChecker {
     return {};
   }
 
-  // An unload: a voxel the robot (a crane) holds after its bolt failed, at a depot, holding still.
+  // A stop: from its step on the robot keeps its pose to the end of the plan (and is exempt from
+  // ending at its endpoint).
+  PlanVerdict stop(const PlanEvent& e, const RobotTrajectory& r) {
+    if (stopped_at_.count(r.id)) return fault(PlanFault::event, e.t, {r.id}, "stops twice");
+    if (!still(r, e.t, steps_ - 1))
+      return fault(PlanFault::move, e.t, {r.id}, "moves after it stopped");
+    stopped_at_[r.id] = e.t;
+    return {};
+  }
+
+  // An unload, at a depot and holding still: a voxel a crane holds after its bolt failed, or one a
+  // cargo robot loaded and never handed off.
   PlanVerdict unload(const PlanEvent& e, const RobotTrajectory& r) {
+    if (loaded_[e.robot]) {  // a cargo robot's
+      if (!at_a_depot(r.stances[static_cast<std::size_t>(e.t)]))
+        return fault(PlanFault::load, e.t, {e.robot}, "unloads away from the depots");
+      if (!still(r, e.t, e.t + plan_.timings.load))
+        return fault(PlanFault::load, e.t, {e.robot}, "moves while unloading");
+      loaded_[e.robot] = false;
+      return {};
+    }
     const auto held = held_.find(e.robot);
     if (!e.cell || held == held_.end() || !(held->second == *e.cell))
       return fault(PlanFault::load, e.t, {e.robot},
@@ -524,6 +556,8 @@ class PlanChecker {
   // of the last failed bolting of that voxel, if any.
   std::map<std::pair<int, std::uint64_t>, std::pair<std::int64_t, std::optional<std::int64_t>>>
       handed_to_team_;
+  // Robots that stopped, and the step.
+  std::map<RobotId, std::int64_t> stopped_at_;
   // Cranes holding a voxel whose bolt failed, and its cell.
   std::map<RobotId, Cell> held_;
   std::map<RobotId, bool> loaded_;

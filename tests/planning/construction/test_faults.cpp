@@ -22,12 +22,13 @@ Scenario paper_block() {
 }
 
 ConstructionResult build(const Scenario& s, std::size_t teams, double rate, std::uint64_t seed,
-                         OrderKind order = OrderKind::paper) {
+                         OrderKind order = OrderKind::paper, std::vector<RobotStop> stops = {}) {
   ConstructionOptions options;
   options.teams = teams;
   options.placement_failure_rate = rate;
   options.seed = seed;
   options.order = order;
+  options.robot_stops = std::move(stops);
   return plan_construction(s, options);
 }
 
@@ -164,6 +165,69 @@ TEST(Faults, ABoltTriedAgainInPlaceTakesAnotherBolting) {
   EXPECT_EQ(v.fault, PlanFault::placement) << v.message;
   EXPECT_NE(v.message.find("before the hand-off and the bolting are done"), std::string::npos)
       << v.message;
+}
+
+// The test: the paper's block with a robot that stops for good and 5 % of the bolts
+// failing. Its team places nothing it had not in hand; the other teams build the rest; the verifier
+// checks that the stopped robot never moves again and every other robot gets home.
+TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) {
+  const Scenario s = paper_block();
+  for (const RobotStop stop :
+       {RobotStop{2, 300}, RobotStop{0, 200}, RobotStop{4, 100}, RobotStop{7, 600}}) {
+    const std::string what =
+        "robot " + std::to_string(stop.robot) + " stops at " + std::to_string(stop.t);
+    const ConstructionResult r = build(s, 4, 0.05, 1, OrderKind::paper, {stop});
+    testing::expect_valid_build(s, r, what);
+    ASSERT_EQ(r.stops.size(), 1u) << what;
+    const int team = static_cast<int>(stop.robot / 3);
+    const std::int64_t in_hand = stop.t + r.plan.timings.handoff + r.plan.timings.bolt;
+    for (const PlanEvent& e : r.plan.events) {
+      if (e.is_team_event() && e.team == team) EXPECT_LE(e.t, in_hand) << what;
+      if (!e.is_team_event() && e.robot / 3 == stop.robot / 3 && e.type != PlanEvent::unload &&
+          e.type != PlanEvent::stop)
+        EXPECT_LE(e.t, stop.t) << what << ": its team loads or hands off no more";
+    }
+    const RobotTrajectory& stopped = r.plan.robots[stop.robot];
+    EXPECT_EQ(stopped.steps(), static_cast<std::size_t>(r.plan.makespan) + 1);
+  }
+}
+
+TEST(Faults, RobotStopsOfNoRobotOrTwiceAreRefused) {
+  const Scenario s = make_scenario("one", geometry::Configuration(testing::box(0, 0, 1, 2, 2, 1)));
+  EXPECT_THROW(build(s, 1, 0, 1, OrderKind::paper, {{3, 10}}), std::invalid_argument);
+  EXPECT_THROW(build(s, 1, 0, 1, OrderKind::paper, {{1, 10}, {1, 20}}), std::invalid_argument);
+  EXPECT_THROW(build(s, 1, 0, 1, OrderKind::paper, {{1, -1}}), std::invalid_argument);
+  // A stop after the plan's end changes nothing.
+  const ConstructionResult late = build(s, 1, 0, 1, OrderKind::paper, {{1, 1'000'000}});
+  const ConstructionResult none = build(s, 1, 0, 1);
+  EXPECT_TRUE(late.stops.empty());
+  EXPECT_EQ(late.plan.makespan, none.plan.makespan);
+}
+
+TEST(Faults, EveryTeamStoppedLeavesTheBuildUnfinishedWithAClearError) {
+  const Scenario s = paper_block();
+  try {
+    build(s, 1, 0, 1, OrderKind::paper, {{1, 100}});
+    FAIL() << "one team, stopped: the block cannot be finished";
+  } catch (const BuildStalled& e) {
+    EXPECT_NE(std::string(e.what()).find("every team has a stopped robot"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Faults, TheVerifierRefusesAStoppedRobotThatMovesOn) {
+  const Scenario s = paper_block();
+  const ConstructionResult r = build(s, 2, 0, 1, OrderKind::paper, {{0, 150}});
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  Plan broken = r.plan;  // the stopped cargo robot goes home after all
+  RobotTrajectory& stopped = broken.robots[0];
+  stopped.stances.back() = stopped.stances.front();
+  PlanVerdict v = verify_plan(r.site, broken);
+  EXPECT_FALSE(v);
+  Plan unstopped = r.plan;  // no stop event: the robot never gets home
+  std::erase_if(unstopped.events, [](const PlanEvent& e) { return e.type == PlanEvent::stop; });
+  v = verify_plan(r.site, unstopped);
+  EXPECT_EQ(v.fault, PlanFault::endpoint) << v.message;
 }
 
 }  // namespace

@@ -35,6 +35,12 @@ class BuildStalled : public Error {
   std::size_t unclaimed_;
 };
 
+/// A fault: robot `robot` stops for good at step `t` (docs/robot-model.md, "Faults").
+struct RobotStop {
+  RobotId robot = 0;
+  std::int64_t t = 0;
+};
+
 /// Options of `plan_construction`.
 struct ConstructionOptions {
   std::size_t teams = 1;
@@ -62,6 +68,14 @@ struct ConstructionOptions {
   /// any team) from the step the bolt failed; if no path back can be found then, the team bolts
   /// again in place. 0 (the default) draws nothing: the build is the fault-free one. In [0, 0.9].
   double placement_failure_rate = 0;
+  /// Robots that stop for good (docs/robot-model.md, "Faults"): from its step on the robot stands
+  /// where it is, an obstacle; its team takes no more work, and what it had in hand that needs
+  /// the stopped robot is given up (a voxel it carries is lost with it, one its partners carry goes
+  /// back to a depot) and claimed by the other teams. What was planned after the step is planned
+  /// again from the state then. A stop after the plan's end changes nothing. Each robot at most
+  /// once; robots beyond the teams' are refused. A build with stops that stalls is not built again
+  /// with fewer teams (fewer_teams_on_stall): the stall is reported.
+  std::vector<RobotStop> robot_stops;
   /// If set, called after each claim with the voxels claimed so far and the target's size (a
   /// claim is planned in full, so claimed voxels are done planning), on the calling thread.
   std::function<void(std::size_t claimed, std::size_t total)> progress;
@@ -88,10 +102,12 @@ struct ConstructionResult {
   /// Times every team was idle with voxels left and nothing about to change, and all looked again
   /// with larger search budgets once every robot was done (instead of stalling).
   std::size_t fresh_looks = 0;
-  /// With placement_failure_rate > 0: boltings that failed; of them, voxels carried back to a
-  /// depot (the rest were bolted again in place).
+  /// With faults: boltings that failed (`fail` events), and voxels carried back to a depot
+  /// (`unload` events: after a failed bolt, or held by a running robot when another stopped).
   std::size_t failed_placements = 0;
   std::size_t returned_voxels = 0;
+  /// The robot stops that happened within the plan (later ones change nothing).
+  std::vector<RobotStop> stops;
   double planning_seconds = 0;
   /// The paper's order: G_C and the order inside its nodes that the teams followed.
   std::optional<graphs::BuildOrder> build_order;
@@ -121,7 +137,8 @@ struct ConstructionResult {
 /// @throws IllFormedScenario if the site cannot hold the robots; SortedOrderCannotBuild for the
 ///         sorted order on an overhang; graphs::UnbuildableConfiguration for the paper order on a
 ///         configuration with no valid order; std::invalid_argument for no teams, moves longer
-///         than one step or a placement_failure_rate outside [0, 0.9]; BuildStalled if the build
+///         than one step, a placement_failure_rate outside [0, 0.9] or a robot stop of no robot (or
+///         twice, or before step 0); BuildStalled if the build
 ///         cannot be finished.
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options);
 

@@ -16,7 +16,7 @@ enum class RobotKind : std::uint8_t { soll_e, mmic_i };
 enum class Role : std::uint8_t { cargo, crane, bolter, free };
 
 /// The names of robot kinds, roles and event types in plan files and summaries: "soll-e",
-/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place", "fail", "unload".
+/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place", "fail", "unload", "stop".
 std::string_view to_string(RobotKind kind);
 std::string_view to_string(Role role);
 /// The value named `name`, or nullopt.
@@ -39,12 +39,13 @@ struct RobotTrajectory {
 /// hands it off (for `handoff` steps from t), or a team's voxel becomes part of the structure at t.
 /// With faults (docs/robot-model.md, "Faults"): a team's bolting ends at t without the bolt taking
 /// (`fail`: the crane still holds the voxel; it bolts again or carries it back), or a SOLL-E
-/// unloads a voxel it holds at a depot (`unload`, for `load` steps from t).
+/// unloads a voxel it holds at a depot (`unload`, for `load` steps from t), or a robot stops for good
+/// (`stop`: from t on it keeps its pose and does nothing, an obstacle to the others).
 struct PlanEvent {
-  enum Type : std::uint8_t { load, handoff, place, fail, unload };
+  enum Type : std::uint8_t { load, handoff, place, fail, unload, stop };
   std::int64_t t = 0;
   Type type = load;
-  RobotId robot = 0;        ///< load, handoff, unload
+  RobotId robot = 0;        ///< load, handoff, unload, stop
   std::optional<int> team;  ///< place, fail
   std::optional<geometry::Cell>
       cell;  ///< place, fail, unload; for a delivery's handoff, the cell it was brought next to
