@@ -2,7 +2,7 @@
 # a libFuzzer binary fuzz_<name>; with the tests, each is also a replay binary replay_<name> that
 # ctest runs on the harness's seed corpus (corpus/<name>/) and on every input a fuzzer once failed
 # on (regressions/<name>/), so a fixed finding stays fixed in the normal build.
-set(harnesses scenario_json robot_model_json order_json plan_json goxel binvox vox
+set(harnesses scenario_json robot_model_json faults_json order_json plan_json goxel binvox vox
     mesh_off mesh_obj mesh_stl mesh_ply)
 set(VOXPLAN_FUZZ_HARNESSES ${harnesses} PARENT_SCOPE)
 

@@ -42,7 +42,7 @@ endif()
 
 voxplan_add_test(test_io
   io/test_scenario_json.cpp io/test_order_json.cpp io/test_graphviz.cpp io/test_voxel_formats.cpp
-  io/test_mesh_io.cpp io/test_robot_model_json.cpp io/test_plan_json.cpp io/test_plan_view.cpp io/test_mesh_target.cpp io/test_voxel_mesh.cpp
+  io/test_mesh_io.cpp io/test_robot_model_json.cpp io/test_faults_json.cpp io/test_plan_json.cpp io/test_plan_view.cpp io/test_mesh_target.cpp io/test_voxel_mesh.cpp
   LIBS voxplan::io)
 target_compile_definitions(test_io PRIVATE VOXPLAN_CGAL_DATA="${VOXPLAN_CGAL_DATA}")
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)  # test_plan_view reads the view

@@ -25,6 +25,7 @@
 
 #include "voxplan/geometry/shape_analysis.hpp"
 #include "voxplan/graphs/build_order.hpp"
+#include "voxplan/io/faults_json.hpp"
 #include "voxplan/io/format_error.hpp"
 #include "voxplan/io/graphviz.hpp"
 #include "voxplan/io/order_json.hpp"
@@ -657,6 +658,8 @@ struct BuildOptions {
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
+  std::string faults_file;
+  bool fault_rate_given = false;
   ModelOption model;
 
   /// The order and claim-rule names, from the library's tables.
@@ -685,7 +688,11 @@ struct BuildOptions {
                       "back to a depot and it is placed again later (docs/robot-model.md, "
                       "\"Faults\")")
           ->capture_default_str()
-          ->check(CLI::Range(0.0, 0.9));
+          ->check(CLI::Range(0.0, 0.9))
+          ->each([this](const std::string&) { fault_rate_given = true; });
+      command.add_option("--faults", faults_file,
+                         "a faults file: placement_failure_rate and robot_stops (docs/formats.md, "
+                         "\"Faults JSON\"); --fault-rate and --stop add to it");
       command
           .add_option("--stop", stops,
                       "ROBOT@STEP: that robot stops for good at that step; its team takes no "
@@ -728,7 +735,12 @@ struct BuildOptions {
     o.claims = *planning::claim_rule_named(claims);
     o.seed = seed;
     o.depot_lead = depot_lead;
-    o.placement_failure_rate = fault_rate;
+    if (!faults_file.empty()) {
+      const io::FaultModel faults = io::read_fault_model(faults_file);
+      o.placement_failure_rate = faults.placement_failure_rate;
+      o.robot_stops = faults.robot_stops;
+    }
+    if (fault_rate_given || faults_file.empty()) o.placement_failure_rate = fault_rate;
     for (const std::string& text : stops) o.robot_stops.push_back(*parse_stop(text));
     o.limits.heuristic_weight = o.trip_limits.heuristic_weight = search_weight;
     o.model = model.read();

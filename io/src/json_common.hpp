@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -86,6 +87,17 @@ inline geometry::Cell cell(const Json& j, const std::string& path, const std::st
 }
 
 /// An array at `path`. @throws FormatError if not an array.
+/// Refuses members of `object` (at `path`) not in `known`: a typo would otherwise be ignored.
+inline void only(const Json& object, const std::string& path,
+                 std::initializer_list<const char*> known, const std::string& source) {
+  if (!object.is_object()) throw FormatError(source, path + " is not an object");
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) throw FormatError(source, "unknown field \"" + it.key() + "\" in " + path);
+  }
+}
+
 inline const Json& array(const Json& j, const std::string& path, const std::string& source) {
   if (!j.is_array()) throw FormatError(source, path + " is not an array");
   return j;

@@ -1,27 +1,11 @@
 #include "voxplan/io/robot_model_json.hpp"
 
-#include <initializer_list>
-
 #include "json_common.hpp"
 
 namespace voxplan::io {
 
-namespace {
-
 using detail::Json;
-
-// Refuses members of `object` (at `path`) not in `known`.
-void only(const Json& object, const std::string& path, std::initializer_list<const char*> known,
-          const std::string& source) {
-  if (!object.is_object()) throw FormatError(source, path + " is not an object");
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || it.key() == k;
-    if (!ok) throw FormatError(source, "unknown field \"" + it.key() + "\" in " + path);
-  }
-}
-
-}  // namespace
+using detail::only;
 
 void write_robot_model_json(std::ostream& out, const planning::RobotModel& model) {
   const Json doc = {{"timings",
@@ -42,16 +26,15 @@ planning::RobotModel parse_robot_model(const std::string& text, const std::strin
   planning::RobotModel model;
   if (const auto it = doc.find("timings"); it != doc.end()) {
     only(*it, "timings", {"move", "load", "handoff", "bolt"}, source);
-    for (auto [name, field] : {std::pair{"move", &model.timings.move},
-                               std::pair{"load", &model.timings.load},
-                               std::pair{"handoff", &model.timings.handoff},
-                               std::pair{"bolt", &model.timings.bolt}}) {
+    for (auto [name, field] :
+         {std::pair{"move", &model.timings.move}, std::pair{"load", &model.timings.load},
+          std::pair{"handoff", &model.timings.handoff}, std::pair{"bolt", &model.timings.bolt}}) {
       const auto f = it->find(name);
       if (f == it->end()) continue;
       const std::string path = std::string("timings.") + name;
       if (!f->is_number_integer() || f->get<std::int64_t>() < 0 || f->get<std::int64_t>() > 1000)
-        throw FormatError(source, path + " must be an integer in [0, 1000], not " +
-                                      detail::describe(*f));
+        throw FormatError(source,
+                          path + " must be an integer in [0, 1000], not " + detail::describe(*f));
       *field = f->get<int>();
     }
     if (model.timings.move != 1)
@@ -59,9 +42,9 @@ planning::RobotModel parse_robot_model(const std::string& text, const std::strin
   }
   if (const auto it = doc.find("soll_e"); it != doc.end()) {
     only(*it, "soll_e", {"flat", "convex", "concave"}, source);
-    for (auto [name, field] : {std::pair{"flat", &model.soll_e.flat},
-                               std::pair{"convex", &model.soll_e.convex},
-                               std::pair{"concave", &model.soll_e.concave}}) {
+    for (auto [name, field] :
+         {std::pair{"flat", &model.soll_e.flat}, std::pair{"convex", &model.soll_e.convex},
+          std::pair{"concave", &model.soll_e.concave}}) {
       const auto f = it->find(name);
       if (f == it->end()) continue;
       if (!f->is_boolean())
