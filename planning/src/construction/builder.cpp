@@ -169,6 +169,8 @@ class Builder {
   bool claim_next_in_order(std::size_t team, std::int64_t now, const ClaimList& list);
   std::optional<std::size_t> relax_one_claim(const std::vector<std::size_t>& idle,
                                              std::int64_t now);
+  std::optional<std::size_t> claim_in_another_list(const std::vector<std::size_t>& idle,
+                                                   std::int64_t now);
   std::optional<PlacementSite> find_site(const Cell& cell, const Team& team) const;
 
   // One placement, step by step (the steps of docs/robot-model.md).
@@ -430,6 +432,19 @@ void Builder::claim_every_voxel(std::int64_t from) {
           "every team has a stopped robot: " + std::to_string(cells_.size() - claimed_count_) +
               " voxels are left unbuilt",
           cells_.size() - claimed_count_);
+    if (free_at.empty() && !idle.empty()) {
+      // Every team has looked again and none can serve a voxel of its own node: one takes a
+      // ready voxel of another available node instead (the paper's order lets a team stay on a
+      // node whose next voxels no robot can reach yet, e.g. a column in a field of pits, until
+      // the neighbouring nodes grow).
+      if (const auto k = claim_in_another_list(idle, last)) {
+        free_at.emplace(teams_[*k].cargo.available, *k);
+        for (const std::size_t waiting : idle)
+          if (waiting != *k) free_at.emplace(pending_.top().t, waiting);
+        idle.clear();
+        continue;
+      }
+    }
     if (free_at.empty() && !holding_.empty()) {
       throw BuildStalled("robot " + std::to_string(holding_.front().first) +
                              " cannot carry the voxel it holds back to a depot: a stopped robot "
@@ -605,6 +620,24 @@ std::optional<std::size_t> Builder::relax_one_claim(const std::vector<std::size_
     if (list && claim_first_ready(k, now, *list)) {
       order_->claimed(k);
       ++relaxed_claims_;
+      return k;
+    }
+  }
+  return std::nullopt;
+}
+
+// The first idle team that can claim a ready voxel of another list of its order (another node of
+// G_C) claims it and moves there; nullopt if none can.
+std::optional<std::size_t> Builder::claim_in_another_list(const std::vector<std::size_t>& idle,
+                                                          std::int64_t now) {
+  ++epoch_;  // a fresh look: voxels undone earlier may be tried again
+  for (const std::size_t k : idle) {
+    if (retired_[k]) continue;
+    const std::vector<ClaimList> lists = order_->other_lists(k);
+    for (std::size_t i = 0; i < lists.size(); ++i) {
+      if (!claim_first_ready(k, now, lists[i])) continue;
+      order_->move_to(k, i);
+      order_->claimed(k);
       return k;
     }
   }

@@ -94,6 +94,26 @@ class PaperOrder final : public OrderPolicy {
   }
 
   void claimed(std::size_t team) override { --progress_[*node_of_team_[team]].unclaimed; }
+  std::vector<ClaimList> other_lists(std::size_t team) override {
+    others_.clear();
+    std::vector<ClaimList> lists;
+    for (graphs::NodeId v = 0; v < progress_.size(); ++v) {
+      if (progress_[v].unclaimed == 0 || progress_[v].complete || node_of_team_[team] == v)
+        continue;
+      bool ready = true;
+      for (auto [e, end] = boost::in_edges(v, order_.graph); e != end && ready; ++e)
+        ready = progress_[boost::source(*e, order_.graph)].complete;
+      if (!ready) continue;
+      others_.push_back(v);
+      lists.push_back({order_.graph[v].voxels, &first_unclaimed_in_node_[v]});
+    }
+    return lists;
+  }
+  void move_to(std::size_t team, std::size_t index) override {
+    retire(team);
+    node_of_team_[team] = others_[index];
+    ++progress_[others_[index]].teams;
+  }
   void retire(std::size_t team) override {
     if (std::optional<graphs::NodeId>& node = node_of_team_[team]) {
       --progress_[*node].teams;
@@ -121,6 +141,7 @@ class PaperOrder final : public OrderPolicy {
   std::vector<std::optional<graphs::NodeId>> node_of_team_;
   std::vector<std::size_t> first_unclaimed_in_node_, placed_in_node_, rank_in_node_;
   std::vector<graphs::NodeId> node_of_voxel_;
+  std::vector<graphs::NodeId> others_;  // the nodes of the last other_lists()
 };
 
 }  // namespace

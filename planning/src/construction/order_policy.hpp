@@ -46,6 +46,11 @@ class OrderPolicy {
   /// `voxel`, claimed before, may be claimed again (its bolt failed and it went back to the
   /// depot: docs/robot-model.md, "Faults"): it is offered again by claimable().
   virtual void unclaimed(geometry::VoxelId voxel) = 0;
+  /// Other lists team `team` could move to, for when it can serve none of its own and the build
+  /// would otherwise stall (the paper's order: the other nodes of G_C whose predecessors are
+  /// complete and that have unclaimed voxels); move_to(team, i) moves it to the i-th of them.
+  virtual std::vector<ClaimList> other_lists(std::size_t /*team*/) { return {}; }
+  virtual void move_to(std::size_t /*team*/, std::size_t /*index*/) {}
   /// Team `team` takes no more work (a robot of it stopped): it leaves its node.
   virtual void retire(std::size_t /*team*/) {}
   /// `voxel` became part of the structure.

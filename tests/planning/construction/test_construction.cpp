@@ -76,10 +76,11 @@ TEST(Construction, RandomConfigurationsBuildWithoutStalling) {
 }
 
 // Columns of voxels on a 6x6 footprint, heights[y][x] high: terrain, found to stall by stress runs.
-Scenario heightmap(const int (&heights)[6][6]) {
+template <int N>
+Scenario heightmap(const int (&heights)[N][N]) {
   std::vector<Cell> cells;
-  for (int y = 0; y < 6; ++y)
-    for (int x = 0; x < 6; ++x)
+  for (int y = 0; y < N; ++y)
+    for (int x = 0; x < N; ++x)
       for (int z = 1; z <= heights[y][x]; ++z) cells.push_back({x, y, z});
   return scenario_of("terrain", cells);
 }
@@ -96,6 +97,23 @@ TEST(Construction, ACraneInAPitDoesNotStallTheBuild) {
                                 {6, 0, 5, 2, 6, 3}});
   for (std::size_t teams = 1; teams <= 2; ++teams)
     expect_valid(s, build(s, teams, OrderKind::paper), std::to_string(teams) + " teams");
+}
+
+// The soak's terrain 1314 (scripts/soak.py, seed 2026): the column at (2, 2) stands among four
+// one-cell pits, so its second voxel can be swung in only from a pit, where no cargo robot can
+// reach the crane until the columns around grow. One team took that column's node of G_C after
+// the first layer and waited on it for ever: the build stalled with 109 voxels left, at every team
+// count. Now a team that can serve nothing of its node when the build would stall takes a ready
+// voxel of another available node.
+TEST(Construction, ATeamStuckOnAColumnAmongPitsTakesAnotherNode) {
+  const Scenario s = heightmap({{2, 6, 2, 1, 3, 6, 1},
+                                {4, 4, 0, 3, 4, 3, 0},
+                                {2, 0, 6, 0, 4, 2, 2},
+                                {1, 6, 0, 6, 6, 3, 2},
+                                {3, 1, 6, 6, 0, 3, 5},
+                                {6, 1, 4, 1, 6, 2, 2},
+                                {3, 6, 2, 6, 5, 2, 3}});
+  expect_valid(s, build(s, 1, OrderKind::paper), "1 team");
 }
 
 // Here the search said "no path at any time" to the hand-off while the quick reachability check
