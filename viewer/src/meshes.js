@@ -50,6 +50,36 @@ export function cuboctahedron(scale) {
   return new ConvexGeometry(points);
 }
 
+/// The cuboctahedron's triangles reordered by part: the two of the square on each cell face, in
+/// THREE.BoxGeometry's face order (+x, -x, +y, -y, +z, -z), then the eight corner triangles.
+function cuboctahedronByFace(scale) {
+  const hull = cuboctahedron(scale);
+  const g = hull.index ? hull.toNonIndexed() : hull;
+  const p = g.getAttribute('position').array, n = g.getAttribute('normal').array;
+  const order = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
+  const buckets = Array.from({ length: 7 }, () => []);
+  for (let t = 0; t < p.length / 9; ++t) {
+    // the face normal of triangle t (ConvexGeometry's normals are per face)
+    const nx = n[9 * t], ny = n[9 * t + 1], nz = n[9 * t + 2];
+    let k = order.findIndex(([x, y, z]) => x * nx + y * ny + z * nz > 0.99);
+    if (k < 0) k = 6;
+    buckets[k].push(t);
+  }
+  const position = [], normal = [];
+  for (const bucket of buckets) {
+    for (const t of bucket) {
+      for (let j = 0; j < 9; ++j) {
+        position.push(p[9 * t + j]);
+        normal.push(n[9 * t + j]);
+      }
+    }
+  }
+  const out = new THREE.BufferGeometry();
+  out.setAttribute('position', new THREE.Float32BufferAttribute(position, 3));
+  out.setAttribute('normal', new THREE.Float32BufferAttribute(normal, 3));
+  return out;
+}
+
 /// For voxel i (in the plan view's order) and face k, the index of the voxel beyond the face, or
 /// kNone, or kBase (under a voxel at z = 1).
 function faceNeighbours(cells, n) {
@@ -95,21 +125,25 @@ export class VoxelSurface {
     this.cells = cells;
     this.shape = shape;
     this.neighbours = faceNeighbours(cells, n);
-    const template = shape === 'cube' ? new THREE.BoxGeometry(1, 1, 1) : cuboctahedron(0.97);
+    const template = shape === 'cube' ? new THREE.BoxGeometry(1, 1, 1) : cuboctahedronByFace(1);
     const tp = template.getAttribute('position').array;
     const tn = template.getAttribute('normal').array;
     this.vertsPerVoxel = tp.length / 3;
-    // A part is what is shown or left out as one: a cube's face (4 vertices, two triangles) or a
-    // whole cuboctahedron (60 vertices, 20 triangles, not indexed).
+    // A part is what is shown or left out as one: a cube's face (4 vertices, two triangles), or of
+    // a cuboctahedron (not indexed) one square face, on a cell face (6 vertices), or its eight
+    // corner triangles together (24 vertices), seen through the gaps between voxels. Full size, so
+    // neighbours' squares meet: with the squares between placed voxels left out, a gap would show.
     if (shape === 'cube') {
       this.partsPerVoxel = 6;
       this.vertsPerPart = 4;
       const ti = template.index.array;
       this.partIndex = Array.from(ti.slice(0, 6));  // face 0; every face has the same pattern
     } else {
-      this.partsPerVoxel = 1;
-      this.vertsPerPart = this.vertsPerVoxel;
-      this.partIndex = Array.from({ length: this.vertsPerVoxel }, (_, i) => i);
+      this.partsPerVoxel = 7;
+      this.vertsPerPart = 1;  // parts differ in size: the buffers are sized and indexed by vertex
+      this.partIndex = [0];
+      this.partVerts = [6, 6, 6, 6, 6, 6, 24];
+      this.partStart = [0, 6, 12, 18, 24, 30, 36];
     }
     this.positions = new Float32Array(n * tp.length);
     for (let i = 0; i < n; ++i) {
@@ -138,7 +172,8 @@ export class VoxelSurface {
     if (parts <= this.capacity && this.capacity > 0) return;
     let capacity = Math.max(1024, this.capacity);
     while (capacity < parts) capacity *= 2;
-    capacity = Math.min(capacity, Math.max(1, this.n * this.partsPerVoxel));
+    const most = this.partVerts ? this.vertsPerVoxel : this.partsPerVoxel;  // parts or vertices
+    capacity = Math.min(capacity, Math.max(1, this.n * most));
     const verts = capacity * this.vertsPerPart, pattern = this.partIndex;
     const index = new Uint32Array(capacity * pattern.length);
     for (let p = 0; p < capacity; ++p)
@@ -166,15 +201,18 @@ export class VoxelSurface {
     for (let i = 0; i < placed; ++i) {
       if (per === 6) {
         for (let k = 0; k < 6; ++k) if (seen(nb[6 * i + k])) shown.push(6 * i + k);
-      } else {
+      } else {  // a cuboctahedron: its squares seen, and its corners if any square is
+        let any = false;
         for (let k = 0; k < 6; ++k) {
           if (seen(nb[6 * i + k])) {
-            shown.push(i);
-            break;
+            shown.push(7 * i + k);
+            any = true;
           }
         }
+        if (any) shown.push(7 * i + 6);
       }
     }
+    if (per === 7) return this.setPlacedParts(shown);
     const quads = per === 6 ? this.mergeRuns(shown) : null;
     const parts = quads ? quads.length / 2 : shown.length;
     this.reserve(parts);
@@ -196,6 +234,29 @@ export class VoxelSurface {
     }
     this.faces = parts * this.partIndex.length / 3;
     this.mesh.geometry.setDrawRange(0, parts * this.partIndex.length);
+  }
+
+  /// Draws the cuboctahedron parts `shown` (7 i + k: square k, or 6 for the corners), packed.
+  setPlacedParts(shown) {
+    let verts = 0;
+    for (const part of shown) verts += this.partVerts[part % 7];
+    this.reserve(verts);
+    const position = this.position.array, colour = this.colour.array;
+    let at = 0;
+    for (const part of shown) {
+      const i = Math.floor(part / 7), k = part % 7;
+      const from = (i * this.vertsPerVoxel + this.partStart[k]) * 3, length = this.partVerts[k] * 3;
+      position.set(this.positions.subarray(from, from + length), at);
+      colour.set(this.colours.subarray(from, from + length), at);
+      at += length;
+    }
+    for (const attribute of [this.position, this.colour]) {
+      attribute.clearUpdateRanges();
+      attribute.addUpdateRange(0, Math.max(1, at));
+      attribute.needsUpdate = true;
+    }
+    this.faces = verts / 3;
+    this.mesh.geometry.setDrawRange(0, verts);
   }
 
   /// Cube faces seen, merged into runs: faces of one direction in one row of one plane, next to
