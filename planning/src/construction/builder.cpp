@@ -452,9 +452,14 @@ void Builder::claim_every_voxel(std::int64_t from) {
                          cells_.size() - claimed_count_);
     }
     if (free_at.empty()) {
+      std::string first;  // the first few voxels left, to look at
+      std::size_t listed = 0;
+      for (VoxelId v = 0; v < cells_.size() && listed < 3; ++v)
+        if (!claimed_[v]) first += (listed++ ? ", " : ": ") + geometry::to_string(cells_[v]);
+      if (cells_.size() - claimed_count_ > listed) first += ", ...";
       throw BuildStalled("the build stalled with " +
                              std::to_string(cells_.size() - claimed_count_) +
-                             " voxels unclaimed: no team can place any of them",
+                             " voxels unclaimed: no team can place any of them" + first,
                          cells_.size() - claimed_count_);
     }
     const auto [now, k] = free_at.top();
