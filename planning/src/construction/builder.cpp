@@ -396,15 +396,20 @@ void Builder::claim_every_voxel(std::int64_t from) {
   std::vector<std::size_t> idle;  // teams waiting for a placement to be scheduled
   std::int64_t last = 0;          // the latest step a team was free at
   std::uint64_t fresh_look_epoch = std::numeric_limits<std::uint64_t>::max();
+  // Team k claimed a voxel: it is free again when its cargo robot is; the teams waiting for a
+  // change try again when the structure next changes.
+  auto claimed_by = [&](std::size_t k) {
+    free_at.emplace(teams_[k].cargo.available, k);
+    for (const std::size_t waiting : idle)
+      if (waiting != k) free_at.emplace(pending_.top().t, waiting);
+    idle.clear();
+  };
   while (claimed_count_ < cells_.size() || reopens_pending_ > 0 || !holding_.empty()) {
     if (free_at.empty() && options_.claims == ClaimRule::in_order) {
       // Strictly in order, every team waits for a next voxel nobody can serve, and nothing will
       // change: instead of stalling, one team takes a later ready voxel (relaxed_claims).
       if (const auto k = relax_one_claim(idle, last)) {
-        free_at.emplace(teams_[*k].cargo.available, *k);
-        for (const std::size_t waiting : idle)
-          if (waiting != *k) free_at.emplace(pending_.top().t, waiting);
-        idle.clear();
+        claimed_by(*k);
         continue;
       }
     }
@@ -438,10 +443,7 @@ void Builder::claim_every_voxel(std::int64_t from) {
       // node whose next voxels no robot can reach yet, e.g. a column in a field of pits, until
       // the neighbouring nodes grow).
       if (const auto k = claim_in_another_list(idle, last)) {
-        free_at.emplace(teams_[*k].cargo.available, *k);
-        for (const std::size_t waiting : idle)
-          if (waiting != *k) free_at.emplace(pending_.top().t, waiting);
-        idle.clear();
+        claimed_by(*k);
         continue;
       }
     }
@@ -505,9 +507,7 @@ void Builder::claim_every_voxel(std::int64_t from) {
     if (try_claim(k, now)) {
       budget_scale_ = 1;
       if (options_.progress) options_.progress(claimed_count_, cells_.size());
-      free_at.emplace(teams_[k].cargo.available, k);
-      for (const std::size_t waiting : idle) free_at.emplace(pending_.top().t, waiting);
-      idle.clear();
+      claimed_by(k);
       continue;
     }
     // Nothing to do now: the team's robots go home, out of everyone's way; teams waiting for a
