@@ -20,6 +20,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "voxplan/geometry/cgal/kernel.hpp"
 
@@ -212,9 +213,15 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
   const auto started = Clock::now();
   std::vector<Point> points;
   std::vector<Polygon> polygons;
-  if (!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false))) {
-    throw FormatError(path, "cannot read the mesh (garbled or truncated file?)");
+  bool read = false;
+  try {
+    read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+  } catch (const std::length_error&) {
+    // CGAL 5.5's PLY reader sizes a face by the count it reads: a signed count type (`list short
+    // int`) with a negative count asks std::vector for ~2^64 entries (found by the fuzzer).
+    throw FormatError(path, "a face's vertex count is negative or too large (garbled file?)");
   }
+  if (!read) throw FormatError(path, "cannot read the mesh (garbled or truncated file?)");
   MeshArrays arrays;
   arrays.vertices.reserve(points.size());
   for (const Point& p : points) arrays.vertices.push_back({p.x(), p.y(), p.z()});
