@@ -960,7 +960,7 @@ void Builder::stop_robot(const RobotStop& stop) {
   auto alive = [&](RobotId id) { return !stopped_[id]; };
 
   std::vector<std::int64_t> keep(plan_.robots.size(), t);  // each robot's plan stands up to this
-  struct Drop {  // events of this cell (and robot, for a robot's) after a step are given up
+  struct Drop {  // events of this type and cell after a step are given up
     PlanEvent::Type type;
     Cell cell;
     std::int64_t after;

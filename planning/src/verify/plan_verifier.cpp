@@ -327,28 +327,37 @@ class PlanChecker {
 
   // Loads, hand-offs and placements, in the order of the plan's events.
   PlanVerdict events() {
+    // The stops first: an action that needs a robot must be done before it stops, whichever
+    // event comes first in the list (a hand-off begun at t, its crane stopping at t + 1).
+    for (const PlanEvent& e : plan_.events) {
+      if (e.type != PlanEvent::stop) continue;
+      if (e.t < 0 || e.t >= steps_)
+        return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
+      const RobotTrajectory* r = robot_of(e.robot);
+      if (!r) return fault(PlanFault::event, e.t, {e.robot}, "a stop of no robot of the plan");
+      if (!stopped_at_.emplace(r->id, e.t).second)
+        return fault(PlanFault::event, e.t, {r->id}, "stops twice");
+      if (!still(*r, e.t, steps_ - 1))
+        return fault(PlanFault::move, e.t, {r->id}, "moves after it stopped");
+    }
     for (const PlanEvent& e : plan_.events) {
       if (e.t < 0 || e.t >= steps_)
         return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
+      if (e.type == PlanEvent::stop) continue;
       PlanVerdict verdict;
       if (e.is_team_event()) {
         verdict = placement(e);
       } else {
         const RobotTrajectory* r = robot_of(e.robot);
-        if (e.type == PlanEvent::stop && r) {
-          if (const PlanVerdict v = stop(e, *r); !v) return v;
-          continue;
-        }
         if (!r || r->kind != RobotKind::soll_e)
           return fault(PlanFault::load, e.t, {e.robot},
                        "a load, handoff or unload by a robot that is no SOLL-E");
-        if (const auto s = stopped_at_.find(e.robot); s != stopped_at_.end() && e.t > s->second)
+        if (!running(e.robot, e.t))
           return fault(PlanFault::event, e.t, {e.robot},
-                       "acts after it stopped at step " + std::to_string(s->second));
+                       "acts after it stopped at step " + std::to_string(stopped_at_[e.robot]));
         verdict = e.type == PlanEvent::load      ? load(e, *r)
                   : e.type == PlanEvent::handoff ? handoff(e, *r)
-                  : e.type == PlanEvent::unload  ? unload(e, *r)
-                                                 : stop(e, *r);
+                                                 : unload(e, *r);
       }
       if (!verdict) return verdict;
     }
@@ -402,8 +411,9 @@ class PlanChecker {
         }
         if (beside_cell && !crane) crane = r.id;
       }
+      // A bolter that stopped before the bolting ended bolts nothing: that bolting can only fail.
       if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
-          still(r, e.t - plan_.timings.bolt, e.t))
+          still(r, e.t - plan_.timings.bolt, e.t) && (failed || running(r.id, e.t)))
         bolter = bolter || beside(r.cells[static_cast<std::size_t>(e.t)], *e.cell);
     }
     if (!crane)
@@ -421,14 +431,11 @@ class PlanChecker {
     return {};
   }
 
-  // A stop: from its step on the robot keeps its pose to the end of the plan (and is exempt from
-  // ending at its endpoint).
-  PlanVerdict stop(const PlanEvent& e, const RobotTrajectory& r) {
-    if (stopped_at_.count(r.id)) return fault(PlanFault::event, e.t, {r.id}, "stops twice");
-    if (!still(r, e.t, steps_ - 1))
-      return fault(PlanFault::move, e.t, {r.id}, "moves after it stopped");
-    stopped_at_[r.id] = e.t;
-    return {};
+  // True if robot `id` has not stopped before step t (a stop: from its step on the robot keeps its
+  // pose to the end of the plan, does nothing, and need not end at its endpoint).
+  bool running(RobotId id, std::int64_t t) const {
+    const auto s = stopped_at_.find(id);
+    return s == stopped_at_.end() || t <= s->second;
   }
 
   // An unload, at a depot and holding still: a voxel a crane holds after its bolt failed, or one a
@@ -475,6 +482,8 @@ class PlanChecker {
       return fault(PlanFault::handoff, e.t, {e.robot}, "hands off a voxel it never loaded");
     if (!still(r, e.t, e.t + plan_.timings.handoff))
       return fault(PlanFault::handoff, e.t, {e.robot}, "moves while handing off");
+    if (!running(e.robot, e.t + plan_.timings.handoff))
+      return fault(PlanFault::handoff, e.t, {e.robot}, "stops before its hand-off is done");
     if (e.cell && (plan_.prebuilt || !r.team)) {
       bool next_to = false;
       for (const Cell& c : body(s)) {
@@ -494,6 +503,7 @@ class PlanChecker {
           continue;
         }
         if (!still(k, e.t, e.t + plan_.timings.handoff)) continue;
+        if (!running(k.id, e.t + plan_.timings.handoff)) continue;  // it stops before taking it
         for (const Cell& a : body(s))
           for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
             to_crane = to_crane || beside(a, b);

@@ -230,5 +230,44 @@ TEST(Faults, TheVerifierRefusesAStoppedRobotThatMovesOn) {
   EXPECT_EQ(v.fault, PlanFault::endpoint) << v.message;
 }
 
+// The verifier's stop rules on the last placement of a one-team build: a bolter that stops before
+// its bolting ends bolts nothing, a crane that stops before its hand-off ends takes nothing; either
+// stopping once its work is done is valid.
+TEST(Faults, AStoppedBolterBoltsNothingAndAStoppedCraneTakesNothing) {
+  const Scenario s =
+      make_scenario("small", geometry::Configuration(testing::box(0, 0, 1, 2, 2, 1)));
+  const ConstructionResult r = build(s, 1, 0, 1);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  auto last = [&](PlanEvent::Type type) {
+    return *std::find_if(r.plan.events.rbegin(), r.plan.events.rend(),
+                         [&](const PlanEvent& e) { return e.type == type; });
+  };
+  // Robot `id` stops at step t: it holds its pose from then on.
+  auto stopped = [&](RobotId id, std::int64_t t) {
+    Plan plan = r.plan;
+    RobotTrajectory& robot = plan.robots[id];
+    const auto at = static_cast<std::size_t>(t);
+    if (robot.kind == RobotKind::soll_e)
+      std::fill(robot.stances.begin() + static_cast<std::ptrdiff_t>(at), robot.stances.end(),
+                robot.stances[at]);
+    else
+      std::fill(robot.cells.begin() + static_cast<std::ptrdiff_t>(at), robot.cells.end(),
+                robot.cells[at]);
+    plan.events.push_back({t, PlanEvent::stop, id, std::nullopt, std::nullopt});
+    return plan;
+  };
+  const PlanEvent place = last(PlanEvent::place), handoff = last(PlanEvent::handoff);
+  EXPECT_TRUE(verify_plan(r.site, stopped(2, place.t))) << "stopped once the bolt is in";
+  PlanVerdict v = verify_plan(r.site, stopped(2, place.t - 1));
+  EXPECT_EQ(v.fault, PlanFault::placement) << v.message;
+  EXPECT_NE(v.message.find("without its bolter"), std::string::npos) << v.message;
+
+  EXPECT_TRUE(verify_plan(r.site, stopped(1, handoff.t + r.plan.timings.handoff)))
+      << "stopped once it holds the voxel (its grip holds it for the bolting)";
+  v = verify_plan(r.site, stopped(1, handoff.t));
+  EXPECT_EQ(v.fault, PlanFault::handoff) << v.message;
+  EXPECT_NE(v.message.find("no crane of its team"), std::string::npos) << v.message;
+}
+
 }  // namespace
 }  // namespace voxplan::planning
