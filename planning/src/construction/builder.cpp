@@ -1223,11 +1223,12 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
 }
 
 // Most searches need few expansions. One that needs more may be hopeless — robots parked for ever
-// (for now) can wall a goal off, and the search would wait in vain until its limit — so that is
-// checked then (a search of the pose graph without time), and the search goes on. The check is
-// O(poses of the structure), so it is not made before every search: more than 99 % of the searches
-// succeed within the quick budget, and a walled-in goal whose region is small is found exhausted
-// within it.
+// (for now) can wall a goal off, or the voxels a trip helps place can shut its way home, and the
+// search would wait in vain until its limit — so that is checked then (reachable_eventually: a
+// search of the pose graph without time, goal after goal), and the search goes on from where it
+// stopped (MultiLabelAStar::resume: no expansion is made twice). The check is O(poses of the
+// structure), so it is not made before every search: most searches succeed within the quick
+// budget, and a walled-in goal whose region is small is found exhausted within it.
 template <class Space, class Pose>
 Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
                           const Member<Pose>& robot, const MultiLabelRequest<Pose>& request) {
@@ -1239,17 +1240,18 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
   const LandmarkDistances<Space>* landmark = nullptr;
   if constexpr (std::is_same_v<Space, SolleSpace>) landmark = &from_depots_;
-  leg.path = multi_label_astar(space, request, table, robot.id, quick, landmark);
-  expansions_ += leg.path.expansions;
+  MultiLabelAStar<Space> astar(space, table, robot.id, thread_search_memory<Pose>(), landmark);
+  leg.path = astar.solve(request, quick);
   if (leg.path.status.code == PlannerStatus::expansion_limit &&
       limits.max_expansions > kQuickSearch) {
     if (!reachable_eventually(space, request, table, robot.id)) {
+      expansions_ += leg.path.expansions;
       leg.outcome = SearchOutcome::walled_in;
       return leg;
     }
-    leg.path = multi_label_astar(space, request, table, robot.id, limits, landmark);
-    expansions_ += leg.path.expansions;
+    leg.path = astar.resume(limits.max_expansions);
   }
+  expansions_ += leg.path.expansions;
   // No path through space and time (the search covers all of time): not with these reservations.
   leg.outcome = leg.path.status                ? SearchOutcome::solved
                 : leg.path.status.is_no_path() ? SearchOutcome::no_path

@@ -7,6 +7,7 @@
 
 #include "support/configurations.hpp"
 #include "voxplan/planning/search/multi_label_astar.hpp"
+#include "voxplan/planning/search/reachability.hpp"
 #include "voxplan/planning/search/robot_spaces.hpp"
 
 namespace voxplan::planning {
@@ -287,7 +288,7 @@ void check_against_step_by_step(const Space& space, const std::vector<typename S
   for (const Pose& p : poses) space.cells(p, cells);
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  int solved = 0, unsolved = 0;
+  int solved = 0, unsolved = 0, resumed = 0;
   for (int trial = 0; trial < 60; ++trial) {
     ReservationTable table;
     for (int r = 0; r < 40; ++r) {
@@ -322,6 +323,23 @@ void check_against_step_by_step(const Space& space, const std::vector<typename S
     const std::int64_t expected = earliest_arrival_step_by_step(space, request, table, 0, 200);
     ASSERT_NE(path.status.code, PlannerStatus::expansion_limit) << "trial " << trial;
     ASSERT_EQ(static_cast<bool>(path.status), expected >= 0) << "trial " << trial;
+    // Stopped early and resumed, the search is the one it would have been: the same outcome,
+    // path and expansions.
+    SearchMemory<Pose> memory;
+    MultiLabelAStar<Space> astar(space, table, 0, memory, landmark);
+    const std::size_t early = 1 + rng() % 40;
+    if (astar.solve(request, {early}).status.code == PlannerStatus::expansion_limit) {
+      ++resumed;
+      const auto rest = astar.resume(SearchLimits{}.max_expansions);
+      EXPECT_EQ(rest.status.code, path.status.code) << "trial " << trial;
+      EXPECT_EQ(rest.poses, path.poses) << "trial " << trial;
+      EXPECT_EQ(rest.goal_times, path.goal_times) << "trial " << trial;
+      EXPECT_EQ(rest.expansions, path.expansions) << "trial " << trial;
+    }
+    // The check without time never turns down a request that has a path.
+    if (!reachable_eventually(space, request, table, 0)) {
+      EXPECT_LT(expected, 0) << "trial " << trial;
+    }
     if (!path.status) {
       ++unsolved;
       continue;
@@ -336,6 +354,7 @@ void check_against_step_by_step(const Space& space, const std::vector<typename S
   // Both outcomes occur, so the comparison means something either way.
   EXPECT_GT(solved, 10);
   EXPECT_GT(unsolved, 0);
+  EXPECT_GT(resumed, 10);
 }
 
 TEST(MultiLabelAStar, SafeIntervalsArriveAsEarlyAsAStepByStepSearchCrawler) {

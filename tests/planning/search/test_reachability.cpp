@@ -48,6 +48,41 @@ TEST(CanLeave, AWalledInCellIsADeadEndAndALaterWallIsNot) {
   EXPECT_TRUE(can_leave(space, start, 0, Cell{9, 9, 9}, ReservationTable{}, kRobot, 3));
 }
 
+TEST(ReachableEventually, AGoalWhoseWayOnClosesBeforeTheRobotCanLeaveItIsUnreachable) {
+  // An MMIC-I in a 5-cell row on the base goes to the far end and back home. The far end's two
+  // neighbours (the row's cell beside it and the base under it) close for good at step 5 (voxels
+  // are placed, robots park): the far end is reached at step 4 at the earliest, so it can be left
+  // at step 5 at the earliest, too late -- though the far end and home each lie in the start's
+  // part at the depth they are reached, all the check without order looked at.
+  const Site site(testing::box(0, 0, 1, 5, 1, 1));
+  const CrawlerSpace space{site.structure};
+  const Cell home{0, 0, 1}, far{4, 0, 1};
+  MultiLabelRequest<Cell> request{home, 0, {{{far}, 0}}, home};
+  auto closing_at = [](std::int64_t step) {
+    ReservationTable table;
+    EXPECT_TRUE(table.reserve_from({3, 0, 1}, instant(step), kOther));
+    EXPECT_TRUE(table.reserve_from({4, 0, 0}, instant(step), kOther));
+    return table;
+  };
+  EXPECT_TRUE(reachable_eventually(space, request, ReservationTable{}, kRobot));
+  const ReservationTable at5 = closing_at(5), at6 = closing_at(6);
+  EXPECT_FALSE(reachable_eventually(space, request, at5, kRobot));
+  EXPECT_FALSE(multi_label_astar(space, request, at5, kRobot).status);
+  // Closing at step 6, there is time to leave (at step 5, into the row's cell beside it).
+  EXPECT_TRUE(reachable_eventually(space, request, at6, kRobot));
+  EXPECT_TRUE(multi_label_astar(space, request, at6, kRobot).status);
+  // A dwell or a not_before at the far end delays the way on: a dwell of one step is too long.
+  request.goals[0].dwell = 1;
+  EXPECT_FALSE(reachable_eventually(space, request, at6, kRobot));
+  EXPECT_FALSE(multi_label_astar(space, request, at6, kRobot).status);
+  request.goals[0].dwell = 0;
+  request.goals[0].not_before = 4;
+  EXPECT_TRUE(reachable_eventually(space, request, at6, kRobot));
+  request.goals[0].not_before = 5;
+  EXPECT_FALSE(reachable_eventually(space, request, at6, kRobot));
+  EXPECT_FALSE(multi_label_astar(space, request, at6, kRobot).status);
+}
+
 // Seeded: random permanent walls on a 4x4x2 block; from every cell, a dead end by can_leave (any
 // limit) has no path home for MLA* either, and with a limit above the block's size can_leave is
 // exactly "MLA* finds a path".

@@ -145,7 +145,7 @@ class MultiLabelAStar {
       : space_(space), table_(table), robot_(robot), memory_(memory), landmark_(landmark) {}
 
   /// Plans `request`: a path of minimum arrival time through its goals to its end, or the reason
-  /// there is none (`status`).
+  /// there is none (`status`). `request` must outlive the search if it is to be resumed.
   Path solve(const Request& request, const SearchLimits& limits = {}) {
     Path result;
     for (const auto& goal : request.goals) {
@@ -156,6 +156,7 @@ class MultiLabelAStar {
     }
     request_ = &request;
     weight_ = std::max(1.0, limits.heuristic_weight);
+    expansions_ = 0;
     prepare_heuristic();
     memory_.nodes.clear();
     memory_.slots.assign(std::size_t{1} << 12, -1);
@@ -170,32 +171,50 @@ class MultiLabelAStar {
       return result;
     }
     push(request.start, request.start_time, at_start.last, 0, -1);
+    return run(limits.max_expansions);
+  }
+
+  /// Goes on with a search that stopped at its expansion limit, up to `max_expansions` in all
+  /// (counting those already made), as if it had been given that limit from the start: the same
+  /// states in the same order, none expanded twice. Precondition: the last solve or resume of
+  /// this object returned `expansion_limit`, and neither the reservation table, the memory nor
+  /// the request changed since.
+  Path resume(std::size_t max_expansions) { return run(max_expansions); }
+
+ private:
+  using Node = detail::SearchNode<Pose>;
+  static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
+
+  /// Expands states until a path is found, the open list runs out, or `max_expansions` in all.
+  Path run(std::size_t max_expansions) {
+    Path result;
     while (!memory_.open.empty()) {
-      std::pop_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
-      const auto index = std::get<2>(memory_.open.back());
-      memory_.open.pop_back();
-      const Node node = memory_.nodes[static_cast<std::size_t>(index)];
-      if (slot_of(node.pose, node.end, node.label) != index) continue;  // an earlier arrival won
-      if (result.expansions >= limits.max_expansions) {
+      const auto index = std::get<2>(memory_.open.front());
+      const Node& top = memory_.nodes[static_cast<std::size_t>(index)];
+      const bool current = slot_of(top.pose, top.end, top.label) == index;
+      if (current && expansions_ >= max_expansions) {  // kept on the open list for a resume
         result.status.code = PlannerStatus::expansion_limit;
+        result.expansions = expansions_;
         return result;
       }
-      ++result.expansions;
+      std::pop_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
+      memory_.open.pop_back();
+      if (!current) continue;  // an earlier arrival won
+      const Node node = memory_.nodes[static_cast<std::size_t>(index)];
+      ++expansions_;
       if (node.label == goal_count() && node.end == kForever && is_end_pose(node.pose)) {
         rebuild_path(index, result);
         result.status.code = PlannerStatus::solved;
+        result.expansions = expansions_;
         return result;
       }
       dwell(node, index);
       move(node, index);
     }
     result.status.code = PlannerStatus::exhausted;
+    result.expansions = expansions_;
     return result;
   }
-
- private:
-  using Node = detail::SearchNode<Pose>;
-  static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
 
   /// A safe interval [first, last] of a pose: maximal ticks at which all its cells are free for the
   /// robot; kForever for "none" (first) and "never ends" (last).
@@ -394,8 +413,17 @@ class MultiLabelAStar {
   std::vector<Pose> next_;
   std::size_t mask_ = 0;
   std::size_t states_ = 0;
+  std::size_t expansions_ = 0;
   double weight_ = 1.0;
 };
+
+/// This thread's search memory for poses of type `Pose`, shared by the searches on this thread
+/// (which must therefore not nest).
+template <class Pose>
+SearchMemory<Pose>& thread_search_memory() {
+  thread_local SearchMemory<Pose> memory;
+  return memory;
+}
 
 /// Plans `request` for `robot` with MultiLabelAStar, with this thread's search memory for the
 /// pose type (so calls on one thread must not nest). See MultiLabelAStar for the contract and
@@ -405,8 +433,9 @@ MultiLabelPath<typename Space::Pose> multi_label_astar(
     const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
     const ReservationTable& table, RobotId robot, const SearchLimits& limits = {},
     const LandmarkDistances<Space>* landmark = nullptr) {
-  thread_local SearchMemory<typename Space::Pose> memory;
-  return MultiLabelAStar<Space>(space, table, robot, memory, landmark).solve(request, limits);
+  return MultiLabelAStar<Space>(space, table, robot, thread_search_memory<typename Space::Pose>(),
+                                landmark)
+      .solve(request, limits);
 }
 
 }  // namespace voxplan::planning

@@ -4,7 +4,10 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
+#include <map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "voxplan/planning/search/multi_label_astar.hpp"
@@ -27,55 +30,85 @@ bool open_at(const Space& space, const ReservationTable& table, RobotId robot,
 }
 }  // namespace detail
 
-/// True if `request` may be served: some pose of every goal and some pose to end at lie in the
-/// connected part of the start in the pose graph when every other pose with a cell that another
-/// robot holds for ever (an endpoint, a parked robot, a cell about to receive a voxel) from the
-/// earliest step the robot could get there is removed. Every other reservation ends, so a robot
-/// that waits long enough gets through; a cell that closes after that earliest step counts as open,
-/// so `true` can still mean "only in time", which the search decides.
-/// A breadth-first search from the start that stops once every set is met. O(poses visited).
+/// True if `request` may be served, in its order: some pose of the first goal lies in the connected
+/// part of the start in the pose graph when every pose with a cell that another robot holds for
+/// ever (an endpoint, a parked robot, a cell about to receive a voxel) from the earliest step the
+/// robot could get there is removed; some pose of the second goal lies in the part reached from the
+/// first goal's poses after their dwell, and so on to a pose to end at. Every other reservation
+/// ends, so a robot that waits long enough gets through; the earliest steps are lower bounds (the
+/// breadth-first depth, a goal's not_before, its dwell), so a cell that closes after them counts as
+/// open and `true` can still mean "only in time", which the search decides, but `false` proves that
+/// no path exists at any time: a trip whose way home is shut by the voxels it helps place is found
+/// without exhausting every safe interval. A breadth-first search in levels of time over (pose,
+/// goals done) that stops once an end pose is met. O(poses visited · (goals + 1)).
 template <PoseSpace Space>
 bool reachable_eventually(const Space& space,
                           const MultiLabelRequest<typename Space::Pose>& request,
                           const ReservationTable& table, RobotId robot) {
   using Pose = typename Space::Pose;
   std::vector<geometry::Cell> cells;
-  auto open = [&](const Pose& p, std::int64_t depth) {
-    return detail::open_at(space, table, robot, p, request.start_time + depth, cells);
+  auto open = [&](const Pose& p, std::int64_t step) {
+    return detail::open_at(space, table, robot, p, step, cells);
   };
   std::vector<const std::vector<Pose>*> sets;
   for (const auto& goal : request.goals) sets.push_back(&goal.poses);
   const std::vector<Pose> end{request.endpoint};
   sets.push_back(request.park.empty() ? &end : &request.park);
-  std::vector<char> met(sets.size(), 0);
-  std::size_t left = sets.size();
-  auto visit = [&](const Pose& p) {
-    for (std::size_t i = 0; i < sets.size(); ++i) {
-      if (!met[i] && std::find(sets[i]->begin(), sets[i]->end(), p) != sets[i]->end()) {
-        met[i] = 1;
-        --left;
-      }
+  const std::size_t last = sets.size() - 1;
+  auto in = [&](const Pose& p, std::size_t stage) {
+    return std::find(sets[stage]->begin(), sets[stage]->end(), p) != sets[stage]->end();
+  };
+  // seen[stage]: poses reached with `stage` goals done. Entering a stage's goal set starts its
+  // dwell; the next stage starts there once the dwell is over (`later`, by step).
+  std::vector<std::unordered_set<Pose, typename Space::PoseHash>> seen(sets.size());
+  std::vector<std::pair<Pose, std::size_t>> current, next;
+  std::multimap<std::int64_t, std::pair<Pose, std::size_t>> later;
+  // Reaches p with `stage` goals done at `step` (into `next`); true once the request is served.
+  auto arrive = [&](const Pose& p, std::size_t stage, std::int64_t step) {
+    if (!seen[stage].insert(p).second) return false;
+    if (stage == last && in(p, last)) return true;
+    next.emplace_back(p, stage);
+    if (stage < last && in(p, stage)) {
+      const auto& goal = request.goals[stage];
+      const std::int64_t done = std::max(step, goal.not_before) + goal.dwell;
+      if (open(p, done)) later.emplace(done, std::pair{p, stage + 1});
     }
+    return false;
+  };
+  // Dwells over by `step` start their next stage there.
+  auto join = [&](std::int64_t step) {
+    while (!later.empty() && later.begin()->first <= step) {
+      const auto [p, stage] = later.begin()->second;
+      later.erase(later.begin());
+      if (arrive(p, stage, step)) return true;
+    }
+    return false;
   };
   // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
-  std::unordered_set<Pose, typename Space::PoseHash> seen;
-  std::vector<Pose> frontier{request.start}, next, around;
-  seen.insert(request.start);
-  visit(request.start);
-  for (std::int64_t depth = 1; left > 0 && !frontier.empty(); ++depth) {
+  std::int64_t step = request.start_time;
+  if (arrive(request.start, 0, step) || join(step)) return true;
+  std::vector<Pose> around;
+  for (;;) {
+    current.swap(next);
     next.clear();
-    for (const Pose& p : frontier) {
+    if (current.empty()) {  // nothing moves on until the next dwell is over
+      if (later.empty()) return false;
+      step = std::max(step, later.begin()->first);
+      if (join(step)) return true;
+      continue;
+    }
+    ++step;
+    if (join(step)) return true;
+    for (const auto& [p, stage] : current) {
       around.clear();
       space.neighbours(p, around);
       for (const Pose& q : around) {
-        if (!seen.insert(q).second || !open(q, depth)) continue;
-        visit(q);
-        next.push_back(q);
+        if (seen[stage].count(q) || !open(q, step)) continue;
+        if (arrive(q, stage, step)) return true;
       }
     }
-    frontier.swap(next);
+    if (join(step)) return true;  // dwells that began and ended at this step
   }
-  return left == 0;
 }
 
 /// False if a robot at `from` from step `t` on is walled into a region of fewer than `limit` poses
