@@ -54,15 +54,33 @@ class SliceOrderer {
     return w != kNoVoxel && built_before_[slices_.slice_of[w]] == s;
   }
 
+  // True if the cell that holds v up (or from above) is the base or has a face-neighbour in its
+  // own layer: not the top of a one-voxel pedestal, where the robots have least to stand on.
+  bool is_braced(VoxelId v, Direction support) const {
+    if (support == Direction::minus_z && configuration_.cell(v).z == 1) return true;
+    const VoxelId w = configuration_.neighbour(v, support);
+    for (const Direction d :
+         {Direction::plus_x, Direction::minus_x, Direction::plus_y, Direction::minus_y}) {
+      if (configuration_.neighbour(w, d) != kNoVoxel) return true;
+    }
+    return false;
+  }
+
+  // The seed: the first voxel in (y, x) held by a built cell that is braced (is_braced), else the
+  // first held at all.
   VoxelId choose_seed(SliceId s, const std::vector<VoxelId>& voxels) const {
     std::vector<Cell> sandwiched;
-    VoxelId seed = kNoVoxel;
+    VoxelId seed = kNoVoxel, braced = kNoVoxel;
     for (const VoxelId v : voxels) {
       const bool below = is_built_beside(v, s, Direction::minus_z);
       const bool above = is_built_beside(v, s, Direction::plus_z);
       if (below && above) sandwiched.push_back(configuration_.cell(v));
       if ((below || above) && seed == kNoVoxel) seed = v;
+      if (braced == kNoVoxel && (below || above) &&
+          is_braced(v, below ? Direction::minus_z : Direction::plus_z))
+        braced = v;
     }
+    if (braced != kNoVoxel) seed = braced;
     if (!sandwiched.empty()) {
       throw UnbuildableConfiguration(
           "no valid order: voxels would have to go between two built cells along z", sandwiched);

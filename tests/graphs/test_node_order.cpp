@@ -57,6 +57,25 @@ TEST(NodeOrder, MushroomCapGrowsFromItsStem) {
   for (const Cell& cap : box(0, 0, 3, 5, 5, 1)) EXPECT_LE(centre, test::position_of(c, b, cap));
 }
 
+TEST(NodeOrder, ALayerIsSeededAtABracedVoxelRatherThanOnAPedestal) {
+  // A row at z = 3 held by a one-voxel pedestal at x = 0 (its holding cell (0, 0, 2) has no
+  // neighbour in its layer) and by a braced pair at x = 2, 3: the row starts at x = 2, though
+  // x = 0 is lower in (y, x), and grows from there.
+  Configuration c;
+  std::vector<Cell> cells = box(0, 0, 3, 4, 1, 1);
+  cells = join(cells, {{0, 0, 1}, {0, 0, 2}});
+  cells = join(cells, box(2, 0, 1, 2, 1, 2));
+  const BuildOrder b = build(cells, c);
+  const std::size_t seed = test::position_of(c, b, {2, 0, 3});
+  for (const Cell& row : box(0, 0, 3, 4, 1, 1)) EXPECT_LE(seed, test::position_of(c, b, row));
+  EXPECT_LT(test::position_of(c, b, {1, 0, 3}), test::position_of(c, b, {0, 0, 3}));
+  // With no braced holder, the lowest held voxel seeds the layer, as before.
+  Configuration alone;
+  const BuildOrder pedestal = build(join(box(0, 0, 3, 3, 1, 1), {{0, 0, 1}, {0, 0, 2}}), alone);
+  EXPECT_LT(test::position_of(alone, pedestal, {0, 0, 3}),
+            test::position_of(alone, pedestal, {1, 0, 3}));
+}
+
 TEST(NodeOrder, RepairsARowThatTheBfsReachesFromBothEnds) {
   // A ring layer held by one post under the middle of its front side: the BFS from the post
   // reaches the back side from both ends, and (2, 2, 2) would close a unit-wide gap.

@@ -116,6 +116,27 @@ TEST(Construction, ATeamStuckOnAColumnAmongPitsTakesAnotherNode) {
   expect_valid(s, build(s, 1, OrderKind::paper), "1 team");
 }
 
+// The soak's target 7357 (a random growth with overhangs, 79 voxels): its layer z = 5 was seeded
+// at its lowest voxel in (y, x), (4, 1, 5), the top of a one-voxel pedestal that no crane stance
+// can serve, and every other voxel of the layer waited for it: the build stalled with 12 voxels
+// unclaimed at every team count. Layers are now seeded at a braced voxel (docs/algorithms.md).
+TEST(Construction, ALayerIsNotSeededOnAOneVoxelPedestal) {
+  const Scenario s = scenario_of(
+      "soak7357",
+      {{0, 1, 3}, {0, 2, 3}, {0, 3, 2}, {0, 3, 3}, {0, 4, 2}, {0, 4, 3}, {0, 5, 2}, {0, 5, 3},
+       {0, 5, 4}, {1, 1, 3}, {1, 2, 3}, {1, 3, 1}, {1, 3, 2}, {1, 3, 3}, {1, 3, 4}, {1, 3, 5},
+       {1, 4, 1}, {1, 4, 2}, {1, 4, 3}, {1, 4, 4}, {1, 5, 3}, {1, 5, 4}, {1, 6, 3}, {2, 1, 2},
+       {2, 1, 3}, {2, 1, 4}, {2, 2, 2}, {2, 2, 3}, {2, 2, 4}, {2, 2, 5}, {2, 3, 1}, {2, 3, 2},
+       {2, 3, 3}, {2, 3, 4}, {2, 3, 5}, {2, 4, 2}, {2, 4, 3}, {2, 4, 4}, {2, 5, 4}, {3, 1, 3},
+       {3, 2, 1}, {3, 2, 2}, {3, 2, 3}, {3, 2, 4}, {3, 3, 1}, {3, 3, 2}, {3, 3, 3}, {3, 3, 4},
+       {3, 3, 5}, {3, 4, 2}, {3, 4, 3}, {3, 4, 4}, {3, 4, 5}, {3, 4, 6}, {3, 5, 6}, {4, 0, 3},
+       {4, 1, 3}, {4, 1, 4}, {4, 1, 5}, {4, 2, 2}, {4, 2, 3}, {4, 2, 5}, {4, 2, 6}, {4, 3, 1},
+       {4, 3, 2}, {4, 3, 3}, {4, 3, 4}, {4, 3, 5}, {4, 4, 2}, {4, 4, 3}, {4, 4, 5}, {4, 5, 2},
+       {5, 1, 3}, {5, 3, 2}, {5, 3, 3}, {5, 4, 2}, {5, 4, 3}, {5, 5, 2}, {5, 6, 2}});
+  expect_valid(s, build(s, 1, OrderKind::paper), "1 team");
+  expect_valid(s, build(s, 10, OrderKind::paper), "10 teams");
+}
+
 // Here the search said "no path at any time" to the hand-off while the quick reachability check
 // (which ignores that the cargo robot goes by the depot first) said "reachable", and the crane
 // was not moved: six teams stalled. The search's own verdict now counts.

@@ -13,7 +13,10 @@ namespace voxplan::graphs {
 ///
 /// A node is built slice by slice along its chain. In each slice:
 ///  1. the voxels touching an already built cell vertically — the previous slice, a predecessor
-///     node, or the base — are the possible seeds; the seed is the lowest in (y, x);
+///     node, or the base — are the possible seeds; the seed is the lowest in (y, x) whose
+///     holding cell is the base or has a face-neighbour in its own layer (not the top of a
+///     one-voxel pedestal, where the robots would have nothing to stand on to place it: every
+///     other voxel of the slice waits for the seed), else the lowest;
 ///  2. a BFS from the seed over the slice (4-connectivity) orients every in-layer adjacency from
 ///     the nearer voxel to the farther one (the grid is bipartite, so no ties): the graph G_v;
 ///  3. repair (§III.B): a voxel with incoming edges from both sides along x or y is a violator.
