@@ -117,5 +117,44 @@ TEST(CanLeave, AgreesWithTheSearchOnRandomWalls) {
   EXPECT_GT(dead_ends, 0);  // the test saw some
 }
 
+// Seeded: cells of a 4x4x2 block closing for good at random steps (voxels placed, robots parking)
+// and requests through one or two goals with dwells and not_before. With closures for good only,
+// waiting never opens a way, so the check without time is exact: it refuses a request exactly when
+// MLA* finds no path at any time.
+TEST(ReachableEventually, IsExactWhenEveryReservationIsForGood) {
+  const Site site(testing::box(0, 0, 1, 4, 4, 2));
+  const CrawlerSpace space{site.structure};
+  const std::vector<Cell> cells(site.scenario.target.cells().begin(),
+                                site.scenario.target.cells().end());
+  std::mt19937 rng(12);
+  int no_path = 0;
+  const int rounds = 400;
+  for (int round = 0; round < rounds; ++round) {
+    ReservationTable table;
+    MultiLabelRequest<Cell> request;
+    request.start = cells[rng() % cells.size()];
+    request.endpoint = cells[rng() % cells.size()];
+    for (const Cell& c : cells) {
+      if (c != request.start && c != request.endpoint && rng() % 4 == 0) {
+        ASSERT_TRUE(table.reserve_from(c, instant(static_cast<std::int64_t>(rng() % 10)), kOther));
+      }
+    }
+    const auto goals = 1 + rng() % 2;
+    for (std::size_t g = 0; g < goals; ++g) {
+      MultiLabelRequest<Cell>::Goal goal;
+      goal.poses.push_back(cells[rng() % cells.size()]);
+      goal.dwell = static_cast<int>(rng() % 3);
+      if (rng() % 2) goal.not_before = static_cast<std::int64_t>(rng() % 8);
+      request.goals.push_back(goal);
+    }
+    const bool path = static_cast<bool>(multi_label_astar(space, request, table, kRobot).status);
+    no_path += !path;
+    EXPECT_EQ(reachable_eventually(space, request, table, kRobot), path) << "round " << round;
+  }
+  // Both answers occur often, so the agreement means something either way.
+  EXPECT_GT(no_path, rounds / 10);
+  EXPECT_GT(rounds - no_path, rounds / 10);
+}
+
 }  // namespace
 }  // namespace voxplan::planning
