@@ -182,10 +182,13 @@ TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) 
     const int team = static_cast<int>(stop.robot / 3);
     const std::int64_t in_hand = stop.t + r.plan.timings.handoff + r.plan.timings.bolt;
     for (const PlanEvent& e : r.plan.events) {
-      if (e.is_team_event() && e.team == team) EXPECT_LE(e.t, in_hand) << what;
+      if (e.is_team_event() && e.team == team) {
+        EXPECT_LE(e.t, in_hand) << what;
+      }
       if (!e.is_team_event() && e.robot / 3 == stop.robot / 3 && e.type != PlanEvent::unload &&
-          e.type != PlanEvent::stop)
+          e.type != PlanEvent::stop) {
         EXPECT_LE(e.t, stop.t) << what << ": its team loads or hands off no more";
+      }
     }
     const RobotTrajectory& stopped = r.plan.robots[stop.robot];
     EXPECT_EQ(stopped.steps(), static_cast<std::size_t>(r.plan.makespan) + 1);

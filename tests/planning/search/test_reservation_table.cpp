@@ -48,7 +48,7 @@ TEST(ReservationTable, RunsAnswerAsTicksWouldRandomized) {
       const int c = static_cast<int>(rng() % 2);
       const auto owner = static_cast<RobotId>(rng() % 3);
       const Tick t = static_cast<Tick>(rng() % kHorizon);
-      const unsigned kind = rng() % 10;
+      const auto kind = static_cast<unsigned>(rng() % 10);
       if (kind < 6) {
         const std::optional<RobotId> h = holder(c, t);
         EXPECT_EQ(table.reserve(cells[c], t, owner), !h || *h == owner);
