@@ -340,6 +340,13 @@ LoadedMesh load_mesh(MeshArrays arrays, const MeshReadOptions& options, const st
       throw FormatError(
           path, "not closed after removing degenerate faces: " + count_of(border, "border edge"));
     }
+    // Removing degenerate faces can leave a halfedge structure that is not a valid mesh, on which
+    // CGAL's orientation repair reads past its arrays (SIGSEGV in volume_connected_components,
+    // found by fuzz/mesh_obj).
+    if (!CGAL::is_valid_polygon_mesh(mesh)) {
+      throw FormatError(path,
+                        "the faces left after removing degenerate faces do not form a valid mesh");
+    }
   }
   if (PMP::does_self_intersect(mesh)) throw MeshDefect(path, "self-intersecting", false);
   if (options.repair && !PMP::is_outward_oriented(mesh)) {
