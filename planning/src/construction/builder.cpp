@@ -1242,18 +1242,16 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   if constexpr (std::is_same_v<Space, SolleSpace>) landmark = &from_depots_;
   MultiLabelAStar<Space> astar(space, table, robot.id, thread_search_memory<Pose>(), landmark);
   leg.path = astar.solve(request, quick);
+  bool walled_in = false;
   if (leg.path.status.code == PlannerStatus::expansion_limit &&
       limits.max_expansions > kQuickSearch) {
-    if (!reachable_eventually(space, request, table, robot.id)) {
-      expansions_ += leg.path.expansions;
-      leg.outcome = SearchOutcome::walled_in;
-      return leg;
-    }
-    leg.path = astar.resume(limits.max_expansions);
+    walled_in = !reachable_eventually(space, request, table, robot.id);
+    if (!walled_in) leg.path = astar.resume(limits.max_expansions);
   }
   expansions_ += leg.path.expansions;
   // No path through space and time (the search covers all of time): not with these reservations.
-  leg.outcome = leg.path.status                ? SearchOutcome::solved
+  leg.outcome = walled_in                      ? SearchOutcome::walled_in
+                : leg.path.status              ? SearchOutcome::solved
                 : leg.path.status.is_no_path() ? SearchOutcome::no_path
                                                : SearchOutcome::out_of_budget;
   return leg;

@@ -327,12 +327,13 @@ class PlanChecker {
 
   // Loads, hand-offs and placements, in the order of the plan's events.
   PlanVerdict events() {
-    // The stops first: an action that needs a robot must be done before it stops, whichever
-    // event comes first in the list (a hand-off begun at t, its crane stopping at t + 1).
+    // Every event's step, and the stops, first: an action that needs a robot must be done before
+    // it stops, whichever event comes first in the list (a hand-off begun at t, its crane stopping
+    // at t + 1).
     for (const PlanEvent& e : plan_.events) {
-      if (e.type != PlanEvent::stop) continue;
       if (e.t < 0 || e.t >= steps_)
         return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
+      if (e.type != PlanEvent::stop) continue;
       const RobotTrajectory* r = robot_of(e.robot);
       if (!r) return fault(PlanFault::event, e.t, {e.robot}, "a stop of no robot of the plan");
       if (!stopped_at_.emplace(r->id, e.t).second)
@@ -341,8 +342,6 @@ class PlanChecker {
         return fault(PlanFault::move, e.t, {r->id}, "moves after it stopped");
     }
     for (const PlanEvent& e : plan_.events) {
-      if (e.t < 0 || e.t >= steps_)
-        return fault(PlanFault::event, e.t, {}, "an event outside the plan's steps");
       if (e.type == PlanEvent::stop) continue;
       PlanVerdict verdict;
       if (e.is_team_event()) {
