@@ -17,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -50,6 +51,90 @@ std::string count_of(std::size_t n, const std::string& one, const std::string& m
 }
 std::string count_of(std::size_t n, const std::string& one) { return count_of(n, one, one + "s"); }
 
+/// Skips what CGAL 5.5's `skip_comment_OFF` skips before every item of an OFF file: white space,
+/// line breaks included, and lines from a `#` on.
+void skip_off_comments(std::istream& in) {
+  char c;
+  while (in >> c && c == '#') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if (in) in.putback(c);
+}
+
+/// Checks an ASCII OFF file the way CGAL 5.5's `File_header_OFF` and `File_scanner_OFF` read it:
+/// the keyword, then the counts as whitespace-separated integers (a dimension first for `nOFF`,
+/// the edge count last for OFF but not SKEL), then one item per vertex and per face, each item
+/// being the rest of a line after `skip_off_comments` (so an item can start on the counts' own
+/// line: found by fuzz/mesh_off, a face there with a count of 10^26). A face's numbers are read
+/// as CGAL reads them, into doubles later converted to unsigned indices, and each conversion that
+/// would be undefined behaviour inside the reader is refused here. Returns without a verdict where
+/// the file is not one the reader would go on with.
+template <class TooMany>
+void check_off_items(const std::string& path, std::istream& in, const TooMany& too_many) {
+  char c;
+  while (in >> c && c == '#') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if (!in) return;
+  std::string keyword(1, c);
+  while (in.get(c) && std::isalnum(static_cast<unsigned char>(c))) keyword += c;
+  const bool skel = keyword.size() >= 4 && keyword.compare(keyword.size() - 4, 4, "SKEL") == 0;
+  const bool off = keyword.size() >= 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0;
+  if (!off && !skel) return;               // the reader refuses it
+  const std::size_t suffix = off ? 3 : 4;  // "nOFF", "nSKEL": a dimension before the counts
+  const bool dimensional = keyword.size() > suffix && keyword[keyword.size() - suffix - 1] == 'n';
+  skip_off_comments(in);
+  if (in.peek() != EOF && !std::isdigit(in.peek())) {
+    std::string word;
+    while (in.get(c) && std::isalnum(static_cast<unsigned char>(c))) word += c;
+    // CGAL 5.5 reads a binary OFF's counts without checking them (an int overflow inside its
+    // header parser, found by fuzz/mesh_off); the format is rare outside geomview.
+    if (word == "BINARY")
+      throw FormatError(path, "binary OFF is not supported: write ASCII OFF, or STL, PLY or OBJ");
+    return;  // the reader refuses it
+  }
+  std::vector<long long> counts;
+  for (int k = 0; k < (dimensional ? 1 : 0) + (off ? 3 : 2); ++k) {
+    long long n = 0;
+    if (!(in >> n)) return;  // the reader refuses it
+    if (n < 0)
+      throw FormatError(path, "the header has a negative count (" + std::to_string(n) + ")");
+    counts.push_back(n);
+  }
+  if (dimensional) counts.erase(counts.begin());
+  const auto vertices = static_cast<unsigned long long>(counts[0]);
+  const auto faces = static_cast<unsigned long long>(counts[1]);
+  too_many("vertices", vertices, 6);  // "0 0 0\n" at the least
+  too_many("faces", faces, 8);        // "3 0 1 2\n"
+  std::string item;
+  auto next_item = [&] {
+    skip_off_comments(in);
+    if (!std::getline(in, item)) return false;
+    item = item.substr(0, item.find('#'));
+    return true;
+  };
+  for (unsigned long long v = 0; v < vertices; ++v)
+    if (!next_item()) return;  // truncated: the reader reports it
+  for (unsigned long long f = 0; f < faces; ++f) {
+    if (!next_item()) return;
+    std::istringstream numbers(item);
+    std::vector<double> values;
+    for (double x; numbers >> x;) values.push_back(x);
+    if (values.empty()) return;  // the reader stops here
+    auto refuse = [&](const std::string& what, double x) {
+      std::ostringstream number;
+      number << x;
+      throw FormatError(path, "face " + std::to_string(f) + " " + what + " " + number.str());
+    };
+    if (!(values[0] >= 0 && values[0] < 1e9)) refuse("has a vertex count of", values[0]);
+    // CGAL reserves the whole count before it reads the indices (a face line "222222227" had it
+    // allocate 1.7 GB; found by fuzz/mesh_off).
+    if (values[0] > static_cast<double>(values.size() - 1))
+      refuse("lists fewer vertices than its count of", values[0]);
+    const auto n = static_cast<std::size_t>(values[0]);
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (!(values[k] >= 0 && values[k] < static_cast<double>(vertices)))
+        refuse("refers to a vertex that does not exist:", values[k]);
+    }
+  }
+}
+
 /// Checks what CGAL 5.5's readers take on trust in an OFF or PLY header, before they run: counts
 /// that promise more than the file can hold (a 30-byte OFF asking for 9·10^8 vertices had the
 /// reader allocate 21 GB), and PLY headers its reader crashes on (a property before any element,
@@ -69,65 +154,7 @@ void check_header(const std::string& path) {
                                   ", more than its " + std::to_string(size) + " bytes can hold");
   };
   if (ext == ".off") {
-    std::string word;
-    std::vector<unsigned long long> counts;
-    while (counts.size() < 2 && in >> word) {
-      if (word[0] == '#') {
-        std::getline(in, word);
-        continue;
-      }
-      // CGAL 5.5 reads a binary OFF's counts without checking them (an int overflow inside its
-      // header parser, found by fuzz/mesh_off); the format is rare outside geomview.
-      if (word.find("BINARY") != std::string::npos)
-        throw FormatError(path, "binary OFF is not supported: write ASCII OFF, or STL, PLY or OBJ");
-      if (word.find("OFF") != std::string::npos) continue;
-      try {
-        counts.push_back(std::stoull(word));
-      } catch (const std::exception&) {
-        return;  // not a header this check understands: the reader decides
-      }
-    }
-    if (counts.size() < 2) return;
-    too_many("vertices", counts[0], 6);  // "0 0 0\n" at the least
-    too_many("faces", counts[1], 8);     // "3 0 1 2\n"
-    // Face indices: CGAL converts each to an unsigned index as it reads it, so a negative one is
-    // undefined behaviour inside the reader (found by fuzz/mesh_off). One face per line, its
-    // vertex count first; comments and blank lines skipped.
-    std::string text;
-    std::getline(in, text);  // the rest of the counts' line
-    auto next_line = [&](std::string& out) {
-      while (std::getline(in, out)) {
-        const auto first = out.find_first_not_of(" \t\r");
-        if (first != std::string::npos && out[first] != '#') return true;
-      }
-      return false;
-    };
-    for (unsigned long long v = 0; v < counts[0]; ++v)
-      if (!next_line(text)) return;  // truncated: the reader reports it
-    for (unsigned long long f = 0; f < counts[1]; ++f) {
-      if (!next_line(text)) return;
-      // As CGAL 5.5's scanner reads a face: the numbers on its line, the vertex count first,
-      // each converted to an unsigned index (a negative one is undefined behaviour there).
-      std::istringstream numbers(text);
-      std::vector<double> values;
-      for (double x; numbers >> x;) values.push_back(x);
-      if (values.empty()) continue;
-      auto refuse = [&](const std::string& what, double x) {
-        std::ostringstream number;
-        number << x;
-        throw FormatError(path, "face " + std::to_string(f) + " " + what + " " + number.str());
-      };
-      if (!(values[0] >= 0 && values[0] < 1e9)) refuse("has a vertex count of", values[0]);
-      // CGAL reserves the whole count before it reads the indices (a face line "222222227" had it
-      // allocate 1.7 GB; found by fuzz/mesh_off).
-      if (values[0] > static_cast<double>(values.size() - 1))
-        refuse("lists fewer vertices than its count of", values[0]);
-      const auto n = static_cast<std::size_t>(values[0]);
-      for (std::size_t k = 1; k <= n; ++k) {
-        if (!(values[k] >= 0 && values[k] < static_cast<double>(counts[0])))
-          refuse("refers to a vertex that does not exist:", values[k]);
-      }
-    }
+    check_off_items(path, in, too_many);
     return;
   }
   std::string line;
