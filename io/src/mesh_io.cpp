@@ -51,99 +51,145 @@ std::string count_of(std::size_t n, const std::string& one, const std::string& m
 }
 std::string count_of(std::size_t n, const std::string& one) { return count_of(n, one, one + "s"); }
 
-/// Skips what CGAL 5.5's `skip_comment_OFF` skips before every item of an OFF file: white space,
-/// line breaks included, and lines from a `#` on.
+/// The file name's extension, in lower case (".off").
+std::string extension_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+/// Skips what comes before every item of an OFF file: white space, line breaks included, and lines
+/// from a `#` on (as CGAL 5.5's `skip_comment_OFF`).
 void skip_off_comments(std::istream& in) {
   char c;
   while (in >> c && c == '#') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
   if (in) in.putback(c);
 }
 
-/// Checks an ASCII OFF file the way CGAL 5.5's `File_header_OFF` and `File_scanner_OFF` read it:
-/// the keyword, then the counts as whitespace-separated integers (a dimension first for `nOFF`,
-/// the edge count last for OFF but not SKEL), then one item per vertex and per face, each item
-/// being the rest of a line after `skip_off_comments` (so an item can start on the counts' own
-/// line: found by fuzz/mesh_off, a face there with a count of 10^26). A face's numbers are read
-/// as CGAL reads them, into doubles later converted to unsigned indices, and each conversion that
-/// would be undefined behaviour inside the reader is refused here. Returns without a verdict where
-/// the file is not one the reader would go on with.
-template <class TooMany>
-void check_off_items(const std::string& path, std::istream& in, const TooMany& too_many) {
+/// Reads an ASCII OFF file (Geomview's format): the keyword `[ST][C][N][4][n]OFF`, the vertex,
+/// face and edge counts, then one item per vertex (x y z, and w for `4OFF`; normals, colours and
+/// texture coordinates after them are ignored) and one per face (its vertex count, the indices;
+/// a colour after them is ignored). An item is the rest of a line after white space and comments
+/// (skip_off_comments), so it can start on the counts' own line, as in CGAL 5.5's scanner; every
+/// file that scanner read is read the same. voxplan reads OFF itself because that scanner trusts
+/// the file: found by fuzz/mesh_off, it converted out-of-range face counts and negative indices to
+/// unsigned with undefined behaviour, allocated a face's count before reading it (1.7 GB for 159
+/// bytes), overflowed a binary header's counts and read past its arrays on a vertex with two
+/// colour numbers. Counts are checked against the file's `size` before anything is allocated.
+/// O(file size). @throws FormatError naming the problem (binary OFF, a dimension other than 3, a
+/// count the file cannot hold, a short vertex, a face index that does not exist, ...).
+MeshArrays read_off(const std::string& path, std::uintmax_t size) {
+  std::ifstream in(path, std::ios::binary);
+  auto garbled = [&](const std::string& what) {
+    return FormatError(path, "cannot read the mesh: " + what);
+  };
   char c;
   while (in >> c && c == '#') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  if (!in) return;
+  if (!in) throw garbled("no OFF keyword");
   std::string keyword(1, c);
   while (in.get(c) && std::isalnum(static_cast<unsigned char>(c))) keyword += c;
-  const bool skel = keyword.size() >= 4 && keyword.compare(keyword.size() - 4, 4, "SKEL") == 0;
-  const bool off = keyword.size() >= 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0;
-  if (!off && !skel) return;               // the reader refuses it
-  const std::size_t suffix = off ? 3 : 4;  // "nOFF", "nSKEL": a dimension before the counts
-  const bool dimensional = keyword.size() > suffix && keyword[keyword.size() - suffix - 1] == 'n';
+  std::string_view rest = keyword;
+  auto prefix = [&](std::string_view p) {
+    if (rest.substr(0, p.size()) != p) return false;
+    rest.remove_prefix(p.size());
+    return true;
+  };
+  prefix("ST");
+  prefix("C");
+  prefix("N");
+  const bool homogeneous = prefix("4");
+  const bool dimensional = prefix("n");
+  if (rest != "OFF") throw garbled("no OFF keyword (the file starts with \"" + keyword + "\")");
   skip_off_comments(in);
-  if (in.peek() != EOF && !std::isdigit(in.peek())) {
+  if (in.peek() != EOF && std::isalpha(in.peek())) {
     std::string word;
     while (in.get(c) && std::isalnum(static_cast<unsigned char>(c))) word += c;
-    // CGAL 5.5 reads a binary OFF's counts without checking them (an int overflow inside its
-    // header parser, found by fuzz/mesh_off); the format is rare outside geomview.
     if (word == "BINARY")
       throw FormatError(path, "binary OFF is not supported: write ASCII OFF, or STL, PLY or OBJ");
-    return;  // the reader refuses it
+    throw garbled("\"" + word + "\" where the counts should be");
   }
-  std::vector<long long> counts;
-  for (int k = 0; k < (dimensional ? 1 : 0) + (off ? 3 : 2); ++k) {
+  auto count = [&](const char* what) {
     long long n = 0;
-    if (!(in >> n)) return;  // the reader refuses it
+    if (!(in >> n)) throw garbled(std::string("no ") + what + " count in the header");
     if (n < 0)
-      throw FormatError(path, "the header has a negative count (" + std::to_string(n) + ")");
-    counts.push_back(n);
+      throw FormatError(path, std::string("the header has a negative ") + what + " count (" +
+                                  std::to_string(n) + ")");
+    return static_cast<unsigned long long>(n);
+  };
+  if (dimensional) {
+    if (const auto dimension = count("dimension"); dimension != 3)
+      throw FormatError(path, "an OFF file of dimension " + std::to_string(dimension) +
+                                  ": only 3-dimensional meshes can be voxelised");
   }
-  if (dimensional) counts.erase(counts.begin());
-  const auto vertices = static_cast<unsigned long long>(counts[0]);
-  const auto faces = static_cast<unsigned long long>(counts[1]);
+  const unsigned long long vertices = count("vertex"), faces = count("face");
+  count("edge");
+  auto too_many = [&](const std::string& what, unsigned long long n, unsigned long long bytes) {
+    if (n > size / bytes)
+      throw FormatError(path, "the header promises " + std::to_string(n) + " " + what +
+                                  ", more than its " + std::to_string(size) + " bytes can hold");
+  };
   too_many("vertices", vertices, 6);  // "0 0 0\n" at the least
   too_many("faces", faces, 8);        // "3 0 1 2\n"
   std::string item;
+  std::vector<double> numbers;
+  // The next item's numbers, up to the first that is not one (or a comment); false at the end.
   auto next_item = [&] {
     skip_off_comments(in);
     if (!std::getline(in, item)) return false;
-    item = item.substr(0, item.find('#'));
+    std::istringstream line(item.substr(0, item.find('#')));
+    numbers.clear();
+    for (double x; line >> x;) numbers.push_back(x);
     return true;
   };
-  for (unsigned long long v = 0; v < vertices; ++v)
-    if (!next_item()) return;  // truncated: the reader reports it
+  MeshArrays mesh;
+  mesh.vertices.reserve(static_cast<std::size_t>(vertices));
+  const std::size_t coordinates = homogeneous ? 4 : 3;
+  for (unsigned long long v = 0; v < vertices; ++v) {
+    if (!next_item())
+      throw garbled("the file ends after " + std::to_string(v) + " of its " +
+                    std::to_string(vertices) + " vertices");
+    if (numbers.size() < coordinates)
+      throw garbled("vertex " + std::to_string(v) + " does not start with " +
+                    std::to_string(coordinates) + " numbers");
+    const double w = homogeneous ? numbers[3] : 1.0;
+    if (w == 0) throw garbled("vertex " + std::to_string(v) + " has w = 0 (a point at infinity)");
+    mesh.vertices.push_back({numbers[0] / w, numbers[1] / w, numbers[2] / w});
+  }
+  mesh.faces.reserve(static_cast<std::size_t>(faces));
   for (unsigned long long f = 0; f < faces; ++f) {
-    if (!next_item()) return;
-    std::istringstream numbers(item);
-    std::vector<double> values;
-    for (double x; numbers >> x;) values.push_back(x);
-    if (values.empty()) return;  // the reader stops here
+    if (!next_item())
+      throw garbled("the file ends after " + std::to_string(f) + " of its " +
+                    std::to_string(faces) + " faces");
     auto refuse = [&](const std::string& what, double x) {
       std::ostringstream number;
       number << x;
       throw FormatError(path, "face " + std::to_string(f) + " " + what + " " + number.str());
     };
-    if (!(values[0] >= 0 && values[0] < 1e9)) refuse("has a vertex count of", values[0]);
-    // CGAL reserves the whole count before it reads the indices (a face line "222222227" had it
-    // allocate 1.7 GB; found by fuzz/mesh_off).
-    if (values[0] > static_cast<double>(values.size() - 1))
-      refuse("lists fewer vertices than its count of", values[0]);
-    const auto n = static_cast<std::size_t>(values[0]);
-    for (std::size_t k = 1; k <= n; ++k) {
-      if (!(values[k] >= 0 && values[k] < static_cast<double>(vertices)))
-        refuse("refers to a vertex that does not exist:", values[k]);
+    if (numbers.empty()) throw garbled("face " + std::to_string(f) + " has no vertex count");
+    if (!(numbers[0] >= 0 && numbers[0] < 1e9 && std::floor(numbers[0]) == numbers[0]))
+      refuse("has a vertex count of", numbers[0]);
+    if (numbers[0] > static_cast<double>(numbers.size() - 1))
+      refuse("lists fewer vertices than its count of", numbers[0]);
+    std::vector<std::size_t>& face = mesh.faces.emplace_back();
+    face.reserve(static_cast<std::size_t>(numbers[0]));
+    for (std::size_t k = 1; k <= static_cast<std::size_t>(numbers[0]); ++k) {
+      const double index = numbers[k];
+      if (!(index >= 0 && index < static_cast<double>(vertices)))
+        refuse("refers to a vertex that does not exist:", index);
+      if (std::floor(index) != index) refuse("has a vertex index that is no integer:", index);
+      face.push_back(static_cast<std::size_t>(index));
     }
   }
+  return mesh;
 }
 
-/// Checks what CGAL 5.5's readers take on trust in an OFF or PLY header, before they run: counts
-/// that promise more than the file can hold (a 30-byte OFF asking for 9·10^8 vertices had the
-/// reader allocate 21 GB), and PLY headers its reader crashes on (a property before any element,
-/// vertex coordinates that are not float or double). @throws FormatError naming the problem.
-void check_header(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".off" && ext != ".ply") return;
+/// Checks what CGAL 5.5's PLY reader takes on trust in a header, before it runs: counts that
+/// promise more than the file can hold (as a 30-byte OFF asking for 9·10^8 vertices had CGAL's OFF
+/// reader allocate 21 GB), and headers it crashes on (a property before any element, vertex
+/// coordinates that are not float or double). @throws FormatError naming the problem.
+void check_ply_header(const std::string& path) {
+  if (extension_of(path) != ".ply") return;
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) return;  // the reader reports it
@@ -153,10 +199,6 @@ void check_header(const std::string& path) {
       throw FormatError(path, "the header promises " + std::to_string(count) + " " + what +
                                   ", more than its " + std::to_string(size) + " bytes can hold");
   };
-  if (ext == ".off") {
-    check_off_items(path, in, too_many);
-    return;
-  }
   std::string line;
   bool binary = false, in_vertex = false, any_element = false;
   unsigned long long elements = 0;
@@ -219,9 +261,7 @@ void check_header(const std::string& path) {
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = extension_of(path);
   return ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply";
 }
 
@@ -235,8 +275,19 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw FormatError(path, "cannot open file");
   }
-  check_header(path);
   using Clock = std::chrono::steady_clock;
+  if (extension_of(path) == ".off") {
+    const auto started = Clock::now();
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) throw FormatError(path, "cannot read file: " + ec.message());
+    MeshArrays arrays = read_off(path, size);
+    const double read_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    LoadedMesh result = load_mesh(std::move(arrays), options, path);
+    result.report.read_seconds = read_seconds;
+    return result;
+  }
+  check_ply_header(path);
   const auto started = Clock::now();
   std::vector<Point> points;
   std::vector<Polygon> polygons;

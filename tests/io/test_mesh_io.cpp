@@ -130,6 +130,64 @@ TEST(MeshIo, TriangulatesPolygonFaces) {
   EXPECT_NE(loaded.report.notes[0].find("triangulated 6 polygonal faces"), std::string::npos);
 }
 
+// OFF is read by voxplan's own reader (docs/formats.md): the keyword's variants give the same
+// geometry, what follows the coordinates or the indices (normals, colours, texture coordinates) is
+// ignored, comments and blank lines may come between items, and a file that asks the reader for
+// what it does not hold is refused by name.
+TEST(MeshIo, ReadsTheOffVariantsToTheSameSolidAndRefusesWhatTheyDoNotHold) {
+  const geometry::VoxelGrid grid{0.5, {0, 0, 0}};
+  const auto expected = sorted(geometry::voxelize_solid(kBox, grid));
+  // The box with every vertex line given `before` and `after` its coordinates' line and w, and
+  // every face line `tail`.
+  auto variant = [&](const std::string& name, const std::string& header, double w,
+                     const std::string& vertex_tail, const std::string& face_tail) {
+    const std::string path = temp(name);
+    std::ofstream out(path);
+    out << "# a comment\n"
+        << header << "\n\n"
+        << kBox.vertices.size() << " " << kBox.triangles.size() << " 18\n";
+    for (const auto& v : kBox.vertices) {
+      out << v[0] * w << " " << v[1] * w << " " << v[2] * w;
+      if (header.find('4') != std::string::npos) out << " " << w;
+      out << vertex_tail << "\n# between vertices\n";
+    }
+    for (const auto& t : kBox.triangles)
+      out << "3 " << t[0] << " " << t[1] << " " << t[2] << face_tail << "\n";
+    return path;
+  };
+  for (const std::string& path :
+       {variant("c.off", "COFF", 1, " 255 0 0 1", " 0.5 0.5 0.5"),
+        variant("n.off", "NOFF", 1, " 0 0 1", ""), variant("h.off", "4OFF", 2, "", ""),
+        variant("d.off", "nOFF 3", 1, "", " # a comment"),
+        variant("t.off", "STCNOFF", 1, " 0 0 1 7 0.25 0.75", " 3")}) {
+    const LoadedMesh loaded = read_mesh(path);
+    EXPECT_EQ(loaded.mesh.triangles.size(), 12u) << path;
+    EXPECT_EQ(sorted(geometry::voxelize_solid(loaded.mesh, grid)), expected) << path;
+  }
+  auto refused = [&](const std::string& name, const std::string& text) {
+    const std::string path = temp(name);
+    std::ofstream(path) << text;
+    return error_of(path);
+  };
+  const std::string triangle = "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_NE(
+      refused("4d.off", "nOFF 4 3 1 0\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n").find("dimension 4"),
+      std::string::npos);
+  EXPECT_NE(refused("w0.off", "4OFF\n3 1 0\n0 0 0 0\n1 0 0 1\n0 1 0 1\n3 0 1 2\n")
+                .find("vertex 0 has w = 0"),
+            std::string::npos);
+  EXPECT_NE(refused("neg.off", "OFF\n3 -1 0\n" + triangle).find("negative face count"),
+            std::string::npos);
+  EXPECT_NE(refused("frac.off", "OFF\n3 1 0\n" + triangle + "3 0 1 1.5\n").find("no integer"),
+            std::string::npos);
+  EXPECT_NE(refused("short.off", "OFF\n3 2 0\n" + triangle + "3 0 1 2\n").find("ends after 1"),
+            std::string::npos);
+  EXPECT_NE(refused("skel.off", "SKEL\n3 0\n" + triangle).find("no OFF keyword"),
+            std::string::npos);
+  EXPECT_NE(refused("none.off", "3 1 0\n" + triangle + "3 0 1 2\n").find("no OFF keyword"),
+            std::string::npos);
+}
+
 TEST(MeshIo, RefusesMissingGarbledAndEmptyFiles) {
   EXPECT_NE(error_of(temp("missing.off")).find("cannot open file"), std::string::npos);
   const std::string garbled = temp("garbled.off");
