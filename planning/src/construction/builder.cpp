@@ -43,6 +43,10 @@ constexpr std::size_t kFreshLookBudget = 50;
 /// Poses a hand-off stance's surroundings are searched for a way home before the stance counts as
 /// one the cargo robot can leave (see can_leave, Builder::send_cargo).
 constexpr std::size_t kEscapePoses = 64;
+/// A relay (see Builder::find_site): the moves from a holding stance the crane's receiving stances
+/// are looked for within, and how many of them are tried.
+constexpr int kRelayMoves = 8;
+constexpr std::size_t kRelayStances = 8;
 /// Placements after which the landmark distances are recomputed, at the least (see
 /// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
@@ -124,6 +128,10 @@ struct PlacementSite {
   std::vector<Stance> crane_stances;
   std::vector<std::vector<Stance>> handoffs;  // per crane stance
   std::size_t preferred = 0;
+  /// A relay, where no crane stance of the cell has a hand-off stance (the top of a one-voxel
+  /// pedestal): the crane takes the voxel at one of `crane_stances`, then walks holding it to one
+  /// of these, from which it holds it for the bolting. Empty: the crane holds it where it took it.
+  std::vector<Stance> holds;
 };
 
 /// The bolter's and the crane's paths to the site and the cargo robot's trip: one placement.
@@ -131,6 +139,7 @@ struct Delivery {
   Stance loaded_from;  // the loading stance, which says at which depot
   std::int64_t loaded_at = 0;
   std::int64_t handed_at = 0;
+  std::int64_t bolt_from = 0;  // the crane holds the voxel in place from then: the bolting starts
 };
 
 /// Builds a target with teams, one placement at a time (docs/robot-model.md, "Construction by
@@ -240,6 +249,7 @@ class Builder {
     std::size_t team = 0;
     VoxelId voxel = 0;
     std::int64_t loaded_at = 0, handed_at = 0;
+    std::int64_t bolt_from = 0;  // the crane in place (after the hand-off, or a relay's walk)
     std::int64_t bolted_at = 0;  // the end of its last bolting: a place or a fail
   };
   struct Return {
@@ -696,18 +706,20 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
     }
     return false;
   };
-  std::vector<Stance> candidates = crane_stances(structure_, cell, options_.model.soll_e);
-  // A crane parks at its stance until its team's next placement: never in a cavity of the target,
-  // which a later voxel may seal with the crane inside (a cargo robot only passes through).
-  std::erase_if(candidates, [&](const Stance& s) {
+  auto in_a_cavity = [&](const Stance& s) {
     const std::vector<Cell> cells = stance_cells(s);
     return std::any_of(cells.begin(), cells.end(),
                        [&](const Cell& c) { return enclosed_.contains(c); });
-  });
+  };
+  std::vector<Stance> candidates = crane_stances(structure_, cell, options_.model.soll_e);
+  // A crane parks at its stance until its team's next placement: never in a cavity of the target,
+  // which a later voxel may seal with the crane inside (a cargo robot only passes through).
+  std::erase_if(candidates, in_a_cavity);
   std::stable_partition(candidates.begin(), candidates.end(),
                         [&](const Stance& s) { return !in_the_way(s); });
-  for (const Stance& crane : candidates) {
-    if (!usable(crane, team.crane.id, {})) continue;
+  // The stances a cargo robot can hand off to a crane at `crane` from, outside cells still to be
+  // built if any is.
+  auto handoffs_to = [&](const Stance& crane) {
     const std::vector<Cell> crane_cells = stance_cells(crane);
     std::vector<Stance> handoffs;
     for (const Cell& k : crane_cells) {
@@ -717,14 +729,73 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
           handoffs.push_back(s);
       }
     }
-    if (handoffs.empty()) continue;
     std::stable_partition(handoffs.begin(), handoffs.end(),
                           [&](const Stance& s) { return !in_the_way(s); });
-    if (!in_the_way(handoffs[0])) {
+    if (!handoffs.empty() && !in_the_way(handoffs[0])) {
       handoffs.erase(std::find_if(handoffs.begin(), handoffs.end(), in_the_way), handoffs.end());
+    }
+    return handoffs;
+  };
+  // True if the structure itself has a stance beside `crane` to hand off from, whether or not a
+  // robot parked there now.
+  auto any_handoff_to = [&](const Stance& crane) {
+    const std::vector<Cell> crane_cells = stance_cells(crane);
+    for (const Cell& k : crane_cells) {
+      for (const Stance& s : handoff_stances(structure_, k, options_.model.soll_e)) {
+        bool clear = true;
+        for (const Cell& c : stance_cells(s))
+          clear = clear && c != cell && !on_a_depot(c) &&
+                  std::find(crane_cells.begin(), crane_cells.end(), c) == crane_cells.end();
+        if (clear) return true;
+      }
+    }
+    return false;
+  };
+  std::vector<Stance> holds;     // usable crane stances no cargo robot can hand off to
+  bool served_directly = false;  // some crane stance has a hand-off stance, free now or later
+  for (const Stance& crane : candidates) {
+    served_directly = served_directly || any_handoff_to(crane);
+    if (!usable(crane, team.crane.id, {})) continue;
+    std::vector<Stance> handoffs = handoffs_to(crane);
+    if (handoffs.empty()) {
+      holds.push_back(crane);
+      continue;
     }
     site.crane_stances.push_back(crane);
     site.handoffs.push_back(std::move(handoffs));
+  }
+  if (site.crane_stances.empty() && !served_directly && !holds.empty()) {
+    // A relay, where the structure as it stands has no hand-off stance beside any crane stance of
+    // the cell (not only none free now: then the team waits, as elsewhere): the crane takes the
+    // voxel where a cargo robot can reach it, a few moves from a holding stance (breadth first,
+    // never through the voxel's cell), and walks back holding it. The walk itself is searched in
+    // space and time.
+    std::vector<Stance> seen = holds, frontier = holds, next, around;
+    for (int depth = 1;
+         depth <= kRelayMoves && !frontier.empty() && site.crane_stances.size() < kRelayStances;
+         ++depth) {
+      next.clear();
+      for (const Stance& p : frontier) {
+        around.clear();
+        solle_space_.neighbours(p, around);
+        for (const Stance& q : around) {
+          if (std::find(seen.begin(), seen.end(), q) != seen.end()) continue;
+          const std::vector<Cell> cells = stance_cells(q);
+          if (std::find(cells.begin(), cells.end(), cell) != cells.end()) continue;
+          seen.push_back(q);
+          next.push_back(q);
+          if (site.crane_stances.size() == kRelayStances || in_a_cavity(q) ||
+              !usable(q, team.crane.id, {}))
+            continue;
+          std::vector<Stance> handoffs = handoffs_to(q);
+          if (handoffs.empty()) continue;
+          site.crane_stances.push_back(q);
+          site.handoffs.push_back(std::move(handoffs));
+        }
+      }
+      frontier.swap(next);
+    }
+    if (!site.crane_stances.empty()) site.holds = std::move(holds);
   }
   if (site.crane_stances.empty()) return std::nullopt;
   site.preferred = static_cast<std::size_t>(
@@ -808,16 +879,27 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
       // The cargo robot hands off once crane and bolter are in place.
       const std::int64_t ready =
           std::max({crane.arrival(), bolter_arrival - time.handoff, cell_ready});
+      const Saved<Stance> cargo_before(team.cargo, now);
       const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now);
-      if (cargo) {
+      Leg<Stance> relay;  // a relay's walk, holding the voxel, from the hand-off to a hold
+      if (cargo && !site.holds.empty()) {
+        MultiLabelRequest<Stance> walk;
+        walk.park = site.holds;
+        relay = plan(solle_space_, soll_, team.crane, cargo.path.goal_times[1] + time.handoff, walk,
+                     true);
+        if (!relay) restore<SolleSpace>(soll_, team.cargo, cargo_before);
+      }
+      if (cargo && (site.holds.empty() || relay)) {
         const std::int64_t loaded_at = cargo.path.goal_times[0];
-        return Delivery{cargo.at(loaded_at), loaded_at, cargo.path.goal_times[1]};
+        const std::int64_t handed_at = cargo.path.goal_times[1];
+        return Delivery{cargo.at(loaded_at), loaded_at, handed_at,
+                        relay ? relay.arrival() : handed_at + time.handoff};
       }
       restore<SolleSpace>(soll_, team.crane, crane_before);
-      // Only a crane that walls the hand-off in for good is worth moving; a cargo robot that only
-      // ran out of search (late, or held up in traffic) will not do better with the crane
-      // elsewhere.
-      if (!cargo.is_blocked()) return std::nullopt;
+      // Only a crane that walls the hand-off (or its walk) in for good is worth moving; a robot
+      // that only ran out of search (late, or held up in traffic) will not do better with the
+      // crane elsewhere.
+      if (!(cargo ? relay : cargo).is_blocked()) return std::nullopt;
       std::erase(choices, crane_stance);
     }
   }
@@ -855,7 +937,8 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
   return plan(solle_space_, soll_, team.cargo, start, request, false);
 }
 
-// Bolting: the crane holds still from the hand-off to the end of the bolting, the bolter bolts;
+// Bolting: the crane holds still from the hand-off (or the end of a relay's walk) to the end of the
+// bolting, the bolter bolts;
 // from then on the voxel is part of the structure. All three stay parked — crane and bolter at
 // least until the voxel is bolted — until the team's next placement replans them, or send_home
 // when the team has nothing to do.
@@ -864,7 +947,7 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
   const Cell cell = cells_[voxel];
   const Timings& time = timings();
   depot_.record_load(delivery.loaded_from, delivery.loaded_at, time.load);
-  std::int64_t placed_at = delivery.handed_at + time.handoff + time.bolt;
+  std::int64_t placed_at = delivery.bolt_from + time.bolt;
   team.cargo.available = delivery.handed_at + time.handoff;
   plan_.events.push_back({delivery.loaded_at, PlanEvent::load, team.cargo.id, std::nullopt, cell});
   plan_.events.push_back(
@@ -875,7 +958,8 @@ void Builder::record_bolting(std::size_t k, VoxelId voxel, const Delivery& deliv
   // The fault model: a bolt that does not take leaves the voxel in the crane's grip when the
   // bolting ends. The crane carries it back to a depot if it can, and the voxel is claimed again
   // from then; else the team bolts again in place.
-  attempts_.push_back({k, voxel, delivery.loaded_at, delivery.handed_at, placed_at});
+  attempts_.push_back(
+      {k, voxel, delivery.loaded_at, delivery.handed_at, delivery.bolt_from, placed_at});
   for (int bolts = 1; bolt_fails(); ++bolts) {
     plan_.events.push_back({placed_at, PlanEvent::fail, 0, static_cast<int>(k), cell});
     if (carry_back(team.crane, cell, placed_at)) {
@@ -997,6 +1081,11 @@ void Builder::stop_robot(const RobotStop& stop) {
       continue;
     }
     if (alive(cargo)) keep[cargo] = std::max(keep[cargo], a.handed_at + time.handoff);
+    if (!alive(crane) && t < a.bolt_from) {  // it stopped on a relay's walk: the voxel is lost
+      drop_after(cell, t, {PlanEvent::place, PlanEvent::fail, PlanEvent::unload});
+      undone.push_back(a.voxel);
+      continue;
+    }
     if (alive(bolter)) {  // the bolting ends as planned; a failed one's voxel is carried back
       keep[crane] = std::max(keep[crane], a.bolted_at);
       keep[bolter] = std::max(keep[bolter], a.bolted_at);
@@ -1011,7 +1100,7 @@ void Builder::stop_robot(const RobotStop& stop) {
       continue;
     }
     // The bolter stopped while bolting: the bolting in progress ends without the bolt taking.
-    std::int64_t end = a.handed_at + time.handoff + time.bolt;
+    std::int64_t end = a.bolt_from + time.bolt;
     while (end <= t) end += time.bolt;
     drop_after(cell, t, {PlanEvent::place, PlanEvent::fail, PlanEvent::unload});
     failing.emplace_back(a.voxel, end);

@@ -360,23 +360,26 @@ class PlanChecker {
       }
       if (!verdict) return verdict;
     }
-    // A voxel whose bolt failed is bolted again or unloaded at a depot: none may vanish.
+    // A voxel a crane took is bolted or unloaded at a depot: none may vanish.
     std::erase_if(held_, [&](const auto& held) { return stopped_at_.count(held.first) > 0; });
     if (!held_.empty()) {  // (one a crane held when it stopped is lost with it)
       const auto& [crane, cell] = *held_.begin();
       return fault(PlanFault::placement, steps_ - 1, {crane},
                    "a crane keeps " + geometry::to_string(cell) +
-                       " after its bolt failed: never bolted again nor unloaded at a depot");
+                       (bolt_failed(crane) ? " after its bolt failed: never bolted again"
+                                           : " it took at a hand-off: never bolted") +
+                       " nor unloaded at a depot");
     }
     return {};
   }
 
   // A placement, or a bolting that failed (fail): with a team, the team's cargo robot handed this
   // voxel to the team's crane at least hand-off + bolt steps before (and bolt steps after an
-  // earlier failed bolting of it); the crane held still beside the cell (a body cell face-adjacent
-  // to it, or a foot it could swing the voxel in with) from the hand-off on, and the bolter still
-  // in an occupied cell beside it while bolting. After a failure the crane holds the voxel until it
-  // is bolted again or unloaded at a depot.
+  // earlier failed bolting of it); that crane holds it (it may have walked with it since: a
+  // relay), holding still while bolting beside the cell (a body cell face-adjacent to it, or a foot
+  // it could swing the voxel in with), and the bolter still in an occupied cell beside it while
+  // bolting. After a failure the crane holds the voxel until it is bolted again or unloaded at a
+  // depot.
   PlanVerdict placement(const PlanEvent& e) {
     const bool failed = e.type == PlanEvent::fail;
     if (!e.cell) return fault(PlanFault::event, e.t, {}, "a place or fail event without a cell");
@@ -389,16 +392,18 @@ class PlanChecker {
     const auto handed = handed_to_team_.find({*e.team, geometry::pack(*e.cell)});
     if (handed == handed_to_team_.end())
       return fault(PlanFault::placement, e.t, {}, what + " without a hand-off by its cargo robot");
-    const auto [from, last_failure] = handed->second;
-    if (from + plan_.timings.handoff + plan_.timings.bolt > e.t ||
-        (last_failure && *last_failure + plan_.timings.bolt > e.t))
+    const Handed& h = handed->second;
+    if (h.from + plan_.timings.handoff + plan_.timings.bolt > e.t ||
+        (h.last_failure && *h.last_failure + plan_.timings.bolt > e.t))
       return fault(PlanFault::placement, e.t, {},
                    what + " before the hand-off and the bolting are done");
     std::optional<RobotId> crane;
     bool bolter = false;
+    const auto holding = held_.find(h.crane);
+    const bool holds_it = holding != held_.end() && holding->second == *e.cell;
     for (const RobotTrajectory& r : plan_.robots) {
       if (r.team != e.team) continue;
-      if (r.role == Role::crane && r.kind == RobotKind::soll_e && still(r, from, e.t)) {
+      if (r.id == h.crane && holds_it && still(r, e.t - plan_.timings.bolt, e.t)) {
         const Stance& s = r.stances[static_cast<std::size_t>(e.t)];
         bool beside_cell = false;
         for (const Cell& c : body(s)) beside_cell = beside_cell || beside(c, *e.cell);
@@ -408,7 +413,7 @@ class PlanChecker {
           beside_cell =
               beside_cell || edge_adjacent(s.a, into, model_) || edge_adjacent(s.b, into, model_);
         }
-        if (beside_cell && !crane) crane = r.id;
+        if (beside_cell) crane = r.id;
       }
       // A bolter that stopped before the bolting ended bolts nothing: that bolting can only fail.
       if (r.role == Role::bolter && r.kind == RobotKind::mmic_i &&
@@ -417,12 +422,11 @@ class PlanChecker {
     }
     if (!crane)
       return fault(PlanFault::placement, e.t, {},
-                   what + " without its crane holding still beside it");
+                   what + " without the crane that took it holding it still beside it");
     if (!bolter)
       return fault(PlanFault::placement, e.t, {}, what + " without its bolter still beside it");
     if (failed) {
-      handed->second.second = e.t;
-      held_[*crane] = *e.cell;
+      handed->second.last_failure = e.t;
     } else {
       held_.erase(*crane);
       handed_to_team_.erase(handed);
@@ -437,8 +441,8 @@ class PlanChecker {
     return s == stopped_at_.end() || t <= s->second;
   }
 
-  // An unload, at a depot and holding still: a voxel a crane holds after its bolt failed, or one a
-  // cargo robot loaded and never handed off.
+  // An unload, at a depot and holding still: a voxel a crane holds (after its bolt failed, or a
+  // stop), or one a cargo robot loaded and never handed off.
   PlanVerdict unload(const PlanEvent& e, const RobotTrajectory& r) {
     if (loaded_[e.robot]) {  // a cargo robot's
       if (!at_a_depot(r.stances[static_cast<std::size_t>(e.t)]))
@@ -450,8 +454,7 @@ class PlanChecker {
     }
     const auto held = held_.find(e.robot);
     if (!e.cell || held == held_.end() || !(held->second == *e.cell))
-      return fault(PlanFault::load, e.t, {e.robot},
-                   "unloads a voxel it does not hold after a failed bolt");
+      return fault(PlanFault::load, e.t, {e.robot}, "unloads a voxel it does not hold");
     if (!at_a_depot(r.stances[static_cast<std::size_t>(e.t)]))
       return fault(PlanFault::load, e.t, {e.robot}, "unloads away from the depots");
     if (!still(r, e.t, e.t + plan_.timings.load))
@@ -494,25 +497,29 @@ class PlanChecker {
         return fault(PlanFault::handoff, e.t, {e.robot},
                      "hands off away from " + geometry::to_string(*e.cell));
     } else if (e.cell) {
-      bool to_crane = false, hands_full = false;
+      bool hands_full = false, failed = false;
+      std::optional<RobotId> to_crane;
       for (const RobotTrajectory& k : plan_.robots) {
         if (k.team != r.team || k.role != Role::crane || k.kind != RobotKind::soll_e) continue;
-        if (held_.count(k.id)) {  // its hands are full: a voxel whose bolt failed
+        if (held_.count(k.id)) {  // its hands are full: a voxel not bolted yet
           hands_full = true;
+          failed = bolt_failed(k.id);
           continue;
         }
         if (!still(k, e.t, e.t + plan_.timings.handoff)) continue;
         if (!running(k.id, e.t + plan_.timings.handoff)) continue;  // it stops before taking it
         for (const Cell& a : body(s))
           for (const Cell& b : body(k.stances[static_cast<std::size_t>(e.t)]))
-            to_crane = to_crane || beside(a, b);
+            if (!to_crane && beside(a, b)) to_crane = k.id;
       }
       if (!to_crane)
         return fault(PlanFault::handoff, e.t, {e.robot},
                      "hands off " + geometry::to_string(*e.cell) +
-                         (hands_full ? " to a crane still holding a voxel whose bolt failed"
-                                     : " with no crane of its team holding still beside it"));
-      handed_to_team_[{*r.team, geometry::pack(*e.cell)}] = {e.t, std::nullopt};
+                         (!hands_full ? " with no crane of its team holding still beside it"
+                          : failed    ? " to a crane still holding a voxel whose bolt failed"
+                                      : " to a crane still holding a voxel it has not bolted"));
+      handed_to_team_[{*r.team, geometry::pack(*e.cell)}] = {e.t, std::nullopt, *to_crane};
+      held_[*to_crane] = *e.cell;
     }
     loaded_[e.robot] = false;
     return {};
@@ -561,14 +568,26 @@ class PlanChecker {
   const SolleModel& model_;
   const Occupancy structure_;
   const std::int64_t steps_;
-  // Construction: hand-offs not yet placed, by (team, packed cell), with their step and the step
-  // of the last failed bolting of that voxel, if any.
-  std::map<std::pair<int, std::uint64_t>, std::pair<std::int64_t, std::optional<std::int64_t>>>
-      handed_to_team_;
+  // Construction: hand-offs not yet placed, by (team, packed cell).
+  struct Handed {
+    std::int64_t from = 0;                     // the hand-off's step
+    std::optional<std::int64_t> last_failure;  // the last failed bolting of the voxel, if any
+    RobotId crane = 0;                         // who took it
+  };
+  std::map<std::pair<int, std::uint64_t>, Handed> handed_to_team_;
   // Robots that stopped, and the step.
   std::map<RobotId, std::int64_t> stopped_at_;
-  // Cranes holding a voxel whose bolt failed, and its cell.
+  // Cranes holding a voxel (from the hand-off to its bolting or unloading), and its cell.
   std::map<RobotId, Cell> held_;
+  // True if the voxel crane `crane` holds has had a failed bolting.
+  bool bolt_failed(RobotId crane) const {
+    const auto held = held_.find(crane);
+    if (held == held_.end()) return false;
+    for (const auto& [key, h] : handed_to_team_)
+      if (h.crane == crane && key.second == geometry::pack(held->second))
+        return bool(h.last_failure);
+    return false;
+  }
   std::map<RobotId, bool> loaded_;
   std::vector<Cell> placements_;
 };

@@ -137,6 +137,107 @@ TEST(Construction, ALayerIsNotSeededOnAOneVoxelPedestal) {
   expect_valid(s, build(s, 10, OrderKind::paper), "10 teams");
 }
 
+// A pedestal, (3, 3, 6) on a cross of four arms on a column, and its top (3, 3, 7): the soak's
+// target 2669 in small. No crane stance of either has a stance beside it a cargo robot can stand
+// on (the arms are one voxel wide), so both stalled. The crane now takes the voxel a few moves
+// away and walks back holding it (a relay, docs/robot-model.md): the crane moves between the
+// hand-off and the bolting, which the verifier accepts only from the crane that took the voxel.
+Scenario pedestal() {
+  return scenario_of("pedestal", {{3, 3, 1},
+                                  {3, 3, 2},
+                                  {3, 3, 3},
+                                  {3, 3, 4},
+                                  {3, 3, 5},
+                                  {2, 3, 5},
+                                  {4, 3, 5},
+                                  {3, 2, 5},
+                                  {3, 4, 5},
+                                  {3, 3, 6},
+                                  {3, 3, 7}});
+}
+
+// The steps between the hand-off of `cell` and its placement at which its team's crane moves.
+std::size_t crane_moves_holding(const Plan& plan, const Cell& cell) {
+  std::int64_t handed = -1, placed = -1;
+  int team = -1;
+  for (const PlanEvent& e : plan.events) {
+    if (!e.cell || !(*e.cell == cell)) continue;
+    if (e.type == PlanEvent::handoff) {
+      handed = e.t;
+      team = plan.robots[e.robot].team.value_or(-1);
+    }
+    if (e.type == PlanEvent::place) placed = e.t;
+  }
+  std::size_t moves = 0;
+  for (const RobotTrajectory& r : plan.robots) {
+    if (r.team != team || r.role != Role::crane) continue;
+    for (std::int64_t t = handed; t >= 0 && t < placed; ++t)
+      moves +=
+          !(r.stances[static_cast<std::size_t>(t)] == r.stances[static_cast<std::size_t>(t + 1)]);
+  }
+  return moves;
+}
+
+TEST(Construction, APedestalsTopIsBuiltByACraneThatWalksWithTheVoxel) {
+  const Scenario s = pedestal();
+  for (const std::size_t teams : {1, 2, 4}) {
+    const ConstructionResult r = build(s, teams, OrderKind::paper);
+    expect_valid(s, r, std::to_string(teams) + " teams");
+    EXPECT_GT(crane_moves_holding(r.plan, {3, 3, 7}), 0u) << teams << " teams";
+  }
+  // Elsewhere the crane holds still from the hand-off: a voxel with a hand-off stance at one of
+  // its crane stances is built as before.
+  EXPECT_EQ(crane_moves_holding(build(s, 1, OrderKind::paper).plan, {3, 3, 2}), 0u);
+}
+
+// The verifier on a relay: the crane that took the voxel must hold it still beside the cell for
+// the whole bolting, and may take no other voxel while it holds one.
+TEST(Construction, TheVerifierRefusesARelayCraneThatMovesWhileBoltingOrTakesTwoVoxels) {
+  const Scenario s = pedestal();
+  const ConstructionResult r = build(s, 1, OrderKind::paper);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  const Cell top{3, 3, 7};
+  const auto place = std::find_if(r.plan.events.begin(), r.plan.events.end(), [&](const auto& e) {
+    return e.type == PlanEvent::place && e.cell && *e.cell == top;
+  });
+  ASSERT_NE(place, r.plan.events.end());
+  {
+    // The crane arrives one step later: it is still walking when the bolting begins.
+    Plan late = r.plan;
+    RobotTrajectory& crane = late.robots[1];
+    ASSERT_EQ(crane.role, Role::crane);
+    const auto start = static_cast<std::size_t>(place->t - r.plan.timings.bolt);
+    ASSERT_FALSE(crane.stances[start - 1] == crane.stances[start]) << "arrives before bolting";
+    crane.stances[start] = crane.stances[start - 1];
+    const PlanVerdict v = verify_plan(r.site, late);
+    EXPECT_EQ(v.fault, PlanFault::placement) << v.message;
+    EXPECT_NE(v.message.find("without the crane that took it holding it still"), std::string::npos)
+        << v.message;
+  }
+  {
+    // The placement of the voxel below listed after the top's hand-off (the verifier follows the
+    // events in the order listed): the crane still holds it when the top is handed to it, a
+    // second voxel into full hands.
+    Plan twice = r.plan;
+    const auto below = std::find_if(twice.events.begin(), twice.events.end(), [](const auto& e) {
+      return e.type == PlanEvent::place && e.cell && *e.cell == Cell{3, 3, 6};
+    });
+    ASSERT_NE(below, twice.events.end());
+    const PlanEvent placed_below = *below;
+    twice.events.erase(below);
+    const auto handoff = std::find_if(twice.events.begin(), twice.events.end(), [&](const auto& e) {
+      return e.type == PlanEvent::handoff && e.cell && *e.cell == top;
+    });
+    ASSERT_NE(handoff, twice.events.end());
+    twice.events.insert(handoff + 1, placed_below);
+    const PlanVerdict v = verify_plan(r.site, twice);
+    EXPECT_EQ(v.fault, PlanFault::handoff) << v.message;
+    EXPECT_NE(v.message.find("to a crane still holding a voxel it has not bolted"),
+              std::string::npos)
+        << v.message;
+  }
+}
+
 // Here the search said "no path at any time" to the hand-off while the quick reachability check
 // (which ignores that the cargo robot goes by the depot first) said "reachable", and the crane
 // was not moved: six teams stalled. The search's own verdict now counts.

@@ -195,6 +195,50 @@ TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) 
   }
 }
 
+// A crane that stops while it walks with a voxel to the stance it holds it from (a relay, on the
+// top of a pedestal no cargo robot can reach): the voxel is lost with it and claimed again, and
+// another team builds it.
+TEST(Faults, ACraneThatStopsOnARelaysWalkLosesTheVoxelAndAnotherTeamBuildsIt) {
+  const Scenario s =
+      make_scenario("pedestal", geometry::Configuration(std::vector<Cell>{{3, 3, 1},
+                                                                          {3, 3, 2},
+                                                                          {3, 3, 3},
+                                                                          {3, 3, 4},
+                                                                          {3, 3, 5},
+                                                                          {2, 3, 5},
+                                                                          {4, 3, 5},
+                                                                          {3, 2, 5},
+                                                                          {3, 4, 5},
+                                                                          {3, 3, 6},
+                                                                          {3, 3, 7}}));
+  const ConstructionResult r = build(s, 2, 0, 1);
+  testing::expect_valid_build(s, r, "no stop");
+  const Cell top{3, 3, 7};
+  std::int64_t handed = -1, placed = -1;
+  RobotId cargo = 0;
+  for (const PlanEvent& e : r.plan.events) {
+    if (!e.cell || !(*e.cell == top)) continue;
+    if (e.type == PlanEvent::handoff) handed = e.t, cargo = e.robot;
+    if (e.type == PlanEvent::place) placed = e.t;
+  }
+  ASSERT_GE(handed, 0);
+  const RobotId crane = cargo + 1;
+  const RobotTrajectory& walker = r.plan.robots[crane];
+  std::int64_t walking = -1;  // a step the crane moves at, holding the voxel
+  for (std::int64_t t = handed + r.plan.timings.handoff; t < placed && walking < 0; ++t)
+    if (!(walker.stances[static_cast<std::size_t>(t)] ==
+          walker.stances[static_cast<std::size_t>(t + 1)]))
+      walking = t + 1;
+  ASSERT_GT(walking, 0) << "the crane does not walk with the top";
+  const ConstructionResult stopped = build(s, 2, 0, 1, OrderKind::paper, {{crane, walking}});
+  testing::expect_valid_build(s, stopped, "the crane stopped on its walk");
+  for (const PlanEvent& e : stopped.plan.events) {
+    if (e.type == PlanEvent::place && e.cell && *e.cell == top) {
+      EXPECT_NE(e.team, r.plan.robots[crane].team) << "placed by the stopped crane's team";
+    }
+  }
+}
+
 TEST(Faults, RobotStopsOfNoRobotOrTwiceAreRefused) {
   const Scenario s = make_scenario("one", geometry::Configuration(testing::box(0, 0, 1, 2, 2, 1)));
   EXPECT_THROW(build(s, 1, 0, 1, OrderKind::paper, {{3, 10}}), std::invalid_argument);

@@ -162,7 +162,7 @@ TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
   ASSERT_TRUE(moved);
   const PlanVerdict v = verify_plan(built.site, wiggle);
   EXPECT_FALSE(v);
-  EXPECT_NE(v.message.find("without its crane holding still"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("without the crane that took it holding it still"), std::string::npos) << v.message;
 }
 
 // A plan that only claims a long makespan is refused before its steps are walked (it hung), and
