@@ -871,6 +871,25 @@ struct PlanCommand {
     return 0;
   }
 
+  // The depots' idle steps between their first and last loads (no robot in the depot's cell), in
+  // all and per depot.
+  static void print_depot_usage(const std::vector<planning::DepotUsage>& depots) {
+    std::int64_t idle = 0, span = 0;
+    for (const planning::DepotUsage& d : depots) {
+      idle += d.idle();
+      span += d.end - d.first;
+    }
+    std::printf(
+        "depots  idle %lld of %lld steps between first and last loads (in use %.1f%%)\n",
+        static_cast<long long>(idle), static_cast<long long>(span),
+        span > 0 ? 100.0 * static_cast<double>(span - idle) / static_cast<double>(span) : 0.0);
+    if (depots.size() < 2) return;
+    for (const planning::DepotUsage& d : depots)
+      std::printf("  [%d, %d]  %zu loads, idle %lld of %lld steps (in use %.1f%%)\n", d.depot.x,
+                  d.depot.y, d.loads, static_cast<long long>(d.idle()),
+                  static_cast<long long>(d.end - d.first), 100 * d.utilisation());
+  }
+
   static void print_summary(const planning::Scenario& target,
                             const planning::ConstructionOptions& options,
                             const planning::ConstructionResult& result,
@@ -907,6 +926,7 @@ struct PlanCommand {
                   std::string(planning::to_string(role)).c_str(), 100 * u.busy, 100 * u.waiting,
                   100 * (1 - u.busy - u.waiting));
     }
+    print_depot_usage(planning::depot_usage(result.plan));
     std::printf(
         "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions, %zu claims undone\n",
         result.planning_seconds, result.searches, result.failed_searches, result.expansions,

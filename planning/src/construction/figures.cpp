@@ -1,7 +1,9 @@
 #include "voxplan/planning/construction/figures.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "voxplan/planning/site/lattice_distance.hpp"
@@ -103,8 +105,7 @@ std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
   // The last hand-off of each team's cargo robot, to find the crane's holding interval.
   std::unordered_map<int, std::int64_t> last_handoff;
   for (const PlanEvent& e : plan.events) {
-    if (e.type == PlanEvent::load || e.type == PlanEvent::handoff ||
-        e.type == PlanEvent::unload) {
+    if (e.type == PlanEvent::load || e.type == PlanEvent::handoff || e.type == PlanEvent::unload) {
       const auto it = by_id.find(e.robot);
       if (it == by_id.end()) continue;
       const int duration = e.type == PlanEvent::handoff ? plan.timings.handoff : plan.timings.load;
@@ -148,6 +149,57 @@ std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
     usage[role].busy /= static_cast<double>(count[role]);
     usage[role].waiting /= static_cast<double>(count[role]);
   }
+  return usage;
+}
+
+std::vector<DepotUsage> depot_usage(const Plan& plan) {
+  std::vector<DepotUsage> usage(plan.depots.size());
+  std::unordered_map<std::uint64_t, std::size_t> depot_of_cell;  // the cell above each depot
+  for (std::size_t d = 0; d < plan.depots.size(); ++d) {
+    usage[d].depot = plan.depots[d];
+    usage[d].first = kNever;
+    depot_of_cell.emplace(geometry::pack(Cell{plan.depots[d].x, plan.depots[d].y, 1}), d);
+  }
+  std::unordered_map<RobotId, const RobotTrajectory*> by_id;
+  for (const RobotTrajectory& r : plan.robots) by_id[r.id] = &r;
+  for (const PlanEvent& e : plan.events) {
+    if (e.type != PlanEvent::load && e.type != PlanEvent::unload) continue;
+    const auto it = by_id.find(e.robot);
+    if (it == by_id.end() || it->second->kind != RobotKind::soll_e || e.t < 0 ||
+        static_cast<std::size_t>(e.t) >= it->second->stances.size())
+      continue;
+    const Stance& s = it->second->stances[static_cast<std::size_t>(e.t)];
+    for (DepotUsage& u : usage) {
+      const Face top{{u.depot.x, u.depot.y, 0}, Direction::plus_z};
+      if (s.a == top || s.b == top) {
+        ++u.loads;
+        u.first = std::min(u.first, e.t);
+        u.end = std::max(u.end, e.t + plan.timings.load);
+        break;
+      }
+    }
+  }
+  for (DepotUsage& u : usage)
+    if (u.loads == 0) u.first = u.end = 0;
+  // Steps at which some SOLL-E stands in a depot's cell, within that depot's span.
+  std::vector<std::vector<char>> held(usage.size());
+  for (std::size_t d = 0; d < usage.size(); ++d)
+    held[d].assign(static_cast<std::size_t>(usage[d].end - usage[d].first), 0);
+  for (const RobotTrajectory& r : plan.robots) {
+    if (r.kind != RobotKind::soll_e) continue;
+    for (std::size_t t = 0; t < r.stances.size(); ++t) {
+      for (const Face& foot : {r.stances[t].a, r.stances[t].b}) {
+        const auto it = depot_of_cell.find(geometry::pack(foot.outside()));
+        if (it == depot_of_cell.end()) continue;
+        const DepotUsage& u = usage[it->second];
+        const auto step = static_cast<std::int64_t>(t);
+        if (step >= u.first && step < u.end)
+          held[it->second][static_cast<std::size_t>(step - u.first)] = 1;
+      }
+    }
+  }
+  for (std::size_t d = 0; d < usage.size(); ++d)
+    usage[d].occupied = std::count(held[d].begin(), held[d].end(), char{1});
   return usage;
 }
 

@@ -544,5 +544,43 @@ TEST(Construction, UsageFractionsAddUp) {
   EXPECT_GT(role_usage(r.plan, r.build_time)[0].busy, 0.5);  // cargo robots carry all the time
 }
 
+// The depots' figures: every load counted at the depot it was made at, and the steps a robot
+// stands in a depot's cell counted step by step over its span.
+TEST(Construction, DepotUsageCountsEveryLoadAndTheStepsARobotHoldsEachDepot) {
+  const Scenario s = with_default_depots(scenario_of("block", testing::box(0, 0, 1, 3, 3, 2)), 2);
+  const ConstructionResult r = build(s, 3, OrderKind::paper);
+  ASSERT_TRUE(verify_plan(r.site, r.plan));
+  const std::vector<DepotUsage> usage = depot_usage(r.plan);
+  ASSERT_EQ(usage.size(), 2u);
+  std::size_t loads = 0;
+  for (const DepotUsage& u : usage) {
+    loads += u.loads;
+    if (u.loads == 0) continue;
+    EXPECT_GE(u.occupied, static_cast<std::int64_t>(u.loads) * r.plan.timings.load);
+    EXPECT_GE(u.idle(), 0);
+    EXPECT_LE(u.utilisation(), 1.0);
+    const Cell cell{u.depot.x, u.depot.y, 1};
+    std::int64_t occupied = 0;
+    for (std::int64_t t = u.first; t < u.end; ++t) {
+      bool someone = false;
+      for (const RobotTrajectory& robot : r.plan.robots) {
+        if (robot.kind != RobotKind::soll_e) continue;
+        const Stance& at = robot.stances[static_cast<std::size_t>(t)];
+        someone = someone || at.a.outside() == cell || at.b.outside() == cell;
+      }
+      occupied += someone;
+    }
+    EXPECT_EQ(u.occupied, occupied);
+  }
+  EXPECT_EQ(loads, s.target.size());
+  Plan no_loads = r.plan;
+  std::erase_if(no_loads.events, [](const PlanEvent& e) { return e.type == PlanEvent::load; });
+  for (const DepotUsage& u : depot_usage(no_loads)) {
+    EXPECT_EQ(u.loads, 0u);
+    EXPECT_EQ(u.utilisation(), 0.0);
+    EXPECT_EQ(u.idle(), 0);
+  }
+}
+
 }  // namespace
 }  // namespace voxplan::planning

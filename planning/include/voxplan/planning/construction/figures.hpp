@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "voxplan/planning/model/plan.hpp"
 #include "voxplan/planning/site/scenario.hpp"
@@ -40,5 +41,28 @@ struct RoleUsage {
 /// Usage of each role (index: Role::cargo, crane, bolter) over steps [0, build_time), from the
 /// plan's trajectories and events alone. O(robots · build_time).
 std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time);
+
+/// How one depot was used: the loads (and unloads) done at it, and the steps from the start of the
+/// first to the end of the last at which a robot stood in the depot's cell (loading, or moving in
+/// and out) and at which none did. Between two loads a robot takes at least a step to leave the
+/// cell and the next one a step to come in (the depot bound's load + 2); idle steps beyond those
+/// are cargo robots arriving late (issue 10, "pacing").
+struct DepotUsage {
+  BaseCell depot;
+  std::size_t loads = 0;
+  std::int64_t first = 0;  ///< [first, end): the first load's start to the last's end (0, 0: none)
+  std::int64_t end = 0;
+  std::int64_t occupied = 0;  ///< steps of [first, end) with a robot in the depot's cell
+  std::int64_t idle() const { return end - first - occupied; }
+  /// occupied / (end - first), 0 for a depot that loaded nothing.
+  double utilisation() const {
+    return end > first ? static_cast<double>(occupied) / static_cast<double>(end - first) : 0.0;
+  }
+};
+
+/// Usage of each of the plan's depots (in `plan.depots`' order), from its load and unload events
+/// (an event is at the depot on whose top face its robot has a foot then) and the SOLL-Es'
+/// trajectories. O(events · depots + SOLL-Es · steps).
+std::vector<DepotUsage> depot_usage(const Plan& plan);
 
 }  // namespace voxplan::planning
