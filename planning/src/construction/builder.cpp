@@ -47,6 +47,9 @@ constexpr std::size_t kEscapePoses = 64;
 /// are looked for within, and how many of them are tried.
 constexpr int kRelayMoves = 8;
 constexpr std::size_t kRelayStances = 8;
+/// Steps the earliest start of any search must have moved on before the reservations behind it are
+/// forgotten again (see Builder::forget_the_past).
+constexpr std::int64_t kForgetEvery = 1024;
 /// Placements after which the landmark distances are recomputed, at the least (see
 /// LandmarkDistances and apply_placements_until).
 constexpr std::size_t kLandmarkRefresh = 16;
@@ -210,6 +213,7 @@ class Builder {
   void undo_claim(const Cell& cell);
   bool send_home(std::size_t team, std::int64_t now);
   void apply_placements_until(std::int64_t t);
+  void forget_the_past(std::int64_t now);
 
   // Searches and reservations.
   template <class Space, class Pose>
@@ -236,6 +240,7 @@ class Builder {
   // structure grows (see apply_placements_until).
   LandmarkDistances<SolleSpace> from_depots_;
   std::size_t placed_since_landmark_ = 0, placed_total_ = 0;
+  std::int64_t forgotten_before_ = 0;  // the reservations before this step are forgotten
   void refresh_landmark();
   Plan plan_;
   std::vector<Team> teams_;
@@ -464,6 +469,25 @@ void Builder::claim_every_voxel(std::int64_t from) {
                          cells_.size() - claimed_count_);
     }
     if (free_at.empty()) {
+      // A robot that stopped for good standing in cells still to be built walls them off: no
+      // plan can place them while it stands there (removing it is not modelled).
+      for (const RobotStop& stop : stops_done_) {
+        const RobotTrajectory& r = plan_.robots[stop.robot];
+        if (r.kind != RobotKind::soll_e) continue;
+        std::string blocked;
+        for (const Cell& c : stance_cells(r.stances.back())) {
+          const VoxelId v = site_.target.find(c);
+          if (v != geometry::kNoVoxel && !claimed_[v])
+            blocked += (blocked.empty() ? "" : " and ") + geometry::to_string(c);
+        }
+        if (!blocked.empty())
+          throw BuildStalled(
+              "robot " + std::to_string(stop.robot) + " stopped for good at step " +
+                  std::to_string(stop.t) + " standing in " + blocked +
+                  ", cells of the target: " + std::to_string(cells_.size() - claimed_count_) +
+                  " voxels are left unbuilt (a stopped robot is not removed)",
+              cells_.size() - claimed_count_);
+      }
       std::string first;  // the first few voxels left, to look at
       std::size_t listed = 0;
       for (VoxelId v = 0; v < cells_.size() && listed < 3; ++v)
@@ -476,6 +500,7 @@ void Builder::claim_every_voxel(std::int64_t from) {
     }
     const auto [now, k] = free_at.top();
     free_at.pop();
+    forget_the_past(now);
     if (stop_due(now)) {  // a robot stops: what was planned after that step is planned again
       const std::int64_t at = stops_[next_stop_].t;
       stop_robot(stops_[next_stop_++]);
@@ -1274,6 +1299,28 @@ void Builder::apply_placements_until(std::int64_t t) {
     if (++placed_since_landmark_ >= std::max(kLandmarkRefresh, placed_total_ / 32))
       refresh_landmark();
   }
+}
+
+// The reservation tables keep every run of the whole build unless told to forget; this forgets
+// what lies before the earliest step any search can still start at: the claims' `now` (which only
+// grows, but for a robot stop, which plans again from its step: the next stop's step is a bound
+// too), and for each team with a parked robot the step send_everyone_home would plan it from.
+// Every query comes at or after that step, so the plan is the same; the memory of a long build
+// stays that of its recent past. O(cells + runs) every kForgetEvery steps.
+void Builder::forget_the_past(std::int64_t now) {
+  std::int64_t earliest = now;
+  if (next_stop_ < stops_.size()) earliest = std::min(earliest, stops_[next_stop_].t);
+  for (const Team& team : teams_) {
+    const std::int64_t home_from = team.cargo.available;
+    if (team.cargo.parked) earliest = std::min(earliest, home_from);
+    if (team.crane.parked) earliest = std::min(earliest, std::max(home_from, team.crane.available));
+    if (team.bolter.parked)
+      earliest = std::min(earliest, std::max(home_from, team.bolter.available));
+  }
+  if (earliest < forgotten_before_ + kForgetEvery) return;
+  soll_.forget_before(instant(earliest));
+  crawl_.forget_before(instant(earliest));
+  forgotten_before_ = earliest;
 }
 
 void Builder::refresh_landmark() {

@@ -176,7 +176,7 @@ Tick ReservationTable::free_for_ever_from(const Cell& cell) const {
   const Timeline* line = find(cell);
   if (!line) return 0;
   if (line->endpoint_owner != kStructureOwner || line->permanent_from != kForever) return kForever;
-  return line->runs.empty() ? 0 : line->runs.back().last + 1;
+  return line->runs.empty() ? line->forgotten_end : line->runs.back().last + 1;
 }
 
 void ReservationTable::release_from(RobotId owner, Tick from) {
@@ -222,6 +222,27 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
     mine.settled_distinct = mine.settled.size();
   }
   mine.released_from = from;  // every settled cell now holds the owner's ticks < from only
+}
+
+void ReservationTable::forget_before(Tick tick) {
+  auto forget = [&](Timeline& line) {
+    auto& runs = line.runs;
+    if (runs.empty() || runs.front().last >= tick) return;
+    const auto keep = std::partition_point(runs.begin(), runs.end(),
+                                           [&](const Run& r) { return r.last < tick; });
+    line.forgotten_end = std::max(line.forgotten_end, std::prev(keep)->last + 1);
+    runs.erase(runs.begin(), keep);
+    if (runs.capacity() > 2 * runs.size() + 8) runs.shrink_to_fit();
+  };
+  for (Timeline& line : dense_) forget(line);
+  for (auto& [key, line] : sparse_) forget(line);
+}
+
+std::size_t ReservationTable::run_count() const {
+  std::size_t n = 0;
+  for (const Timeline& line : dense_) n += line.runs.size();
+  for (const auto& [key, line] : sparse_) n += line.runs.size();
+  return n;
 }
 
 }  // namespace voxplan::planning

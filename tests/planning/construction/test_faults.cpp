@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "support/builds.hpp"
 #include "support/configurations.hpp"
@@ -259,6 +260,34 @@ TEST(Faults, EveryTeamStoppedLeavesTheBuildUnfinishedWithAClearError) {
   } catch (const BuildStalled& e) {
     EXPECT_NE(std::string(e.what()).find("every team has a stopped robot"), std::string::npos)
         << e.what();
+  }
+}
+
+// A crane that stops for good standing on the structure in cells still to be built walls them off
+// for ever: the build cannot finish, and says which robot and cells, not only that it stalled.
+TEST(Faults, ARobotStoppedInCellsStillToBeBuiltIsNamedAsWhatStopsTheBuild) {
+  const Scenario s = paper_block();
+  const ConstructionResult r = build(s, 2, 0, 1);
+  std::map<Cell, std::int64_t> placed_at;
+  for (const PlanEvent& e : r.plan.events)
+    if (e.type == PlanEvent::place) placed_at[*e.cell] = e.t;
+  const RobotTrajectory& crane = r.plan.robots[1];
+  ASSERT_EQ(crane.role, Role::crane);
+  std::int64_t at = -1;  // a step at which the crane stands in a cell whose voxel comes later
+  for (std::size_t t = 0; t < crane.stances.size() && at < 0; ++t)
+    for (const Cell& c : stance_cells(crane.stances[t]))
+      if (placed_at.count(c) && placed_at[c] > static_cast<std::int64_t>(t) + 50)
+        at = static_cast<std::int64_t>(t);
+  ASSERT_GE(at, 0);
+  try {
+    build(s, 2, 0, 1, OrderKind::paper, {{1, at}});
+    FAIL() << "robot 1 stopped in the target at " << at << ": the block cannot be finished";
+  } catch (const BuildStalled& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("robot 1 stopped for good at step " + std::to_string(at)),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("cells of the target"), std::string::npos) << what;
   }
 }
 

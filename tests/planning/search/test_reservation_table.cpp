@@ -95,5 +95,57 @@ TEST(ReservationTable, RunsAnswerAsTicksWouldRandomized) {
   }
 }
 
+// forget_before: a table that forgets the past answers every query from then on as one that keeps
+// everything, while reservations, parks and releases go on at later ticks (seeded, three owners,
+// two cells, the point forgotten before moving forward as a build's earliest start does).
+TEST(ReservationTable, ForgettingThePastChangesNoAnswerAboutTheFutureRandomized) {
+  const std::array<geometry::Cell, 2> cells{geometry::Cell{0, 0, 1}, geometry::Cell{1, 0, 1}};
+  constexpr Tick kHorizon = 200;
+  std::mt19937 rng(11);
+  std::size_t forgotten = 0;
+  for (int round = 0; round < 100; ++round) {
+    ReservationTable keeping, forgetting;
+    Tick past = 0;  // every operation and query is at or after it
+    for (int op = 0; op < 120; ++op) {
+      const int c = static_cast<int>(rng() % 2);
+      const auto owner = static_cast<RobotId>(rng() % 3);
+      const Tick t = past + static_cast<Tick>(rng() % 40);
+      const auto kind = static_cast<unsigned>(rng() % 12);
+      if (kind < 7) {
+        ASSERT_EQ(forgetting.reserve(cells[c], t, owner), keeping.reserve(cells[c], t, owner));
+      } else if (kind < 8) {
+        ASSERT_EQ(forgetting.reserve_from(cells[c], t, owner),
+                  keeping.reserve_from(cells[c], t, owner));
+      } else if (kind < 10) {
+        forgetting.release_from(owner, t);
+        keeping.release_from(owner, t);
+      } else if (past + 10 < kHorizon) {
+        past += static_cast<Tick>(rng() % 10);
+        const std::size_t before = forgetting.run_count();
+        forgetting.forget_before(past);
+        forgotten += before - forgetting.run_count();
+      }
+      for (int k = 0; k < 2; ++k) {
+        ASSERT_EQ(forgetting.free_for_ever_from(cells[k]), keeping.free_for_ever_from(cells[k]));
+        for (RobotId who = 0; who < 3; ++who) {
+          ASSERT_EQ(forgetting.held_for_ever_from(cells[k], who),
+                    keeping.held_for_ever_from(cells[k], who));
+          for (Tick u = past; u <= past + 60; ++u) {
+            ASSERT_EQ(forgetting.is_free(cells[k], u, who), keeping.is_free(cells[k], u, who))
+                << "round " << round << " tick " << u;
+            ASSERT_EQ(forgetting.is_free_from(cells[k], u, who),
+                      keeping.is_free_from(cells[k], u, who));
+            const auto a = forgetting.free_run(cells[k], u, who);
+            const auto b = keeping.free_run(cells[k], u, who);
+            ASSERT_EQ(a.first, b.first) << "round " << round << " tick " << u;
+            ASSERT_EQ(a.end, b.end) << "round " << round << " tick " << u;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(forgotten, 1000u);  // the test forgets something
+}
+
 }  // namespace
 }  // namespace voxplan::planning

@@ -69,6 +69,14 @@ class ReservationTable {
   /// Drops every reservation of `owner` at ticks >= from (a path being replanned). O(its cells ·
   /// (log k + the entries from `from` on)).
   void release_from(RobotId owner, Tick from);
+  /// Forgets every reservation that ends before `tick`: the past of every query to come (the
+  /// construction planner calls it with the earliest tick any of its searches can still start
+  /// at). Queries at ticks >= `tick` answer as before, and free_for_ever_from still counts what
+  /// was forgotten; a query further back would see the cell free. Frees the memory of long builds:
+  /// a timeline otherwise keeps every run of the whole build. O(cells + runs kept and forgotten).
+  void forget_before(Tick tick);
+  /// The runs held, over all cells (what forget_before frees). O(cells).
+  std::size_t run_count() const;
 
  private:
   /// Ticks first..last (inclusive), all held by `owner`.
@@ -82,6 +90,7 @@ class ReservationTable {
     Tick permanent_from = kForever;
     RobotId permanent_owner = kStructureOwner;
     RobotId endpoint_owner = kStructureOwner;  ///< kStructureOwner: no robot's endpoint
+    Tick forgotten_end = 0;  ///< one past the last tick of the runs forget_before dropped
   };
   const Timeline* find(const geometry::Cell& c) const;
   Timeline& get(const geometry::Cell& c);
