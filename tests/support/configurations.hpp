@@ -23,6 +23,18 @@ inline std::vector<Cell> box(int x0, int y0, int z0, int sx, int sy, int sz) {
   return cells;
 }
 
+/// A one-voxel pedestal and its top, (3, 3, 6) and (3, 3, 7), on a cross of four one-voxel arms at
+/// z = 5 on a column (the soak's target 2669 in small, 11 voxels): no crane stance of the pedestal
+/// or its top has a stance beside it a cargo robot can stand on, so the crane relays
+/// (docs/robot-model.md).
+inline std::vector<Cell> pedestal() {
+  std::vector<Cell> cells = box(3, 3, 1, 1, 1, 5);
+  for (const Cell& c :
+       {Cell{2, 3, 5}, Cell{4, 3, 5}, Cell{3, 2, 5}, Cell{3, 4, 5}, Cell{3, 3, 6}, Cell{3, 3, 7}})
+    cells.push_back(c);
+  return cells;
+}
+
 /// Concatenation of cell lists.
 inline std::vector<Cell> join(std::vector<Cell> a, const std::vector<Cell>& b) {
   a.insert(a.end(), b.begin(), b.end());

@@ -142,19 +142,7 @@ TEST(Construction, ALayerIsNotSeededOnAOneVoxelPedestal) {
 // on (the arms are one voxel wide), so both stalled. The crane now takes the voxel a few moves
 // away and walks back holding it (a relay, docs/robot-model.md): the crane moves between the
 // hand-off and the bolting, which the verifier accepts only from the crane that took the voxel.
-Scenario pedestal() {
-  return scenario_of("pedestal", {{3, 3, 1},
-                                  {3, 3, 2},
-                                  {3, 3, 3},
-                                  {3, 3, 4},
-                                  {3, 3, 5},
-                                  {2, 3, 5},
-                                  {4, 3, 5},
-                                  {3, 2, 5},
-                                  {3, 4, 5},
-                                  {3, 3, 6},
-                                  {3, 3, 7}});
-}
+Scenario pedestal() { return scenario_of("pedestal", testing::pedestal()); }
 
 // The steps between the hand-off of `cell` and its placement at which its team's crane moves.
 std::size_t crane_moves_holding(const Plan& plan, const Cell& cell) {

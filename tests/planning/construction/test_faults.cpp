@@ -200,18 +200,7 @@ TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) 
 // top of a pedestal no cargo robot can reach): the voxel is lost with it and claimed again, and
 // another team builds it.
 TEST(Faults, ACraneThatStopsOnARelaysWalkLosesTheVoxelAndAnotherTeamBuildsIt) {
-  const Scenario s =
-      make_scenario("pedestal", geometry::Configuration(std::vector<Cell>{{3, 3, 1},
-                                                                          {3, 3, 2},
-                                                                          {3, 3, 3},
-                                                                          {3, 3, 4},
-                                                                          {3, 3, 5},
-                                                                          {2, 3, 5},
-                                                                          {4, 3, 5},
-                                                                          {3, 2, 5},
-                                                                          {3, 4, 5},
-                                                                          {3, 3, 6},
-                                                                          {3, 3, 7}}));
+  const Scenario s = make_scenario("pedestal", geometry::Configuration(testing::pedestal()));
   const ConstructionResult r = build(s, 2, 0, 1);
   testing::expect_valid_build(s, r, "no stop");
   const Cell top{3, 3, 7};
