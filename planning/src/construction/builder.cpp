@@ -904,7 +904,8 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
       // The cargo robot hands off once crane and bolter are in place.
       const std::int64_t ready =
           std::max({crane.arrival(), bolter_arrival - time.handoff, cell_ready});
-      const Saved<Stance> cargo_before(team.cargo, now);
+      std::optional<Saved<Stance>> cargo_before;  // a relay may have to undo the cargo's trip
+      if (!site.holds.empty()) cargo_before.emplace(team.cargo, now);
       const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now);
       Leg<Stance> relay;  // a relay's walk, holding the voxel, from the hand-off to a hold
       if (cargo && !site.holds.empty()) {
@@ -912,7 +913,7 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
         walk.park = site.holds;
         relay = plan(solle_space_, soll_, team.crane, cargo.path.goal_times[1] + time.handoff, walk,
                      true);
-        if (!relay) restore<SolleSpace>(soll_, team.cargo, cargo_before);
+        if (!relay) restore<SolleSpace>(soll_, team.cargo, *cargo_before);
       }
       if (cargo && (site.holds.empty() || relay)) {
         const std::int64_t loaded_at = cargo.path.goal_times[0];
