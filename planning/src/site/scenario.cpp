@@ -34,25 +34,42 @@ std::vector<BaseCell> rim_cells(const BaseRectangle& b) {
   return cells;
 }
 
-std::vector<BaseCell> default_depots(const BaseRectangle& base, std::size_t count) {
+std::vector<BaseCell> default_depots(const BaseRectangle& base,
+                                     const geometry::Configuration& target, std::size_t count) {
   const BaseCell first = default_depot(base);
   if (count <= 1) return {first};
-  const std::vector<BaseCell> rim = rim_cells(base);
-  if (rim.size() < count) {
-    throw InvalidScenario("the base's rim has " + std::to_string(rim.size()) +
+  // The ring the depots stand on: kDepotGap cells out from the target's footprint (its bounding
+  // box seen from above), kept one cell inside the rim so that the rim keeps its endpoint slots.
+  // Where the base is too tight for that ring to clear the target, the ring is the one just
+  // inside the rim.
+  BaseRectangle ring = base;
+  const bool roomy = base.max.x - base.min.x >= 2 && base.max.y - base.min.y >= 2;
+  if (roomy) ring = {{base.min.x + 1, base.min.y + 1}, {base.max.x - 1, base.max.y - 1}};
+  if (!target.empty() && roomy) {
+    const geometry::BoundingBox box = target.bounding_box();
+    const BaseRectangle near{
+        {std::max(ring.min.x, box.min.x - kDepotGap), std::max(ring.min.y, box.min.y - kDepotGap)},
+        {std::min(ring.max.x, box.max.x + kDepotGap), std::min(ring.max.y, box.max.y + kDepotGap)}};
+    const bool clears = near.min.x < box.min.x && near.min.y < box.min.y &&
+                        near.max.x > box.max.x && near.max.y > box.max.y;
+    if (clears) ring = near;
+  }
+  const std::vector<BaseCell> cells = rim_cells(ring);
+  if (cells.size() < count) {
+    throw InvalidScenario("the base's rim has " + std::to_string(cells.size()) +
                           " cells, too few for " + std::to_string(count) + " depots");
   }
-  const auto at = static_cast<std::size_t>(std::find(rim.begin(), rim.end(), first) - rim.begin());
-  std::vector<BaseCell> depots;
-  for (std::size_t k = 0; k < count; ++k) {
-    BaseCell d = rim[(at + k * rim.size() / count) % rim.size()];
-    // One cell inside the rim, so that the rim keeps its endpoint slots.
-    if (base.max.x - base.min.x >= 2 && base.max.y - base.min.y >= 2) {
-      d.x = std::clamp(d.x, base.min.x + 1, base.max.x - 1);
-      d.y = std::clamp(d.y, base.min.y + 1, base.max.y - 1);
-    }
-    depots.push_back(d);
+  // The first depot on the ring across from the paper's default one (on the rim, mid -x side).
+  std::size_t at = 0;
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    auto distance = [&](const BaseCell& c) {
+      return std::abs(std::int64_t{c.x} - first.x) + std::abs(std::int64_t{c.y} - first.y);
+    };
+    if (distance(cells[i]) < distance(cells[at])) at = i;
   }
+  std::vector<BaseCell> depots;
+  for (std::size_t k = 0; k < count; ++k)
+    depots.push_back(cells[(at + k * cells.size() / count) % cells.size()]);
   return depots;
 }
 
@@ -61,7 +78,7 @@ Scenario with_default_depots(Scenario scenario, std::size_t count) {
     throw InvalidScenario(
         "the scenario lists its own depots; default depots are for those that do not");
   if (count == 0) throw InvalidScenario("a site needs at least one depot");
-  scenario.depots = default_depots(scenario.base, count);
+  scenario.depots = default_depots(scenario.base, scenario.target, count);
   for (const BaseCell& d : scenario.depots) {
     if (scenario.target.contains({d.x, d.y, 1}))
       throw InvalidScenario("default depot " + name_of(d) + " is covered by a voxel");

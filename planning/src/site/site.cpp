@@ -134,7 +134,8 @@ Scenario site_for_robots(const Scenario& scenario, std::size_t robots) {
     Scenario site = scenario;
     if (!scenario.base_given) {
       site.base = default_base(scenario.target, margin);
-      if (!scenario.depots_given) site.depots = default_depots(site.base, scenario.depots.size());
+      if (!scenario.depots_given)
+        site.depots = default_depots(site.base, site.target, scenario.depots.size());
     }
     try {
       rim_endpoints(site, finished(site), robots);

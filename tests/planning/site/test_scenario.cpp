@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "support/configurations.hpp"
 #include "voxplan/planning/site/scenario.hpp"
 
 namespace voxplan::planning {
@@ -38,23 +39,32 @@ TEST(Scenario, RejectsInconsistentSites) {
                InvalidScenario);
 }
 
-TEST(Scenario, DefaultDepotsSpreadAroundTheBaseOneCellInsideTheRim) {
-  const BaseRectangle base{{-4, -4}, {9, 9}};
-  EXPECT_EQ(default_depots(base, 1), (std::vector<BaseCell>{default_depot(base)}));
-  const auto two = default_depots(base, 2);
-  ASSERT_EQ(two.size(), 2u);
-  EXPECT_EQ(two[0], (BaseCell{-3, 2}));  // the default depot's edge, one cell in
-  EXPECT_EQ(two[1].x, 8);                // the opposite edge
-  const auto four = default_depots(base, 4);
-  ASSERT_EQ(four.size(), 4u);
-  // One on each side of the square base, each one cell inside the rim, all distinct.
-  std::set<std::pair<int, int>> sides;
-  for (const BaseCell& d : four) {
-    EXPECT_TRUE(d.x == -3 || d.x == 8 || d.y == -3 || d.y == 8) << d.x << ", " << d.y;
-    sides.insert({d.x, d.y});
+// Several default depots stand near the target, one free cell off its bounding box, one per side
+// (four) or on opposite sides (two), however far the base reaches; one is the paper's, on the rim.
+TEST(Scenario, DefaultDepotsSpreadAroundTheTargetOneFreeCellOffIt) {
+  const Configuration block(testing::box(0, 0, 1, 6, 6, 2));  // x, y in [0, 5]
+  for (const BaseRectangle base :
+       {BaseRectangle{{-4, -4}, {9, 9}}, BaseRectangle{{-20, -20}, {25, 25}}}) {
+    EXPECT_EQ(default_depots(base, block, 1), (std::vector<BaseCell>{default_depot(base)}));
+    const auto two = default_depots(base, block, 2);
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_EQ(two[0], (BaseCell{-2, 2}));  // on the default depot's side of the target
+    EXPECT_EQ(two[1].x, 7);                // across it
+    const auto four = default_depots(base, block, 4);
+    ASSERT_EQ(four.size(), 4u);
+    std::set<std::pair<int, int>> sides;
+    for (const BaseCell& d : four) {
+      EXPECT_TRUE(d.x == -2 || d.x == 7 || d.y == -2 || d.y == 7) << d.x << ", " << d.y;
+      EXPECT_FALSE(d.x >= 0 && d.x <= 5 && d.y >= 0 && d.y <= 5) << "under the target";
+      sides.insert({d.x, d.y});
+    }
+    EXPECT_EQ(sides.size(), 4u);
   }
-  EXPECT_EQ(sides.size(), 4u);
-  EXPECT_THROW(default_depots({{0, 0}, {1, 0}}, 5), InvalidScenario);
+  // A base too tight for that ring: the depots stand one cell inside its rim.
+  const BaseRectangle tight{{-2, -2}, {7, 7}};
+  for (const BaseCell& d : default_depots(tight, block, 4))
+    EXPECT_TRUE(d.x == -1 || d.x == 6 || d.y == -1 || d.y == 6) << d.x << ", " << d.y;
+  EXPECT_THROW(default_depots({{0, 0}, {1, 0}}, Configuration{}, 5), InvalidScenario);
 }
 
 TEST(Scenario, DepotsAreListedOnceOffTheEndpointsAndDefaultsOnlyReplaceDefaults) {

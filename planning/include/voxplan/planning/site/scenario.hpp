@@ -93,10 +93,19 @@ BaseCell default_depot(const BaseRectangle& base);
 /// max.x, back along max.y, down min.x. O(perimeter).
 std::vector<BaseCell> rim_cells(const BaseRectangle& base);
 
-/// `count` default depots spread around the rim: the default depot, then every perimeter / count
-/// ring cells on from it (two depots face each other across the base, four sit on four sides of a
-/// square one). @throws InvalidScenario if the rim has fewer than `count` cells. O(perimeter).
-std::vector<BaseCell> default_depots(const BaseRectangle& base, std::size_t count);
+/// How far outside the target's footprint default depots stand when there are several: one free
+/// cell between a depot and the target's bounding box (docs/robot-model.md, "Several depots").
+inline constexpr std::int32_t kDepotGap = 2;
+
+/// `count` default depots. One: the default depot, on the rim (the paper's). Several: spread on a
+/// ring kDepotGap cells out from the target's bounding box seen from above (kept one cell inside
+/// the rim; where the base is too tight for that ring to clear the target, the ring just inside
+/// the rim): the ring cell nearest the default depot, then every perimeter / count ring cells on
+/// from it (two face each other across the target, four sit on its four sides). Near the target,
+/// so the cargo robots' trips stay short however far the base grows for the robots.
+/// @throws InvalidScenario if the ring has fewer than `count` cells. O(perimeter).
+std::vector<BaseCell> default_depots(const BaseRectangle& base,
+                                     const geometry::Configuration& target, std::size_t count);
 
 /// The scenario with `count` default depots instead of its defaulted one (docs/robot-model.md,
 /// "Several depots"). @throws InvalidScenario if the scenario lists its own depots, or a default
