@@ -748,14 +748,14 @@ struct BuildOptions {
   }
 };
 
-/// --depots D: D default depots spread around the base (docs/robot-model.md, "Several depots").
+/// --depots D: D default depots spread around the target (docs/robot-model.md, "Several depots").
 constexpr std::size_t kMaxDepots = 64;
 struct DepotsOption {
   std::size_t count = 0;  ///< 0: the scenario's own depots
   void add_to(CLI::App& command) {
     command
         .add_option("--depots", count,
-                    "D default depots spread around the base (default: the scenario's)")
+                    "D default depots spread around the target (default: the scenario's)")
         ->check(CLI::Range(std::size_t{1}, kMaxDepots));
   }
   /// The scenario read from `path`, with the depots asked for.
