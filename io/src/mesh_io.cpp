@@ -256,6 +256,10 @@ void check_ply_header(const std::string& path) {
       return;
     }
   }
+  // CGAL 5.5 reads on past a header that never ends, and "skips" an element of no properties
+  // count times without reading (an endless loop under the sanitizers for a count of 5.8·10^15,
+  // found by fuzz/mesh_ply).
+  throw FormatError(path, "the PLY header has no end_header line (truncated or garbled file?)");
 }
 
 }  // namespace
