@@ -743,12 +743,18 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
   std::stable_partition(candidates.begin(), candidates.end(),
                         [&](const Stance& s) { return !in_the_way(s); });
   // The stances a cargo robot can hand off to a crane at `crane` from, outside cells still to be
-  // built if any is.
-  auto handoffs_to = [&](const Stance& crane) {
+  // built if any is; `any_on_the_structure` becomes true if the structure itself has such a stance,
+  // whether or not a robot is parked there now.
+  auto handoffs_to = [&](const Stance& crane, bool& any_on_the_structure) {
     const std::vector<Cell> crane_cells = stance_cells(crane);
     std::vector<Stance> handoffs;
     for (const Cell& k : crane_cells) {
       for (const Stance& s : handoff_stances(structure_, k, options_.model.soll_e)) {
+        bool clear = true;
+        for (const Cell& c : stance_cells(s))
+          clear = clear && c != cell && !on_a_depot(c) &&
+                  std::find(crane_cells.begin(), crane_cells.end(), c) == crane_cells.end();
+        any_on_the_structure = any_on_the_structure || clear;
         if (usable(s, team.cargo.id, crane_cells) &&
             std::find(handoffs.begin(), handoffs.end(), s) == handoffs.end())
           handoffs.push_back(s);
@@ -761,27 +767,14 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
     }
     return handoffs;
   };
-  // True if the structure itself has a stance beside `crane` to hand off from, whether or not a
-  // robot parked there now.
-  auto any_handoff_to = [&](const Stance& crane) {
-    const std::vector<Cell> crane_cells = stance_cells(crane);
-    for (const Cell& k : crane_cells) {
-      for (const Stance& s : handoff_stances(structure_, k, options_.model.soll_e)) {
-        bool clear = true;
-        for (const Cell& c : stance_cells(s))
-          clear = clear && c != cell && !on_a_depot(c) &&
-                  std::find(crane_cells.begin(), crane_cells.end(), c) == crane_cells.end();
-        if (clear) return true;
-      }
-    }
-    return false;
-  };
   std::vector<Stance> holds;     // usable crane stances no cargo robot can hand off to
   bool served_directly = false;  // some crane stance has a hand-off stance, free now or later
   for (const Stance& crane : candidates) {
-    served_directly = served_directly || any_handoff_to(crane);
-    if (!usable(crane, team.crane.id, {})) continue;
-    std::vector<Stance> handoffs = handoffs_to(crane);
+    if (!usable(crane, team.crane.id, {})) {
+      handoffs_to(crane, served_directly);
+      continue;
+    }
+    std::vector<Stance> handoffs = handoffs_to(crane, served_directly);
     if (handoffs.empty()) {
       holds.push_back(crane);
       continue;
@@ -812,7 +805,8 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
           if (site.crane_stances.size() == kRelayStances || in_a_cavity(q) ||
               !usable(q, team.crane.id, {}))
             continue;
-          std::vector<Stance> handoffs = handoffs_to(q);
+          bool unused = false;
+          std::vector<Stance> handoffs = handoffs_to(q, unused);
           if (handoffs.empty()) continue;
           site.crane_stances.push_back(q);
           site.handoffs.push_back(std::move(handoffs));
