@@ -39,9 +39,12 @@ if(VOXPLAN_BUILD_FUZZERS)
   set(VOXPLAN_SANITIZE ON)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# Which sanitizers VOXPLAN_SANITIZE (and so the fuzzers) builds with: ASan + UBSan by default; a
+# long fuzzing campaign may choose "undefined" alone, several times faster (docs/fuzzing.md).
+set(VOXPLAN_SANITIZERS "address,undefined" CACHE STRING "The -fsanitize= list of VOXPLAN_SANITIZE")
 if(VOXPLAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=${VOXPLAN_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${VOXPLAN_SANITIZERS})
 endif()
 
 find_package(Boost 1.74 REQUIRED)

@@ -8,6 +8,8 @@
 #   bash scripts/fuzz.sh [SECONDS] [HARNESS...]      (FUZZ_BUILD_DIR, default build-fuzz)
 #   bash scripts/fuzz.sh --runs N [HARNESS...]       N executions each from the seeds alone, with
 #                                                    a fixed seed: the same run every time (.ci/run)
+# FUZZ_SANITIZERS (default address,undefined) is the -fsanitize= list; "undefined" alone runs the
+# mesh harnesses several times faster for long campaigns (give it its own FUZZ_BUILD_DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=""
@@ -20,7 +22,9 @@ else
   shift || true
 fi
 build=${FUZZ_BUILD_DIR:-build-fuzz}
+sanitizers=${FUZZ_SANITIZERS:-address,undefined}
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVOXPLAN_SANITIZERS="$sanitizers" \
   -DVOXPLAN_BUILD_FUZZERS=ON -DVOXPLAN_BUILD_TESTS=OFF -DVOXPLAN_BUILD_EXAMPLES=OFF \
   -DVOXPLAN_BUILD_BENCHMARKS=OFF -DVOXPLAN_BUILD_C_API=OFF -DVOXPLAN_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" --target fuzzers
