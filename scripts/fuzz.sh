@@ -10,6 +10,7 @@
 #                                                    a fixed seed: the same run every time (.ci/run)
 # FUZZ_SANITIZERS (default address,undefined) is the -fsanitize= list; "undefined" alone runs the
 # mesh harnesses several times faster for long campaigns (give it its own FUZZ_BUILD_DIR).
+# FUZZ_OPTIONS: more libFuzzer options for every harness run (e.g. -max_len=2048).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=""
@@ -48,6 +49,8 @@ for h in "${harnesses[@]}"; do
   else
     options+=(-max_total_time="$seconds")
   fi
+  # shellcheck disable=SC2206 # FUZZ_OPTIONS is a list of words
+  options+=(${FUZZ_OPTIONS:-})
   mkdir -p "$work" "$findings"
   case $h in *json) options+=(-dict=fuzz/json.dict) ;; esac
   log="$build/fuzz/$h.log"
