@@ -1,6 +1,6 @@
 voxplan_add_library(io
   SOURCES src/format_error.cpp src/json_cells.cpp src/scenario_json.cpp src/order_json.cpp src/graphviz.cpp
-          src/voxel_formats.cpp src/target.cpp src/mesh_io.cpp src/plan_json.cpp src/robot_model_json.cpp src/faults_json.cpp
+          src/voxel_formats.cpp src/target.cpp src/mesh_io.cpp src/ply_check.cpp src/plan_json.cpp src/robot_model_json.cpp src/faults_json.cpp
           src/sweep_csv.cpp src/plan_view.cpp src/voxel_mesh.cpp
   DEPENDS voxplan::planning voxplan::graphs)
 target_link_libraries(voxplan_io PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL)

@@ -18,11 +18,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "ply_check.hpp"
 #include "voxplan/geometry/cgal/kernel.hpp"
 
 namespace voxplan::io {
@@ -184,84 +184,6 @@ MeshArrays read_off(const std::string& path, std::uintmax_t size) {
   return mesh;
 }
 
-/// Checks what CGAL 5.5's PLY reader takes on trust in a header, before it runs: counts that
-/// promise more than the file can hold (as a 30-byte OFF asking for 9·10^8 vertices had CGAL's OFF
-/// reader allocate 21 GB), and headers it crashes on (a property before any element, vertex
-/// coordinates that are not float or double). @throws FormatError naming the problem.
-void check_ply_header(const std::string& path) {
-  if (extension_of(path) != ".ply") return;
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return;  // the reader reports it
-  std::ifstream in(path, std::ios::binary);
-  auto too_many = [&](const std::string& what, unsigned long long count, unsigned long long bytes) {
-    if (bytes > 0 && count > size / bytes)
-      throw FormatError(path, "the header promises " + std::to_string(count) + " " + what +
-                                  ", more than its " + std::to_string(size) + " bytes can hold");
-  };
-  std::string line;
-  bool binary = false, in_vertex = false, any_element = false;
-  unsigned long long elements = 0;
-  std::size_t element_bytes = 0;
-  std::set<std::string> coordinates;  // of the vertex element: CGAL 5.5 assumes x, y and z
-  auto close_element = [&] {
-    if (any_element) too_many("elements", elements, std::max<std::size_t>(element_bytes, 2));
-    if (in_vertex) {
-      for (const char* axis : {"x", "y", "z"})
-        if (!coordinates.count(axis))
-          throw FormatError(path, std::string("the PLY vertex element has no ") + axis +
-                                      " property (CGAL's reader needs x, y and z)");
-    }
-  };
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format") {
-      std::string format;
-      words >> format;
-      binary = format != "ascii";
-    } else if (keyword == "element") {
-      close_element();
-      std::string name;
-      words >> name >> elements;
-      any_element = true;
-      in_vertex = name == "vertex";
-      element_bytes = 0;
-    } else if (keyword == "property") {
-      if (!any_element) throw FormatError(path, "a PLY property comes before any element");
-      std::string type, name;
-      words >> type >> name;
-      static const std::map<std::string, std::size_t> kSizes{
-          {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
-          {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
-          {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
-      if (type != "list") {
-        const auto known = kSizes.find(type);
-        if (known == kSizes.end())
-          throw FormatError(path, "unknown PLY property type \"" + type + "\"");
-        element_bytes += binary ? known->second : 2;
-        if (in_vertex && (name == "x" || name == "y" || name == "z")) {
-          if (type != "float" && type != "float32" && type != "double" && type != "float64")
-            throw FormatError(
-                path, "PLY vertex coordinate " + name + " is " + type + ", not float or double");
-          coordinates.insert(name);
-        }
-      } else {
-        element_bytes += binary ? 1 : 2;  // at least the list's count
-      }
-    } else if (keyword == "end_header") {
-      close_element();
-      return;
-    }
-  }
-  // CGAL 5.5 reads on past a header that never ends, and "skips" an element of no properties
-  // count times without reading (an endless loop under the sanitizers for a count of 5.8·10^15,
-  // found by fuzz/mesh_ply).
-  throw FormatError(path, "the PLY header has no end_header line (truncated or garbled file?)");
-}
-
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
@@ -291,7 +213,7 @@ LoadedMesh read_mesh(const std::string& path, const MeshReadOptions& options) {
     result.report.read_seconds = read_seconds;
     return result;
   }
-  check_ply_header(path);
+  if (extension_of(path) == ".ply") detail::check_ply_file(path);
   const auto started = Clock::now();
   std::vector<Point> points;
   std::vector<Polygon> polygons;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -185,6 +186,99 @@ TEST(MeshIo, ReadsTheOffVariantsToTheSameSolidAndRefusesWhatTheyDoNotHold) {
   EXPECT_NE(refused("skel.off", "SKEL\n3 0\n" + triangle).find("no OFF keyword"),
             std::string::npos);
   EXPECT_NE(refused("none.off", "3 1 0\n" + triangle + "3 0 1 2\n").find("no OFF keyword"),
+            std::string::npos);
+}
+
+// The box as binary PLY, little or big endian, with an element CGAL skips after the faces.
+std::string write_ply_binary(const TriangleMesh& m, const std::string& name, bool little_endian) {
+  const std::string path = temp(name);
+  std::ofstream out(path, std::ios::binary);
+  out << "ply\nformat " << (little_endian ? "binary_little_endian" : "binary_big_endian")
+      << " 1.0\ncomment written by the voxplan tests\nelement vertex " << m.vertices.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
+      << m.triangles.size()
+      << "\nproperty list uchar int vertex_indices\nelement material 1\nproperty list ushort "
+         "uchar name\nend_header\n";
+  auto put = [&](auto value) {
+    char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    if (!little_endian) std::reverse(bytes, bytes + sizeof value);  // this machine: little endian
+    out.write(bytes, sizeof value);
+  };
+  for (const auto& v : m.vertices)
+    for (const double c : v) put(static_cast<float>(c));
+  for (const auto& t : m.triangles) {
+    put(static_cast<std::uint8_t>(3));
+    for (const auto i : t) put(static_cast<std::int32_t>(i));
+  }
+  put(static_cast<std::uint16_t>(2));
+  put(static_cast<std::uint8_t>('o'));
+  put(static_cast<std::uint8_t>('k'));
+  return path;
+}
+
+TEST(MeshIo, ReadsPlyAsCgalDoesAndRefusesWhatItsReaderTakesOnTrust) {
+  const geometry::VoxelGrid grid{0.5, {0, 0, 0}};
+  const auto expected = sorted(geometry::voxelize_solid(kBox, grid));
+  for (const std::string& path : {write_ply(kBox, "a.ply"), write_ply_binary(kBox, "le.ply", true),
+                                  write_ply_binary(kBox, "be.ply", false)}) {
+    const LoadedMesh loaded = read_mesh(path);
+    EXPECT_EQ(loaded.mesh.triangles.size(), 12u) << path;
+    EXPECT_EQ(sorted(geometry::voxelize_solid(loaded.mesh, grid)), expected) << path;
+  }
+  auto refused = [&](const std::string& name, const std::string& text) {
+    const std::string path = temp(name);
+    std::ofstream(path, std::ios::binary) << text;
+    return error_of(path);
+  };
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+      "float z\nelement face 1\n";
+  const std::string triangle = "0 0 0\n1 0 0\n0 1 0\n";
+  // CGAL sizes a list by its count before reading it: the count must fit in what is left.
+  std::string binary = header + "property list int int vertex_indices\nend_header\n";
+  binary.replace(binary.find("ascii"), 5, "binary_little_endian");
+  binary += std::string(36, '\0') + std::string("\0\0\0\x40", 4) + std::string(12, '\0');
+  EXPECT_NE(refused("huge_list.ply", binary)
+                .find("face, item 0, property vertex_indices: a list "
+                      "of 1073741824 items, more than the file holds"),
+            std::string::npos);
+  const std::string uint_list = header + "property list uint int vertex_indices\nend_header\n";
+  EXPECT_NE(refused("overflow.ply", uint_list + triangle + "99999999999 0 1 2\n")
+                .find("the list's count cannot be read"),
+            std::string::npos);
+  EXPECT_NE(refused("wrapped.ply", uint_list + triangle + "-1 0 1 2\n")
+                .find("a list of 4294967295 items"),
+            std::string::npos);
+  const std::string int_list = header + "property list int int vertex_indices\nend_header\n";
+  EXPECT_NE(
+      refused("negative.ply", int_list + triangle + "-3 0 1 2\n").find("a negative list count, -3"),
+      std::string::npos);
+  // A body that does not read in full: CGAL would go on reading counts from the failed stream.
+  EXPECT_NE(refused("truncated.ply", int_list + "0 0 0\n1 0 0\n0 1")
+                .find("vertex, item 2, property z cannot be read"),
+            std::string::npos);
+  EXPECT_NE(refused("short_list.ply", int_list + triangle + "3 0 1\n").find("a list of 3 items"),
+            std::string::npos);
+  EXPECT_NE(refused("1e.ply", int_list + "0 0 0\n1e 0 0\n0 1 0\n3 0 1 2\n")
+                .find("vertex, item 1, property x cannot be read"),
+            std::string::npos);
+  // The format is line 2's, as CGAL reads it; a later format line is no format.
+  std::string late_format = int_list + triangle + "3 0 1 2\n";
+  late_format.replace(late_format.find("format ascii"), 12, "format binary_little_endian");
+  late_format.insert(late_format.find("element"), "format ascii 1.0\n");
+  EXPECT_NE(
+      refused("late_format.ply", late_format).find("vertex, item 2, property x cannot be read"),
+      std::string::npos);
+  EXPECT_NE(refused("float_count.ply", header + "property list float int vertex_indices\n" +
+                                           "end_header\n" + triangle + "3 0 1 2\n")
+                .find("a PLY list counted by float"),
+            std::string::npos);
+  EXPECT_NE(refused("halfedge.ply", header +
+                                        "property list uchar int vertex_indices\nelement "
+                                        "halfedge 1\nproperty float source\nend_header\n" +
+                                        triangle + "3 0 1 2\n0.5\n")
+                .find("PLY halfedge source is float, not uint"),
             std::string::npos);
 }
 
