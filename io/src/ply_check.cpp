@@ -309,6 +309,28 @@ void check_ply_file(const std::string& path) {
           (p.list || p.type != Scalar::uint32))
         refuse("PLY halfedge " + p.name + " is " + printable(p.type_name) + ", not uint");
     }
+    // Colours: where CGAL's test finds r, g and b as uchar (the first property of each name), it
+    // reads red, green and blue if red is uchar, else r, g and b, without checking their types.
+    const auto first = [&](const std::string& name) -> const Property* {
+      for (const Property& p : element.properties)
+        if (p.name == name) return &p;
+      return nullptr;
+    };
+    const auto is_uchar = [&](const std::string& name) {
+      const Property* p = first(name);
+      return p && !p->list && p->type == Scalar::uint8;
+    };
+    if ((element.name == "vertex" || element.name == "vertices" || element.name == "face" ||
+         element.name == "faces") &&
+        (is_uchar("red") || is_uchar("r")) && (is_uchar("green") || is_uchar("g")) &&
+        (is_uchar("blue") || is_uchar("b"))) {
+      const bool long_names = is_uchar("red");
+      for (const std::string name :
+           {long_names ? "red" : "r", long_names ? "green" : "g", long_names ? "blue" : "b"})
+        if (first(name) && !is_uchar(name))
+          refuse("PLY colour " + name + " is " + printable(first(name)->type_name) +
+                 ", not uchar, beside uchar colours");
+    }
     if (element.name == "vertex" || element.name == "vertices") {
       for (const char* axis : {"x", "y", "z"}) {
         bool found = false;
