@@ -274,6 +274,16 @@ TEST(MeshIo, ReadsPlyAsCgalDoesAndRefusesWhatItsReaderTakesOnTrust) {
                                            "end_header\n" + triangle + "3 0 1 2\n")
                 .find("a PLY list counted by float"),
             std::string::npos);
+  EXPECT_NE(
+      refused(
+          "colour.ply",
+          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+          "float y\nproperty float z\nproperty uchar red\nproperty uchar "
+          "green\nproperty float blue\nproperty uchar b\nelement face 1\nproperty list uchar int "
+          "vertex_indices\nend_header\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 "
+          "2\n")
+          .find("PLY colour blue is float, not uchar"),
+      std::string::npos);
   EXPECT_NE(refused("halfedge.ply", header +
                                         "property list uchar int vertex_indices\nelement "
                                         "halfedge 1\nproperty float source\nend_header\n" +
