@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -112,7 +111,7 @@ class BodyReader {
     }
     at_ += n;
     if (is_signed(type) && (bits >> (8 * n - 1)) != 0)
-      return static_cast<long long>(bits) - (1LL << (8 * n - 1)) * 2;  // two's complement
+      return static_cast<long long>(bits) - (1LL << (8 * n));  // two's complement (n <= 4)
     return static_cast<long long>(bits);
   }
 
@@ -296,13 +295,20 @@ void check_ply_file(const std::string& path) {
       refuse("the header promises " + std::to_string(element.count) + " " +
              printable(element.name) + " elements, more than its " + std::to_string(size) +
              " bytes can hold");
+    const bool vertex = element.name == "vertex" || element.name == "vertices";
+    const bool face = element.name == "face" || element.name == "faces";
+    // The first property of a name: the one CGAL's reader tests and reads.
+    const auto first = [&](const std::string& name) -> const Property* {
+      for (const Property& p : element.properties)
+        if (p.name == name) return &p;
+      return nullptr;
+    };
     // CGAL reads a vertex's coordinates as float or double, and a halfedge's source and target
     // as unsigned int, from the first property of the name, without checking its type (a
     // null-pointer access otherwise).
     for (const Property& p : element.properties) {
       const bool coordinate = p.name == "x" || p.name == "y" || p.name == "z";
-      if ((element.name == "vertex" || element.name == "vertices") && coordinate &&
-          (p.list || !is_float(p.type)))
+      if (vertex && coordinate && (p.list || !is_float(p.type)))
         refuse("PLY vertex coordinate " + p.name + " is " + printable(p.type_name) +
                ", not float or double");
       if (element.name == "halfedge" && (p.name == "source" || p.name == "target") &&
@@ -311,19 +317,12 @@ void check_ply_file(const std::string& path) {
     }
     // Colours: where CGAL's test finds r, g and b as uchar (the first property of each name), it
     // reads red, green and blue if red is uchar, else r, g and b, without checking their types.
-    const auto first = [&](const std::string& name) -> const Property* {
-      for (const Property& p : element.properties)
-        if (p.name == name) return &p;
-      return nullptr;
-    };
     const auto is_uchar = [&](const std::string& name) {
       const Property* p = first(name);
       return p && !p->list && p->type == Scalar::uint8;
     };
-    if ((element.name == "vertex" || element.name == "vertices" || element.name == "face" ||
-         element.name == "faces") &&
-        (is_uchar("red") || is_uchar("r")) && (is_uchar("green") || is_uchar("g")) &&
-        (is_uchar("blue") || is_uchar("b"))) {
+    if ((vertex || face) && (is_uchar("red") || is_uchar("r")) &&
+        (is_uchar("green") || is_uchar("g")) && (is_uchar("blue") || is_uchar("b"))) {
       const bool long_names = is_uchar("red");
       for (const std::string name :
            {long_names ? "red" : "r", long_names ? "green" : "g", long_names ? "blue" : "b"})
@@ -331,15 +330,11 @@ void check_ply_file(const std::string& path) {
           refuse("PLY colour " + name + " is " + printable(first(name)->type_name) +
                  ", not uchar, beside uchar colours");
     }
-    if (element.name == "vertex" || element.name == "vertices") {
-      for (const char* axis : {"x", "y", "z"}) {
-        bool found = false;
-        for (const Property& p : element.properties) found |= p.name == axis;
-        if (!found)
+    if (vertex)
+      for (const char* axis : {"x", "y", "z"})
+        if (!first(axis))
           refuse(std::string("the PLY vertex element has no ") + axis +
                  " property (CGAL's reader needs x, y and z)");
-      }
-    }
   }
 
   // The body, value by value. CGAL's reader sizes a list by the count it reads before it reads the
