@@ -12,7 +12,7 @@ with `voxplan plan` and checked with `voxplan verify-plan` (exit 1 if one fails 
 
   scripts/stress_construction.py [--voxplan build/apps/voxplan] [--heightmaps 40]
       [--growths 30] [--teams 10] [--verify-teams 4] [--seed 2026] [--jobs 2]
-      [--depots 1,2,4] [--claims ready]
+      [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S]
 """
 import csv
 import argparse
@@ -38,7 +38,14 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--depots", default="1,2,4")
     parser.add_argument("--claims", default="ready")
+    parser.add_argument("--depot-lead", type=int, help="passed to voxplan (default: voxplan's)")
+    parser.add_argument("--claim-ahead", type=int, help="passed to voxplan (default: voxplan's)")
     args = parser.parse_args()
+    tuning = []
+    if args.depot_lead is not None:
+        tuning += ["--depot-lead", str(args.depot_lead)]
+    if args.claim_ahead is not None:
+        tuning += ["--claim-ahead", str(args.claim_ahead)]
     depot_counts = args.depots.split(",")
 
     rng = random.Random(args.seed)
@@ -49,7 +56,7 @@ def main():
         table = Path(directory) / "s.csv"
         sweep = subprocess.run([args.voxplan, "sweep", *files, "--teams", f"1..{args.teams}",
                                 "--depots", args.depots, "--claims", args.claims,
-                                "--jobs", str(args.jobs), "--csv", str(table)],
+                                "--jobs", str(args.jobs), "--csv", str(table), *tuning],
                                capture_output=True, text=True)
         lines = sweep.stderr.splitlines()
         failed = [line for line in lines if line.startswith("voxplan: failed")]
@@ -64,7 +71,7 @@ def main():
         for path in files:
             for order in ("paper", "sorted"):
                 out, problem = plan_and_verify(args.voxplan, path, order, args.verify_teams,
-                                               ["--depots", depot_counts[-1]])
+                                               ["--depots", depot_counts[-1], *tuning])
                 verified += out is not None
                 if problem:
                     refused.append(problem)

@@ -655,6 +655,7 @@ struct BuildOptions {
   std::string claims = "ready";
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
+  std::int64_t claim_ahead = 0;
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -708,6 +709,13 @@ struct BuildOptions {
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
     command
+        .add_option("--claim-ahead", claim_ahead,
+                    "with --claims ready: a team may also claim a voxel whose earlier neighbours "
+                    "are claimed and all placed within this many steps, its hand-off waiting for "
+                    "them (0: only voxels ready now)")
+        ->capture_default_str()
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+    command
         .add_option("--search-weight", search_weight,
                     "weighted A*: paths at most W times the shortest, found with fewer expansions "
                     "(docs/robot-model.md)")
@@ -735,6 +743,7 @@ struct BuildOptions {
     o.claims = *planning::claim_rule_named(claims);
     o.seed = seed;
     o.depot_lead = depot_lead;
+    o.claim_ahead = claim_ahead;
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
       o.placement_failure_rate = faults.placement_failure_rate;

@@ -621,9 +621,16 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
   int attempts = 0;  // claims undone because robots are in the way: wait for a change
   for (std::size_t i = first; i < list.voxels.size(); ++i) {
     const VoxelId v = list.voxels[i];
-    if (claimed_[v] || failed_in_epoch_[v] == epoch_ || !order_->is_ready(v)) continue;
+    if (claimed_[v] || failed_in_epoch_[v] == epoch_) continue;
+    std::int64_t handoff_after = kAnyTime;
+    if (!order_->is_ready(v)) {
+      // Claimed ahead: its earlier neighbours are all claimed and placed soon enough.
+      if (options_.claim_ahead <= 0) continue;
+      handoff_after = placed_after(v);
+      if (handoff_after == kNever || handoff_after > now + options_.claim_ahead) continue;
+    }
     if (const auto site = find_site(cells_[v], teams_[k])) {
-      if (place(k, v, *site, now, kAnyTime)) return true;
+      if (place(k, v, *site, now, handoff_after)) return true;
       // Undone: no team is likely to do better until something changes (a placement, a robot
       // leaving a park), so no one tries this voxel again before that.
       failed_in_epoch_[v] = epoch_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 
@@ -433,6 +434,44 @@ TEST(Construction, ClaimsInOrderKeepTheOrdersSequence) {
       testing::join(testing::join(testing::box(0, 0, 1, 1, 2, 2), testing::box(4, 0, 1, 1, 2, 2)),
                     testing::join(testing::box(0, 0, 3, 5, 2, 1), testing::box(2, 0, 2, 1, 2, 1))));
   expect_valid(bridge, plan_construction(bridge, options), "bridge, in order");
+}
+
+// Claims ahead (ConstructionOptions::claim_ahead): a team may take a voxel whose earlier
+// neighbours are claimed but not yet placed; every plan is valid, some voxels are loaded before an
+// earlier face-neighbour is placed (the rule is used), and no hand-off comes before the placement
+// of an earlier face-neighbour (checked from the plan's events, in the sorted order, whose earlier
+// neighbours are the -z, -y and -x ones).
+TEST(Construction, ClaimsAheadHandOffOnlyAfterTheEarlierNeighboursArePlaced) {
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 4, 4, 3));
+  std::size_t loaded_ahead = 0;
+  for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+    for (const std::size_t teams : {1u, 3u, 6u}) {
+      ConstructionOptions options;
+      options.teams = teams;
+      options.order = order;
+      options.claim_ahead = 48;
+      const auto r = plan_construction(block, options);
+      const std::string what =
+          std::string(to_string(order)) + ", " + std::to_string(teams) + " teams, ahead";
+      expect_valid(block, r, what);
+      if (order != OrderKind::sorted) continue;
+      std::map<Cell, std::int64_t> loaded, handed, placed;
+      for (const PlanEvent& e : r.plan.events) {
+        if (e.type == PlanEvent::load) loaded[*e.cell] = e.t;
+        if (e.type == PlanEvent::handoff) handed[*e.cell] = e.t;
+        if (e.type == PlanEvent::place) placed[*e.cell] = e.t;
+      }
+      for (const auto& [cell, t] : handed) {
+        for (const Direction d : {Direction::minus_z, Direction::minus_y, Direction::minus_x}) {
+          const Cell before = geometry::neighbour(cell, d);
+          if (!placed.count(before)) continue;  // the base, or outside the block
+          EXPECT_GE(t, placed[before]) << what << ": " << geometry::to_string(cell);
+          loaded_ahead += loaded[cell] < placed[before];
+        }
+      }
+    }
+  }
+  EXPECT_GT(loaded_ahead, 0u);
 }
 
 // On a bare base a SOLL-E's cells advance one face step per move (no voxel to swing round), so a

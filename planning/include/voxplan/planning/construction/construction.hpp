@@ -58,6 +58,10 @@ struct ConstructionOptions {
   SearchLimits trip_limits{20'000};
   /// As in DeliveryOptions: how far ahead of the depot freeing up a cargo robot may set out.
   std::int64_t depot_lead = 8;
+  /// With ClaimRule::ready: a team may also claim a voxel whose earlier face-neighbours are all
+  /// claimed but not yet placed, if the last of them is placed within this many steps; its
+  /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
+  std::int64_t claim_ahead = 0;
   /// If a build with several teams stalls (BuildStalled), build again with three quarters of the
   /// teams (rounded down), until one builds or a single team stalls too; the result lists the team
   /// counts that stalled. Off: a stall throws (a sweep measures the team counts asked for).
