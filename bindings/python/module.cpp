@@ -312,12 +312,21 @@ struct PlanResult {
   planning::OrderKind order_kind = planning::OrderKind::paper;
 };
 
+const std::int64_t kDefaultDepotLead = planning::ConstructionOptions{}.depot_lead;
+
 PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
                          std::uint64_t seed, std::size_t depots, bool all_teams,
-                         py::object progress) {
+                         std::int64_t depot_lead, std::int64_t claim_ahead, py::object progress) {
   planning::ConstructionOptions options;
   options.teams = teams;
   options.seed = seed;
+  constexpr std::int64_t kMaxSteps = 1'000'000;  // as the CLI's --depot-lead and --claim-ahead
+  if (depot_lead < 0 || depot_lead > kMaxSteps)
+    throw py::value_error("depot_lead must be in [0, 1000000]");
+  if (claim_ahead < 0 || claim_ahead > kMaxSteps)
+    throw py::value_error("claim_ahead must be in [0, 1000000]");
+  options.depot_lead = depot_lead;
+  options.claim_ahead = claim_ahead;
   const auto kind = planning::order_kind_named(order);
   if (!kind) throw py::value_error("order must be \"paper\" or \"sorted\"");
   options.order = *kind;
@@ -492,25 +501,29 @@ PYBIND11_MODULE(voxplan, m) {
   m.def(
       "plan",
       [](py::handle voxels, std::size_t teams, const std::string& order, std::uint64_t seed,
-         std::size_t depots, bool all_teams, py::object progress, const std::string& name) {
+         std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
+         py::object progress, const std::string& name) {
         return plan_scenario(
             planning::make_scenario(name, geometry::Configuration(cells_from(voxels))), teams,
-            order, seed, depots, all_teams, std::move(progress));
+            order, seed, depots, all_teams, depot_lead, claim_ahead, std::move(progress));
       },
       py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
+      py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("progress") = py::none(), py::arg("name") = "voxels",
       "Builds the voxels with `teams` teams as `voxplan plan` does (same plan for the same input "
       "and seed).");
   m.def(
       "plan_file",
       [](const std::string& path, std::size_t teams, const std::string& order, std::uint64_t seed,
-         std::size_t depots, bool all_teams, py::object progress) {
+         std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
+         py::object progress) {
         return plan_scenario(io::read_target(path), teams, order, seed, depots, all_teams,
-                             std::move(progress));
+                             depot_lead, claim_ahead, std::move(progress));
       },
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
+      py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
   m.def(
       "sweep",

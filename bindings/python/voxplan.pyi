@@ -107,12 +107,15 @@ class Plan:
         """The viewer page for this plan (docs/viewer.md)."""
 
 def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int = 0, depots: int = 0,
-         all_teams: bool = False, progress: Optional[Progress] = None, name: str = "voxels") -> Plan:
+         all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
+         progress: Optional[Progress] = None, name: str = "voxels") -> Plan:
     """Builds the voxels with `teams` teams as `voxplan plan` does (on the default site; `name`
-    is the plan's scenario name)."""
+    is the plan's scenario name). `depot_lead` and `claim_ahead` are `--depot-lead` and
+    `--claim-ahead` (docs/robot-model.md): 24 and 48 give shorter builds for more planning time."""
 
 def plan_file(path: str, *, teams: int, order: str = "paper", seed: int = 0, depots: int = 0,
-              all_teams: bool = False, progress: Optional[Progress] = None) -> Plan:
+              all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
+              progress: Optional[Progress] = None) -> Plan:
     """plan() for a scenario JSON or a voxel file."""
 
 def sweep(paths: Sequence[str], *, teams: tuple[int, int] = (1, 16), orders: Sequence[str] = ("paper", "sorted"),

@@ -107,6 +107,20 @@ def test_a_plan_is_the_clis_byte_for_byte(tmp_path, seed):
     assert from_file.build_time >= from_file.lower_bound > 0
 
 
+def test_the_depot_lead_and_claims_ahead_are_the_clis(tmp_path):
+    out = tmp_path / "plan.json"
+    cli("plan", example("block_6x6x6.json"), "--teams", "6", "--depot-lead", "24",
+        "--claim-ahead", "48", "--no-baseline", "--quiet", "--plan", str(out))
+    p = voxplan.plan_file(example("block_6x6x6.json"), teams=6, seed=1, depot_lead=24,
+                          claim_ahead=48)
+    assert p.to_json() == out.read_text()
+    assert p.to_json() != voxplan.plan_file(example("block_6x6x6.json"), teams=6, seed=1).to_json()
+    scenario = open(example("block_6x6x6.json")).read()
+    assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+    with pytest.raises(ValueError, match="claim_ahead"):
+        voxplan.plan_file(example("block_6x6x6.json"), teams=1, claim_ahead=-1)
+
+
 def test_the_verifier_accepts_a_plan_and_refuses_a_broken_one():
     scenario = open(example("four_pillars_3x3x6.json")).read()
     p = voxplan.plan_file(example("four_pillars_3x3x6.json"), teams=2)
