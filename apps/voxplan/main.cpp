@@ -707,14 +707,14 @@ struct BuildOptions {
         .add_option("--depot-lead", depot_lead,
                     "steps ahead of the depot freeing up that a cargo robot may set out")
         ->capture_default_str()
-        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+        ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     command
         .add_option("--claim-ahead", claim_ahead,
                     "with --claims ready: a team may also claim a voxel whose earlier neighbours "
                     "are claimed and all placed within this many steps, its hand-off waiting for "
                     "them (0: only voxels ready now)")
         ->capture_default_str()
-        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+        ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     command
         .add_option("--search-weight", search_weight,
                     "weighted A*: paths at most W times the shortest, found with fewer expansions "
@@ -1133,7 +1133,7 @@ struct DeliveriesCommand {
     c->add_option("--depot-lead", options.depot_lead,
                   "steps ahead of the depot freeing up that a robot may set out")
         ->capture_default_str()
-        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000}));
+        ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     depots.add_to(*c);
     c->add_option("--plan", plan_path, "write the plan JSON");
     model.add_to(*c);

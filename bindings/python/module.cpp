@@ -320,11 +320,11 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
   planning::ConstructionOptions options;
   options.teams = teams;
   options.seed = seed;
-  constexpr std::int64_t kMaxSteps = 1'000'000;  // as the CLI's --depot-lead and --claim-ahead
-  if (depot_lead < 0 || depot_lead > kMaxSteps)
-    throw py::value_error("depot_lead must be in [0, 1000000]");
-  if (claim_ahead < 0 || claim_ahead > kMaxSteps)
-    throw py::value_error("claim_ahead must be in [0, 1000000]");
+  for (const auto& [name, steps] :
+       {std::pair{"depot_lead", depot_lead}, {"claim_ahead", claim_ahead}})
+    if (steps < 0 || steps > planning::kMaxPacingSteps)
+      throw py::value_error(std::string(name) + " must be in [0, " +
+                            std::to_string(planning::kMaxPacingSteps) + "]");
   options.depot_lead = depot_lead;
   options.claim_ahead = claim_ahead;
   const auto kind = planning::order_kind_named(order);

@@ -41,6 +41,9 @@ struct RobotStop {
   std::int64_t t = 0;
 };
 
+/// The largest depot lead and claim-ahead (in steps) the CLI and the bindings accept.
+inline constexpr std::int64_t kMaxPacingSteps = 1'000'000;
+
 /// Options of `plan_construction`.
 struct ConstructionOptions {
   std::size_t teams = 1;
