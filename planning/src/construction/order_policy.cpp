@@ -126,7 +126,7 @@ class PaperOrder final : public OrderPolicy {
     first_unclaimed_in_node_[node] = std::min(first_unclaimed_in_node_[node], rank_in_node_[v]);
   }
 
-  void placed(VoxelId v) override {
+  void did_place(VoxelId v) override {
     const graphs::NodeId node = node_of_voxel_[v];
     if (++placed_in_node_[node] == order_.graph[node].voxels.size())
       progress_[node].complete = true;
@@ -146,16 +146,45 @@ class PaperOrder final : public OrderPolicy {
 
 }  // namespace
 
+void OrderPolicy::count_earlier_neighbours(std::size_t voxels) {
+  unplaced_earlier_.assign(voxels, 0);
+  later_begin_.assign(voxels + 1, 0);
+  std::vector<VoxelId> earlier;
+  for (VoxelId v = 0; v < voxels; ++v) {
+    earlier.clear();
+    earlier_neighbours(v, earlier);
+    for (const VoxelId u : earlier) {
+      if (!placed_[u]) ++unplaced_earlier_[v];
+      ++later_begin_[u + 1];
+    }
+  }
+  for (std::size_t v = 0; v < voxels; ++v) later_begin_[v + 1] += later_begin_[v];
+  later_.resize(later_begin_[voxels]);
+  std::vector<std::size_t> fill(later_begin_.begin(), later_begin_.end() - 1);
+  for (VoxelId v = 0; v < voxels; ++v) {
+    earlier.clear();
+    earlier_neighbours(v, earlier);
+    for (const VoxelId u : earlier) later_[fill[u]++] = v;
+  }
+}
+
+void OrderPolicy::placed(VoxelId voxel) {
+  for (std::size_t i = later_begin_[voxel]; i < later_begin_[voxel + 1]; ++i)
+    --unplaced_earlier_[later_[i]];
+  did_place(voxel);
+}
+
 std::unique_ptr<OrderPolicy> make_order_policy(OrderKind kind,
                                                const geometry::Configuration& target,
                                                std::size_t teams, const std::vector<char>& placed) {
-  switch (kind) {
-    case OrderKind::sorted:
-      return std::make_unique<SortedOrder>(target, placed);
-    case OrderKind::paper:
-      break;
+  std::unique_ptr<OrderPolicy> order;
+  if (kind == OrderKind::sorted) {
+    order = std::make_unique<SortedOrder>(target, placed);
+  } else {
+    order = std::make_unique<PaperOrder>(target, teams, placed);
   }
-  return std::make_unique<PaperOrder>(target, teams, placed);
+  order->count_earlier_neighbours(target.size());
+  return order;
 }
 
 }  // namespace voxplan::planning::detail

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -34,13 +35,13 @@ class OrderPolicy {
   /// are complete already, so only those of its own node count).
   virtual void earlier_neighbours(geometry::VoxelId voxel,
                                   std::vector<geometry::VoxelId>& out) const = 0;
-  /// True if every earlier face-neighbour of `voxel` is placed.
-  bool is_ready(geometry::VoxelId voxel) const {
-    scratch_.clear();
-    earlier_neighbours(voxel, scratch_);
-    return std::all_of(scratch_.begin(), scratch_.end(),
-                       [&](geometry::VoxelId u) { return placed_[u] != 0; });
-  }
+  /// True if every earlier face-neighbour of `voxel` is placed. O(1): a count kept up to date by
+  /// placed() (see count_earlier_neighbours).
+  bool is_ready(geometry::VoxelId voxel) const { return unplaced_earlier_[voxel] == 0; }
+  /// Counts, for every voxel of a target of `voxels` voxels, its earlier face-neighbours not placed
+  /// yet, and records whose earlier neighbour each voxel is; make_order_policy calls it once the
+  /// order is built. O(voxels).
+  void count_earlier_neighbours(std::size_t voxels);
   /// Team `team` claimed a voxel of its last claimable() list.
   virtual void claimed(std::size_t /*team*/) {}
   /// `voxel`, claimed before, may be claimed again (its bolt failed and it went back to the
@@ -53,16 +54,24 @@ class OrderPolicy {
   virtual void move_to(std::size_t /*team*/, std::size_t /*index*/) {}
   /// Team `team` takes no more work (a robot of it stopped): it leaves its node.
   virtual void retire(std::size_t /*team*/) {}
-  /// `voxel` became part of the structure.
-  virtual void placed(geometry::VoxelId /*voxel*/) {}
+  /// `voxel` became part of the structure: the voxels it is an earlier neighbour of have one
+  /// fewer to wait for. O(its later neighbours).
+  void placed(geometry::VoxelId voxel);
   /// The paper's order has G_C; others have none.
   virtual const graphs::BuildOrder* build_order() const { return nullptr; }
 
  protected:
-  const std::vector<char>& placed_;
+  /// What the order itself does when `voxel` became part of the structure.
+  virtual void did_place(geometry::VoxelId /*voxel*/) {}
 
  private:
-  mutable std::vector<geometry::VoxelId> scratch_;
+  const std::vector<char>& placed_;
+  // By VoxelId: how many of its earlier face-neighbours are not placed; and, as offsets into
+  // later_, the voxels it is an earlier neighbour of (a claim scans the list for ready voxels,
+  // so asking the order for the neighbours each time cost O(n) per claim at 10^5 voxels).
+  std::vector<std::uint8_t> unplaced_earlier_;
+  std::vector<std::size_t> later_begin_;
+  std::vector<geometry::VoxelId> later_;
 };
 
 /// The policy of `kind` for building `target` with `teams` teams.

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -28,6 +27,69 @@ bool open_at(const Space& space, const ReservationTable& table, RobotId robot,
     return table.held_for_ever_from(c, robot) > arrival;
   });
 }
+
+/// A set of (pose, stage) pairs by open addressing (load <= 1/2) that empties in O(1): a slot
+/// counts only if it was written in the current generation. reachable_eventually visits up to
+/// every pose of the structure per check; in a std::unordered_set per stage, allocating and
+/// rehashing took a fifth of the planning time of a 10^5-voxel build.
+template <class Pose, class Hash>
+class PoseStageSet {
+ public:
+  /// Empties the set. O(1), but O(capacity) once every 2^32 calls.
+  void clear() {
+    size_ = 0;
+    if (++generation_ == 0) {
+      std::fill(slots_.begin(), slots_.end(), Slot{});
+      generation_ = 1;
+    }
+  }
+  /// Inserts (p, stage); false if it was there already. O(1) expected.
+  bool insert(const Pose& p, std::uint32_t stage) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    Slot& s = find(p, stage);
+    if (s.generation == generation_) return false;
+    s = {p, stage, generation_};
+    ++size_;
+    return true;
+  }
+  bool contains(const Pose& p, std::uint32_t stage) const {
+    return !slots_.empty() && find(p, stage).generation == generation_;
+  }
+
+ private:
+  struct Slot {
+    Pose pose{};
+    std::uint32_t stage = 0;
+    std::uint32_t generation = 0;  // 0: never written
+  };
+  std::size_t index(const Pose& p, std::uint32_t stage) const {
+    auto h = static_cast<std::uint64_t>(Hash{}(p)) + stage * 0x9E3779B97F4A7C15ULL;
+    h ^= h >> 33;
+    h *= 0xFF51AFD7ED558CCDULL;
+    h ^= h >> 33;
+    return static_cast<std::size_t>(h) & (slots_.size() - 1);
+  }
+  // The slot of (p, stage), or the empty slot where it would go.
+  Slot& find(const Pose& p, std::uint32_t stage) const {
+    for (std::size_t i = index(p, stage);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (s.generation != generation_ || (s.stage == stage && s.pose == p)) return s;
+    }
+  }
+  void grow() {
+    std::vector<Slot> old(std::max<std::size_t>(slots_.size() * 2, 1024));
+    old.swap(slots_);
+    const std::uint32_t live = generation_;
+    for (const Slot& s : old) {
+      if (s.generation != live) continue;
+      find(s.pose, s.stage) = s;
+    }
+  }
+
+  mutable std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+  std::uint32_t generation_ = 1;
+};
 }  // namespace detail
 
 /// True if `request` may be served, in its order: some pose of the first goal lies in the connected
@@ -58,14 +120,15 @@ bool reachable_eventually(const Space& space,
   auto in = [&](const Pose& p, std::size_t stage) {
     return std::find(sets[stage]->begin(), sets[stage]->end(), p) != sets[stage]->end();
   };
-  // seen[stage]: poses reached with `stage` goals done. Entering a stage's goal set starts its
+  // seen: (pose, stage) reached, `stage` goals done. Entering a stage's goal set starts its
   // dwell; the next stage starts there once the dwell is over (`later`, by step).
-  std::vector<std::unordered_set<Pose, typename Space::PoseHash>> seen(sets.size());
+  thread_local detail::PoseStageSet<Pose, typename Space::PoseHash> seen;
+  seen.clear();
   std::vector<std::pair<Pose, std::size_t>> current, next;
   std::multimap<std::int64_t, std::pair<Pose, std::size_t>> later;
   // Reaches p with `stage` goals done at `step` (into `next`); true once the request is served.
   auto arrive = [&](const Pose& p, std::size_t stage, std::int64_t step) {
-    if (!seen[stage].insert(p).second) return false;
+    if (!seen.insert(p, static_cast<std::uint32_t>(stage))) return false;
     if (stage == last && in(p, last)) return true;
     next.emplace_back(p, stage);
     if (stage < last && in(p, stage)) {
@@ -103,7 +166,7 @@ bool reachable_eventually(const Space& space,
       around.clear();
       space.neighbours(p, around);
       for (const Pose& q : around) {
-        if (seen[stage].count(q) || !open(q, step)) continue;
+        if (seen.contains(q, static_cast<std::uint32_t>(stage)) || !open(q, step)) continue;
         if (arrive(q, stage, step)) return true;
       }
     }
