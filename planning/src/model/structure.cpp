@@ -24,14 +24,23 @@ Structure::Structure(const Scenario& scenario) {
   for (std::int32_t y = scenario.base.min.y; y <= scenario.base.max.y; ++y)
     for (std::int32_t x = scenario.base.min.x; x <= scenario.base.max.x; ++x)
       occupied_[offset({x, y, 0})] = 1;
+  foothold_bits_.assign(occupied_.size(), 0);
   footholds_ = footholds_from_scratch();
+  for (const Face& f : footholds_)
+    foothold_bits_[offset(f.cell)] |=
+        static_cast<std::uint8_t>(1U << static_cast<unsigned>(f.normal));
 }
 
 void Structure::refresh(const Face& f) {
-  if (is_foothold(f)) {
+  if (!inside(f.cell)) return;  // not a foothold, nor ever was: its cell is never occupied
+  const auto bit = static_cast<std::uint8_t>(1U << static_cast<unsigned>(f.normal));
+  std::uint8_t& bits = foothold_bits_[offset(f.cell)];
+  if (foothold_from_occupancy(f)) {
     footholds_.insert(f);
+    bits |= bit;
   } else {
     footholds_.erase(f);
+    bits &= static_cast<std::uint8_t>(~bit);
   }
 }
 
@@ -54,7 +63,7 @@ std::unordered_set<Face, FaceHash> Structure::footholds_from_scratch() const {
       for (std::int32_t x = lo_.x; x <= hi_.x; ++x)
         for (const Direction d : geometry::kDirections) {
           const Face f{{x, y, z}, d};
-          if (is_foothold(f)) result.insert(f);
+          if (foothold_from_occupancy(f)) result.insert(f);
         }
   return result;
 }

@@ -112,6 +112,18 @@ TEST(PoseGraph, IncrementalUpdateEqualsRebuild) {
       s.place(c);
       ASSERT_EQ(s.footholds(), s.footholds_from_scratch()) << "trial " << trial;
     }
+    // is_foothold (a bit per face, kept by place) says what the foothold set says, on every face
+    // of the box and around it.
+    const auto [lo, hi] = s.bounds();
+    for (std::int32_t z = lo.z - 1; z <= hi.z + 1; ++z)
+      for (std::int32_t y = lo.y - 1; y <= hi.y + 1; ++y)
+        for (std::int32_t x = lo.x - 1; x <= hi.x + 1; ++x)
+          for (const geometry::Direction d : geometry::kDirections) {
+            const geometry::Face f{{x, y, z}, d};
+            ASSERT_EQ(s.is_foothold(f), s.footholds().count(f) == 1)
+                << "trial " << trial << ", face " << geometry::to_string(f.cell) << " "
+                << static_cast<int>(d);
+          }
     // Every stance's feet are footholds, and every move leads to a stance.
     for (const Stance& v : all_stances(s, kModel)) {
       ASSERT_TRUE(is_stance(s, v.a, v.b, kModel));

@@ -33,10 +33,11 @@ class Structure {
 
   /// True if `c` is occupied (a base cell or a placed voxel). O(1).
   bool is_occupied(const geometry::Cell& c) const { return inside(c) && occupied_[offset(c)] != 0; }
-  /// True if the face is a foothold. O(1).
+  /// True if the face is a foothold. O(1): a bit per face, kept by `place` (the searches ask this
+  /// for every move they generate; from the occupancy it was a tenth of a large build's time).
   bool is_foothold(const geometry::Face& f) const {
-    const geometry::Cell out = f.outside();
-    return out.z >= 1 && is_occupied(f.cell) && !is_occupied(out);
+    return inside(f.cell) &&
+           (foothold_bits_[offset(f.cell)] >> static_cast<unsigned>(f.normal) & 1U) != 0;
   }
   /// The current footholds.
   const std::unordered_set<geometry::Face, FaceHash>& footholds() const { return footholds_; }
@@ -61,10 +62,16 @@ class Structure {
            c.z <= hi_.z;
   }
   void refresh(const geometry::Face& f);
+  /// Whether f is a foothold, from the occupancy.
+  bool foothold_from_occupancy(const geometry::Face& f) const {
+    const geometry::Cell out = f.outside();
+    return out.z >= 1 && is_occupied(f.cell) && !is_occupied(out);
+  }
 
   geometry::Cell lo_, hi_;
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<std::uint8_t> occupied_;
+  std::vector<std::uint8_t> foothold_bits_;  // by cell: bit d set if face (cell, d) is a foothold
   std::unordered_set<geometry::Face, FaceHash> footholds_;
 };
 

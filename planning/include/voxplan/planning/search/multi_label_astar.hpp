@@ -270,7 +270,7 @@ class MultiLabelAStar {
     return std::max(pairwise,
                     LandmarkDistances<Space>::bound(landmark_->to(p), landmark_goals_[label]));
   }
-  /// The static part of h: it depends on (pose, label) only (a wait inherits its parent's value).
+  /// The static part of h: it depends on (pose, label) only.
   std::int64_t h(const Pose& p, std::size_t label) const {
     return to_goal(p, label) + (label == goal_count() ? 0 : rest_[label]);
   }
@@ -339,10 +339,11 @@ class MultiLabelAStar {
       grow();
       slot = &slot_of(p, end, label);
     }
-    if (*slot < 0) ++states_;
-    const Node* from = parent >= 0 ? &memory_.nodes[static_cast<std::size_t>(parent)] : nullptr;
+    // The static h of a state already known (reached again, earlier) is its node's: it depends
+    // on (pose, label) only, and a quarter of the arrivals of a crowded build are such.
     const std::int64_t value =
-        from && from->label == label && from->pose == p ? from->h : h(p, label);
+        *slot >= 0 ? memory_.nodes[static_cast<std::size_t>(*slot)].h : h(p, label);
+    if (*slot < 0) ++states_;
     *slot = static_cast<std::int64_t>(memory_.nodes.size());
     memory_.nodes.push_back({p, t, end, label, parent, value});
     const std::int64_t g = t - request_->start_time;
