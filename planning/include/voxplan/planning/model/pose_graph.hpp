@@ -97,13 +97,27 @@ inline int face_distance(const geometry::Face& f, const geometry::Face& g) {
 /// the sum of both feet's centres, and each foot's distance to its match, change by at most 4 half
 /// cells per move. The larger of the two bounds, divided by 4 and rounded up, never overestimates
 /// and changes by at most one per move (consistent). O(1).
-inline int fewest_moves(const Stance& s, const Stance& g) {
-  const int straight = face_distance(s.a, g.a) + face_distance(s.b, g.b);
-  const int crossed = face_distance(s.a, g.b) + face_distance(s.b, g.a);
-  const geometry::Cell mid = face_centre(s.a) + face_centre(s.b);
-  const geometry::Cell goal = face_centre(g.a) + face_centre(g.b);
-  const int midpoint = geometry::manhattan_distance(mid, goal);
+inline int fewest_moves(const Stance& s, const Stance& g);
+
+/// What fewest_moves looks at of a stance: its feet's face centres and their sum. A search
+/// computes them once per goal and per pose it reaches instead of once per pair. O(1).
+struct StanceCentres {
+  geometry::Cell a, b, sum;
+};
+inline StanceCentres stance_centres(const Stance& s) {
+  const geometry::Cell a = face_centre(s.a), b = face_centre(s.b);
+  return {a, b, a + b};
+}
+/// fewest_moves(s, g) from their centres. O(1).
+inline int fewest_moves(const StanceCentres& s, const StanceCentres& g) {
+  using geometry::manhattan_distance;
+  const int straight = manhattan_distance(s.a, g.a) + manhattan_distance(s.b, g.b);
+  const int crossed = manhattan_distance(s.a, g.b) + manhattan_distance(s.b, g.a);
+  const int midpoint = manhattan_distance(s.sum, g.sum);
   return (std::max(std::min(straight, crossed), midpoint) + 3) / 4;
+}
+inline int fewest_moves(const Stance& s, const Stance& g) {
+  return fewest_moves(stance_centres(s), stance_centres(g));
 }
 
 /// fewest_moves from any stance of `from` to any of `to`. O(|from| · |to|).

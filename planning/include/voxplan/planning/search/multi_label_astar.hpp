@@ -100,6 +100,16 @@ struct SearchNode {
   std::int64_t h;       // the static part of the heuristic
 };
 
+/// The space's heuristic key type, or an empty one for spaces without keys.
+template <class Space>
+struct HeuristicKeyOf {
+  struct type {};
+};
+template <KeyedHeuristic Space>
+struct HeuristicKeyOf<Space> {
+  using type = typename Space::HeuristicKey;
+};
+
 }  // namespace detail
 
 /// The memory of a search, kept between searches: on fresh pages, first touches would cost more
@@ -235,6 +245,14 @@ class MultiLabelAStar {
     const std::size_t goals = goal_count();
     single_end_.clear();
     if (request.park.empty()) single_end_.push_back(request.endpoint);
+    if constexpr (KeyedHeuristic<Space>) {
+      goal_keys_.resize(goals + 1);
+      for (std::size_t l = 0; l <= goals; ++l) {
+        const std::vector<Pose>& set = l == goals ? ends() : request.goals[l].poses;
+        goal_keys_[l].clear();
+        for (const Pose& q : set) goal_keys_[l].push_back(Space::heuristic_key(q));
+      }
+    }
     if (landmark_) {
       landmark_goals_.resize(goals + 1);
       for (std::size_t l = 0; l < goals; ++l)
@@ -256,16 +274,23 @@ class MultiLabelAStar {
     }
   }
 
-  int to_set(const Pose& p, const std::vector<Pose>& set) const {
+  /// The space's heuristic from `p` to the nearest pose of goal `label` (the end's if label ==
+  /// goal_count()).
+  int to_set(const Pose& p, std::size_t label) const {
     int best = std::numeric_limits<int>::max();
-    for (const Pose& q : set) best = std::min(best, space_.heuristic(p, q));
+    if constexpr (KeyedHeuristic<Space>) {
+      const auto key = Space::heuristic_key(p);
+      for (const auto& q : goal_keys_[label]) best = std::min(best, Space::heuristic(key, q));
+    } else {
+      const std::vector<Pose>& set = label == goal_count() ? ends() : request_->goals[label].poses;
+      for (const Pose& q : set) best = std::min(best, space_.heuristic(p, q));
+    }
     return best;
   }
   /// A lower bound on the moves from `p` to the poses of goal `label` (the end's if label ==
   /// goal_count()): the space's heuristic to the nearest, or the landmark bound if larger.
   std::int64_t to_goal(const Pose& p, std::size_t label) const {
-    const std::vector<Pose>& set = label == goal_count() ? ends() : request_->goals[label].poses;
-    const int pairwise = to_set(p, set);
+    const int pairwise = to_set(p, label);
     if (!landmark_) return pairwise;
     return std::max(pairwise,
                     LandmarkDistances<Space>::bound(landmark_->to(p), landmark_goals_[label]));
@@ -407,6 +432,8 @@ class MultiLabelAStar {
   SearchMemory<Pose>& memory_;
   const LandmarkDistances<Space>* landmark_;
   std::vector<std::vector<int>> landmark_goals_;  // by label: sorted landmark distances of the goal
+  // By label: the heuristic keys of the goal's poses (KeyedHeuristic spaces).
+  std::vector<std::vector<typename detail::HeuristicKeyOf<Space>::type>> goal_keys_;
   const Request* request_ = nullptr;
   std::vector<Pose> single_end_;
   std::vector<std::int64_t> rest_, ready_;

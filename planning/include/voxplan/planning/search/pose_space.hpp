@@ -27,4 +27,14 @@ concept PoseSpace = std::equality_comparable<typename S::Pose> && std::copyable<
   { space.heuristic(pose, pose) } -> std::convertible_to<int>;
 };
 
+/// A pose space whose heuristic can be computed from a key of each pose (`HeuristicKey`,
+/// `heuristic_key(pose)`, `heuristic(key, key)`, equal to `heuristic(pose, pose)`): a search
+/// computes the keys of its goals once and the key of each pose it reaches once, not once per pair.
+template <class S>
+concept KeyedHeuristic = PoseSpace<S> && requires(const typename S::Pose& pose) {
+  typename S::HeuristicKey;
+  { S::heuristic_key(pose) } -> std::convertible_to<typename S::HeuristicKey>;
+  { S::heuristic(S::heuristic_key(pose), S::heuristic_key(pose)) } -> std::convertible_to<int>;
+};
+
 }  // namespace voxplan::planning

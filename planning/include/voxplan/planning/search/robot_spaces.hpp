@@ -30,6 +30,12 @@ struct SolleSpace {
   }
   /// The paper's Manhattan distance from the feet to the target's (fewest_moves).
   static int heuristic(const Stance& s, const Stance& g) { return fewest_moves(s, g); }
+  /// The same from what it looks at of each stance, computed once (KeyedHeuristic).
+  using HeuristicKey = StanceCentres;
+  static StanceCentres heuristic_key(const Stance& s) { return stance_centres(s); }
+  static int heuristic(const StanceCentres& s, const StanceCentres& g) {
+    return fewest_moves(s, g);
+  }
 };
 
 /// MMIC-I: occupied cells; each move crawls to a face-adjacent occupied cell.
