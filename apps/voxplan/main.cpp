@@ -207,13 +207,18 @@ void stop_if_interrupted() {
   if (interrupted) throw Cancelled("interrupted (Ctrl-C); nothing was written");
 }
 
-/// A progress bar on stderr, drawn only when stderr is a terminal, at most ten times a second,
-/// with the time elapsed and the time to go, estimated from the fraction done so far.
+/// Progress on stderr. On a terminal, a bar redrawn at most ten times a second; otherwise (a log
+/// file, a batch job's output) one line every `log_every` seconds once a call has run that long,
+/// so short calls print nothing. Both give the time elapsed and the time to go, estimated from the
+/// fraction done so far.
 class ProgressBar {
  public:
-  ProgressBar(const char* label, bool enabled)
+  static constexpr double kProgressLogSeconds = 30;
+  ProgressBar(const char* label, bool enabled, double log_every = kProgressLogSeconds)
       : label_(label),
-        enabled_(enabled && isatty(STDERR_FILENO)),
+        enabled_(enabled),
+        log_every_(log_every),
+        terminal_(isatty(STDERR_FILENO) != 0),
         started_(std::chrono::steady_clock::now()) {}
   ~ProgressBar() { finish(); }
   /// Ends the bar's line (the next output starts on a line of its own).
@@ -223,28 +228,50 @@ class ProgressBar {
   }
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
-  /// Also the point where a long call notices Ctrl-C (stop_if_interrupted).
-  void operator()(double fraction) {
+  /// `done` of `total` (voxels claimed, builds run); also the point where a long call notices
+  /// Ctrl-C (stop_if_interrupted).
+  void operator()(std::size_t done, std::size_t total, const char* unit) {
+    report(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total)), done,
+           total, unit);
+  }
+  void operator()(double fraction) { report(fraction, 0, 0, nullptr); }
+
+ private:
+  void report(double fraction, std::size_t done, std::size_t total, const char* unit) {
     stop_if_interrupted();
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    char counts[96] = "";
+    if (unit) std::snprintf(counts, sizeof counts, " (%zu of %zu %s)", done, total, unit);
+    char to_go[64] = "";
+    if (fraction > 0.02 && fraction < 1)
+      std::snprintf(to_go, sizeof to_go, ", about %.0f s to go",
+                    elapsed * (1 - fraction) / fraction);
+    if (!terminal_) {
+      if (elapsed < logged_ + log_every_ || fraction >= 1) return;
+      logged_ = elapsed;
+      std::fprintf(stderr, "%s: %d%%%s, %.0f s%s\n", label_, static_cast<int>(fraction * 100),
+                   counts, elapsed, to_go);
+      std::fflush(stderr);
+      return;
+    }
     if (drawn_ && fraction < 1 && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - started_).count();
     const int filled = static_cast<int>(fraction * 40);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%  %.0f s", label_, filled,
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%  %.0f s%s ", label_, filled,
                  "########################################", 40 - filled, "",
-                 static_cast<int>(fraction * 100), elapsed);
-    if (fraction > 0.02 && fraction < 1)
-      std::fprintf(stderr, ", about %.0f s to go ", elapsed * (1 - fraction) / fraction);
+                 static_cast<int>(fraction * 100), elapsed, to_go);
     std::fflush(stderr);
     drawn_ = true;
   }
 
- private:
   const char* label_;
   bool enabled_;
+  double log_every_;
+  bool terminal_;
   bool drawn_ = false;
+  double logged_ = 0;  // elapsed seconds at the last line written (not on a terminal)
   std::chrono::steady_clock::time_point started_, last_;
 };
 
@@ -596,7 +623,8 @@ struct VoxelizeCommand {
     c->add_option("MESH", mesh_path, "a closed mesh: .off, .obj, .stl or .ply")->required();
     out.add_to(*c);
     mesh.add_to(*c);
-    c->add_flag("--quiet", quiet, "no progress bar");
+    c->add_flag("--quiet", quiet,
+                "no progress (a bar on a terminal, else a line on stderr every 30 s)");
     c->add_flag("--timings", timings, "print the time of each phase on stderr");
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
@@ -778,12 +806,11 @@ struct DepotsOption {
   }
 };
 
-/// choose_teams' factor for `plan`: at most about 3 k* teams unless --all-teams.
-
 struct PlanCommand {
   std::string scenario, plan_path, dot, html;
   std::size_t teams = 0;
   bool all_teams = false, no_baseline = false, quiet = false;
+  double progress_every = ProgressBar::kProgressLogSeconds;
   DepotsOption depots;
   BuildOptions build;
   MeshOptions mesh;
@@ -798,7 +825,13 @@ struct PlanCommand {
     c->add_flag("--all-teams", all_teams,
                 "use every team asked for, even beyond about 3 k* (docs/robot-model.md, \"How many "
                 "teams\"); a given base still holds only as many as its rim has endpoints for");
-    c->add_flag("--quiet", quiet, "no progress bar (drawn only when stderr is a terminal)");
+    c->add_flag("--quiet", quiet,
+                "no progress (a bar on a terminal, else a line on stderr every 30 s)");
+    c->add_option("--progress-every", progress_every,
+                  "seconds between progress lines when stderr is not a terminal (a log, a batch "
+                  "job); the first comes after as long")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1e6));
     c->add_flag("--no-baseline", no_baseline,
                 "skip the paper's baseline (a one-team build in the sorted order, run after the "
                 "plan)");
@@ -821,9 +854,9 @@ struct PlanCommand {
         html.empty() ? std::nullopt : std::optional(ViewerPage::find());
     planning::ConstructionOptions options = build.construction(teams);
     const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
-    ProgressBar bar("plan", !quiet);
+    ProgressBar bar("plan", !quiet, progress_every);
     options.progress = [&bar](std::size_t placed, std::size_t total) {
-      bar(static_cast<double>(placed) / static_cast<double>(std::max<std::size_t>(1, total)));
+      bar(placed, total, "voxels claimed");
     };
     // Named members, not a structured binding: lambdas below capture them (clang 14 cannot).
     const auto built_and_baseline =
@@ -1039,10 +1072,9 @@ struct SweepCommand {
     std::vector<planning::SweepResult> results;
     {
       ProgressBar bar("sweep", true);
-      results = planning::run_sweep(targets, runs, options, jobs,
-                                    [&](std::size_t done, std::size_t total) {
-                                      bar(static_cast<double>(done) / static_cast<double>(total));
-                                    });
+      results = planning::run_sweep(
+          targets, runs, options, jobs,
+          [&](std::size_t done, std::size_t total) { bar(done, total, "builds"); });
     }
     std::size_t written = 0;
     write_file(csv,

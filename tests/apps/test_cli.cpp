@@ -411,6 +411,27 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
   EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
 }
 
+// Not on a terminal (here stderr is a file), plan writes a line every --progress-every seconds,
+// the first after as long: none by default for a short plan.
+TEST(Cli, PlanLogsItsProgressWhenStderrIsNotATerminal) {
+  const std::string args = example("block_6x6x6.json") + " --teams 2 --no-baseline";
+  const CommandResult quiet = voxplan("plan " + args);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const CommandResult logged = voxplan("plan " + args + " --progress-every 0");
+  ASSERT_EQ(logged.exit_code, 0) << logged.err;
+  EXPECT_EQ(logged.out, quiet.out.substr(0, quiet.out.find("planning:")) +
+                            logged.out.substr(logged.out.find("planning:")));
+  std::istringstream lines(logged.err);
+  std::size_t count = 0;
+  for (std::string line; std::getline(lines, line); ++count)
+    EXPECT_EQ(line.rfind("plan: ", 0), 0U) << line;
+  EXPECT_GT(count, 100U) << logged.err;  // one per voxel claimed, but the last (216 in all)
+  EXPECT_NE(logged.err.find("(108 of 216 voxels claimed)"), std::string::npos) << logged.err;
+  EXPECT_EQ(voxplan("plan " + args + " --progress-every 0 --quiet").err, "");
+  expect_bad_input("plan " + args + " --progress-every -1", "--progress-every");
+}
+
 TEST(Cli, PlanAndDeliveriesWithSeveralDepots) {
   const std::string plan = temp("depots.plan.json");
   const std::string scenario = example("block_6x6x6.json");
