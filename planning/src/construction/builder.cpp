@@ -32,6 +32,9 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kAnyTime = std::numeric_limits<std::int64_t>::min();
 /// Expansions a search may take before its request is checked for reachability.
 constexpr std::size_t kQuickSearch = 10'000;
+/// The reachability check's (pose, goals done) pairs per expansion of the search's limit: the check
+/// is worth at most what a "no" saves (see Builder::search).
+constexpr std::size_t kCheckVisitsPerExpansion = 4;
 /// Crane stances of each group (preferred, fallback) a placement tries before the claim is undone
 /// (see Builder::send_crane_and_cargo).
 constexpr int kCraneAttempts = 3;
@@ -1366,7 +1369,11 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
 // search of the pose graph without time, goal after goal), and the search goes on from where it
 // stopped (MultiLabelAStar::resume: no expansion is made twice). The check is O(poses of the
 // structure), so it is not made before every search: most searches succeed within the quick
-// budget, and a walled-in goal whose region is small is found exhausted within it.
+// budget, and a walled-in goal whose region is small is found exhausted within it. Nor is it let
+// cost more than the expansions a "no" would save: it visits at most kCheckVisitsPerExpansion times
+// the search's limit of (pose, goals done) pairs, and undecided, the search goes on (on a
+// 10^5-voxel block a profile of the build's first 20 minutes had 28 % of the time in the check
+// itself).
 template <class Space, class Pose>
 Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
                           const Member<Pose>& robot, const MultiLabelRequest<Pose>& request) {
@@ -1383,7 +1390,8 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   bool walled_in = false;
   if (leg.path.status.code == PlannerStatus::expansion_limit &&
       limits.max_expansions > kQuickSearch) {
-    walled_in = !reachable_eventually(space, request, table, robot.id);
+    walled_in = !reachable_eventually(space, request, table, robot.id,
+                                      kCheckVisitsPerExpansion * limits.max_expansions);
     if (!walled_in) leg.path = astar.resume(limits.max_expansions);
   }
   expansions_ += leg.path.expansions;

@@ -81,6 +81,10 @@ TEST(ReachableEventually, AGoalWhoseWayOnClosesBeforeTheRobotCanLeaveItIsUnreach
   request.goals[0].not_before = 5;
   EXPECT_FALSE(reachable_eventually(space, request, at6, kRobot));
   EXPECT_FALSE(multi_label_astar(space, request, at6, kRobot).status);
+  // With a visit limit below what the proof needs, the check is undecided and says true (the
+  // search decides); with one above it, the same answer as without.
+  EXPECT_TRUE(reachable_eventually(space, request, at6, kRobot, 3));
+  EXPECT_FALSE(reachable_eventually(space, request, at6, kRobot, 100000));
 }
 
 // Seeded: random permanent walls on a 4x4x2 block; from every cell, a dead end by can_leave (any

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -55,6 +56,7 @@ class PoseStageSet {
   bool contains(const Pose& p, std::uint32_t stage) const {
     return !slots_.empty() && find(p, stage).generation == generation_;
   }
+  std::size_t size() const { return size_; }
 
  private:
   struct Slot {
@@ -102,11 +104,14 @@ class PoseStageSet {
 /// open and `true` can still mean "only in time", which the search decides, but `false` proves that
 /// no path exists at any time: a trip whose way home is shut by the voxels it helps place is found
 /// without exhausting every safe interval. A breadth-first search in levels of time over (pose,
-/// goals done) that stops once an end pose is met. O(poses visited · (goals + 1)).
+/// goals done) that stops once an end pose is met, or, undecided, once it has visited
+/// `max_visits` pairs: then it answers true and the search decides (a walled-in region that large
+/// costs the search its limit, no more). O(min(max_visits, poses visited · (goals + 1))).
 template <PoseSpace Space>
 bool reachable_eventually(const Space& space,
                           const MultiLabelRequest<typename Space::Pose>& request,
-                          const ReservationTable& table, RobotId robot) {
+                          const ReservationTable& table, RobotId robot,
+                          std::size_t max_visits = std::numeric_limits<std::size_t>::max()) {
   using Pose = typename Space::Pose;
   std::vector<geometry::Cell> cells;
   auto open = [&](const Pose& p, std::int64_t step) {
@@ -130,6 +135,7 @@ bool reachable_eventually(const Space& space,
   auto arrive = [&](const Pose& p, std::size_t stage, std::int64_t step) {
     if (!seen.insert(p, static_cast<std::uint32_t>(stage))) return false;
     if (stage == last && in(p, last)) return true;
+    if (seen.size() >= max_visits) return true;  // undecided
     next.emplace_back(p, stage);
     if (stage < last && in(p, stage)) {
       const auto& goal = request.goals[stage];
