@@ -47,7 +47,10 @@ ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi
   dense_.resize(static_cast<std::size_t>(nx_ * ny_ * (hi.z - lo.z + 1)));
 }
 
-const ReservationTable::Timeline* ReservationTable::find(const Cell& c) const {
+// Inlined into the queries: a search asks free_run for every cell of every move it generates, and
+// the call alone was 5 % of a large build's time.
+[[gnu::always_inline]] inline const ReservationTable::Timeline* ReservationTable::find(
+    const Cell& c) const {
   if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
       c.z <= hi_.z) {
     return &dense_[static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ +
@@ -228,8 +231,8 @@ void ReservationTable::forget_before(Tick tick) {
   auto forget = [&](Timeline& line) {
     auto& runs = line.runs;
     if (runs.empty() || runs.front().last >= tick) return;
-    const auto keep = std::partition_point(runs.begin(), runs.end(),
-                                           [&](const Run& r) { return r.last < tick; });
+    const auto keep =
+        std::partition_point(runs.begin(), runs.end(), [&](const Run& r) { return r.last < tick; });
     line.forgotten_end = std::max(line.forgotten_end, std::prev(keep)->last + 1);
     runs.erase(runs.begin(), keep);
     if (runs.capacity() > 2 * runs.size() + 8) runs.shrink_to_fit();

@@ -96,6 +96,7 @@ struct SearchNode {
   std::int64_t t;  // arrival instant
   Tick end;        // last tick of the safe interval, kForever if it never ends
   std::uint32_t label;
+  bool superseded;      // an earlier arrival at the same state was found after it
   std::int64_t parent;  // index into the nodes, -1 for the start
   std::int64_t h;       // the static part of the heuristic
 };
@@ -118,8 +119,10 @@ template <class Pose>
 struct SearchMemory {
   std::vector<detail::SearchNode<Pose>> nodes;
   /// Open addressing over node indices (the keys live in `nodes`), load <= 1/2; a slot holds the
-  /// state's node with the earliest arrival found so far.
-  std::vector<std::int64_t> slots;
+  /// state's node with the earliest arrival found so far: its index + 1 in the low 40 bits (0:
+  /// empty) and 24 bits of the state's hash above, so a probe rarely has to look at a node that
+  /// is not the state's.
+  std::vector<std::uint64_t> slots;
   /// A min-heap on (f, -g), then the node index.
   std::vector<std::tuple<std::int64_t, std::int64_t, std::int64_t>> open;
 };
@@ -169,7 +172,7 @@ class MultiLabelAStar {
     expansions_ = 0;
     prepare_heuristic();
     memory_.nodes.clear();
-    memory_.slots.assign(std::size_t{1} << 12, -1);
+    memory_.slots.assign(std::size_t{1} << 12, 0);
     memory_.open.clear();
     mask_ = memory_.slots.size() - 1;
     states_ = 0;
@@ -200,8 +203,7 @@ class MultiLabelAStar {
     Path result;
     while (!memory_.open.empty()) {
       const auto index = std::get<2>(memory_.open.front());
-      const Node& top = memory_.nodes[static_cast<std::size_t>(index)];
-      const bool current = slot_of(top.pose, top.end, top.label) == index;
+      const bool current = !memory_.nodes[static_cast<std::size_t>(index)].superseded;
       if (current && expansions_ >= max_expansions) {  // kept on the open list for a resume
         result.status.code = PlannerStatus::expansion_limit;
         result.expansions = expansions_;
@@ -336,49 +338,65 @@ class MultiLabelAStar {
     h ^= h >> 32;
     return static_cast<std::size_t>(h);
   }
-  std::int64_t& slot_of(const Pose& p, Tick end, std::uint32_t label) {
-    for (std::size_t i = state_hash(p, end, label) & mask_;; i = (i + 1) & mask_) {
-      std::int64_t& s = memory_.slots[i];
-      if (s < 0) return s;
-      const Node& n = memory_.nodes[static_cast<std::size_t>(s)];
+  static constexpr int kIndexBits = 40;
+  static constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
+  static std::uint64_t fingerprint(std::size_t hash) {
+    return static_cast<std::uint64_t>(hash) >> kIndexBits << kIndexBits;
+  }
+  /// The slot of the state (p, end, label) whose state_hash is `hash`, or the empty slot where it
+  /// would go.
+  std::uint64_t& slot_of(const Pose& p, Tick end, std::uint32_t label, std::size_t hash) {
+    const std::uint64_t print = fingerprint(hash);
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+      std::uint64_t& s = memory_.slots[i];
+      if (s == 0) return s;
+      if ((s & ~kIndexMask) != print) continue;
+      const Node& n = memory_.nodes[static_cast<std::size_t>((s & kIndexMask) - 1)];
       if (n.end == end && n.label == label && n.pose == p) return s;
     }
   }
   void grow() {
-    std::vector<std::int64_t> old(memory_.slots.size() * 2, -1);
+    std::vector<std::uint64_t> old(memory_.slots.size() * 2, 0);
     old.swap(memory_.slots);
     mask_ = memory_.slots.size() - 1;
-    for (const std::int64_t s : old) {
-      if (s >= 0) {
-        const Node& n = memory_.nodes[static_cast<std::size_t>(s)];
-        slot_of(n.pose, n.end, n.label) = s;
-      }
+    for (const std::uint64_t s : old) {
+      if (s == 0) continue;
+      const Node& n = memory_.nodes[static_cast<std::size_t>((s & kIndexMask) - 1)];
+      slot_of(n.pose, n.end, n.label, state_hash(n.pose, n.end, n.label)) = s;
     }
   }
   /// Records an arrival at (p, interval ending at `end`, label) at t, unless it is no earlier than
   /// the one known, and opens it.
   void push(const Pose& p, std::int64_t t, Tick end, std::uint32_t label, std::int64_t parent) {
-    std::int64_t* slot = &slot_of(p, end, label);
-    if (*slot >= 0 && memory_.nodes[static_cast<std::size_t>(*slot)].t <= t) return;
-    if (*slot < 0 && 2 * (states_ + 1) > memory_.slots.size()) {
+    const std::size_t hash = state_hash(p, end, label);
+    std::uint64_t* slot = &slot_of(p, end, label, hash);
+    Node* known =
+        *slot != 0 ? &memory_.nodes[static_cast<std::size_t>((*slot & kIndexMask) - 1)] : nullptr;
+    if (known && known->t <= t) return;
+    if (!known && 2 * (states_ + 1) > memory_.slots.size()) {
       grow();
-      slot = &slot_of(p, end, label);
+      slot = &slot_of(p, end, label, hash);
     }
     // The static h of a state already known (reached again, earlier) is its node's: it depends
     // on (pose, label) only, and a quarter of the arrivals of a crowded build are such.
-    const std::int64_t value =
-        *slot >= 0 ? memory_.nodes[static_cast<std::size_t>(*slot)].h : h(p, label);
-    if (*slot < 0) ++states_;
-    *slot = static_cast<std::int64_t>(memory_.nodes.size());
-    memory_.nodes.push_back({p, t, end, label, parent, value});
+    std::int64_t value;
+    if (known) {
+      value = known->h;
+      known->superseded = true;
+    } else {
+      value = h(p, label);
+      ++states_;
+    }
+    const auto index = static_cast<std::int64_t>(memory_.nodes.size());
+    *slot = fingerprint(hash) | (static_cast<std::uint64_t>(index) + 1);
+    memory_.nodes.push_back({p, t, end, label, false, parent, value});
     const std::int64_t g = t - request_->start_time;
     const std::int64_t estimate = h_at(value, label, t);
     const std::int64_t weighted =
         weight_ == 1.0
             ? estimate
             : static_cast<std::int64_t>(std::ceil(weight_ * static_cast<double>(estimate)));
-    memory_.open.emplace_back(g + weighted, -g,
-                              static_cast<std::int64_t>(memory_.nodes.size()) - 1);
+    memory_.open.emplace_back(g + weighted, -g, index);
     std::push_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
   }
 
