@@ -1371,9 +1371,9 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
 // structure), so it is not made before every search: most searches succeed within the quick
 // budget, and a walled-in goal whose region is small is found exhausted within it. Nor is it let
 // cost more than the expansions a "no" would save: it visits at most kCheckVisitsPerExpansion times
-// the search's limit of (pose, goals done) pairs, and undecided, the search goes on (on a
-// 10^5-voxel block a profile of the build's first 20 minutes had 28 % of the time in the check
-// itself).
+// the search's limit of (pose, goals done) pairs, and undecided, the search goes on. That caps
+// the worst case, not the number of checks: on a 10^5-voxel block, where most cargo trips run out
+// of their quick budget, the check is 27-28 % of the time with the cap or without.
 template <class Space, class Pose>
 Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
                           const Member<Pose>& robot, const MultiLabelRequest<Pose>& request) {
