@@ -242,28 +242,30 @@ class ProgressBar {
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - started_).count();
-    char counts[96] = "";
-    if (unit) std::snprintf(counts, sizeof counts, " (%zu of %zu %s)", done, total, unit);
+    if (terminal_) {
+      if (drawn_ && fraction < 1 && now - last_ < std::chrono::milliseconds(100)) return;
+      last_ = now;
+    } else {
+      if (elapsed < logged_ + log_every_ || fraction >= 1) return;
+      logged_ = elapsed;
+    }
     char to_go[64] = "";
     if (fraction > 0.02 && fraction < 1)
       std::snprintf(to_go, sizeof to_go, ", about %.0f s to go",
                     elapsed * (1 - fraction) / fraction);
-    if (!terminal_) {
-      if (elapsed < logged_ + log_every_ || fraction >= 1) return;
-      logged_ = elapsed;
+    if (terminal_) {
+      const int filled = static_cast<int>(fraction * 40);
+      std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%  %.0f s%s ", label_, filled,
+                   "########################################", 40 - filled, "",
+                   static_cast<int>(fraction * 100), elapsed, to_go);
+      drawn_ = true;
+    } else {
+      char counts[96] = "";
+      if (unit) std::snprintf(counts, sizeof counts, " (%zu of %zu %s)", done, total, unit);
       std::fprintf(stderr, "%s: %d%%%s, %.0f s%s\n", label_, static_cast<int>(fraction * 100),
                    counts, elapsed, to_go);
-      std::fflush(stderr);
-      return;
     }
-    if (drawn_ && fraction < 1 && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    const int filled = static_cast<int>(fraction * 40);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%  %.0f s%s ", label_, filled,
-                 "########################################", 40 - filled, "",
-                 static_cast<int>(fraction * 100), elapsed, to_go);
     std::fflush(stderr);
-    drawn_ = true;
   }
 
   const char* label_;
@@ -624,7 +626,7 @@ struct VoxelizeCommand {
     out.add_to(*c);
     mesh.add_to(*c);
     c->add_flag("--quiet", quiet,
-                "no progress (a bar on a terminal, else a line on stderr every 30 s)");
+                "no progress (a bar on a terminal, else a line on stderr now and then)");
     c->add_flag("--timings", timings, "print the time of each phase on stderr");
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
@@ -826,7 +828,7 @@ struct PlanCommand {
                 "use every team asked for, even beyond about 3 k* (docs/robot-model.md, \"How many "
                 "teams\"); a given base still holds only as many as its rim has endpoints for");
     c->add_flag("--quiet", quiet,
-                "no progress (a bar on a terminal, else a line on stderr every 30 s)");
+                "no progress (a bar on a terminal, else a line on stderr now and then)");
     c->add_option("--progress-every", progress_every,
                   "seconds between progress lines when stderr is not a terminal (a log, a batch "
                   "job); the first comes after as long")

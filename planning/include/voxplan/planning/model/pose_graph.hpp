@@ -91,14 +91,6 @@ inline int face_distance(const geometry::Face& f, const geometry::Face& g) {
   return geometry::manhattan_distance(face_centre(f), face_centre(g));
 }
 
-/// A lower bound on the SOLL-E moves from stance s to stance g: the paper's Manhattan distance from
-/// the feet to the target's (§II). A move keeps one foot and swings the other to a foothold
-/// edge-adjacent to the kept one, so the swung face centre travels at most 2 cells (4 half cells):
-/// the sum of both feet's centres, and each foot's distance to its match, change by at most 4 half
-/// cells per move. The larger of the two bounds, divided by 4 and rounded up, never overestimates
-/// and changes by at most one per move (consistent). O(1).
-inline int fewest_moves(const Stance& s, const Stance& g);
-
 /// What fewest_moves looks at of a stance: its feet's face centres and their sum. A search
 /// computes them once per goal and per pose it reaches instead of once per pair. O(1).
 struct StanceCentres {
@@ -108,7 +100,13 @@ inline StanceCentres stance_centres(const Stance& s) {
   const geometry::Cell a = face_centre(s.a), b = face_centre(s.b);
   return {a, b, a + b};
 }
-/// fewest_moves(s, g) from their centres. O(1).
+
+/// A lower bound on the SOLL-E moves from stance s to stance g: the paper's Manhattan distance from
+/// the feet to the target's (§II). A move keeps one foot and swings the other to a foothold
+/// edge-adjacent to the kept one, so the swung face centre travels at most 2 cells (4 half cells):
+/// the sum of both feet's centres, and each foot's distance to its match, change by at most 4 half
+/// cells per move. The larger of the two bounds, divided by 4 and rounded up, never overestimates
+/// and changes by at most one per move (consistent). O(1).
 inline int fewest_moves(const StanceCentres& s, const StanceCentres& g) {
   using geometry::manhattan_distance;
   const int straight = manhattan_distance(s.a, g.a) + manhattan_distance(s.b, g.b);
@@ -116,6 +114,7 @@ inline int fewest_moves(const StanceCentres& s, const StanceCentres& g) {
   const int midpoint = manhattan_distance(s.sum, g.sum);
   return (std::max(std::min(straight, crossed), midpoint) + 3) / 4;
 }
+/// The same, from the stances. O(1).
 inline int fewest_moves(const Stance& s, const Stance& g) {
   return fewest_moves(stance_centres(s), stance_centres(g));
 }
