@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
   CHECK(s == VOXPLAN_OK && valid == 1, "the verifier accepts it (%s)",
         message ? message : voxplan_last_error());
   voxplan_string_free(message);
-  json[strlen(json) / 2] = '#';
+  *strchr(json + strlen(json) / 2, ':') = '#';  // a structural character: no longer JSON
   s = voxplan_verify_plan(scenario, json, 0, &valid, &message);
   CHECK(s == VOXPLAN_BAD_INPUT && strstr(voxplan_last_error(), "malformed JSON"),
         "a garbled plan: \"%s\"", voxplan_last_error());

@@ -563,15 +563,20 @@ void Builder::claim_every_voxel(std::int64_t from) {
 }
 
 // Everyone home, in the order they are free; a robot walled in by parked ones tries again once
-// they have left.
+// they have left, and a search out of budget once more with kFreshLookBudget times the budget, as
+// a fresh look does.
 void Builder::send_everyone_home() {
   std::vector<std::pair<std::int64_t, std::size_t>> last;
   for (std::size_t k = 0; k < teams_.size(); ++k) last.emplace_back(teams_[k].cargo.available, k);
   std::sort(last.begin(), last.end());
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (const auto& [t, k] : last) progress |= teams_[k].is_parked() && send_home(k, t);
+  for (const std::size_t scale : {std::size_t{1}, kFreshLookBudget}) {
+    budget_scale_ = scale;
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (const auto& [t, k] : last) progress |= teams_[k].is_parked() && send_home(k, t);
+    }
   }
+  budget_scale_ = 1;
   for (std::size_t k = 0; k < teams_.size(); ++k) {
     if (teams_[k].is_parked())
       throw BuildStalled("team " + std::to_string(k) + " cannot get back to its endpoints", 0);

@@ -323,10 +323,10 @@ TEST(Construction, TeamsLookAgainRatherThanStall) {
   const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
   ConstructionOptions options;
   options.teams = 2;
-  options.trip_limits.max_expansions = 60;
+  options.trip_limits.max_expansions = 20;
   const ConstructionResult r = plan_construction(s, options);
   EXPECT_GT(r.fresh_looks, 0u);
-  expect_valid(s, r, "trip limit 60");
+  expect_valid(s, r, "trip limit 20");
 }
 
 TEST(Construction, SameSeedSamePlan) {

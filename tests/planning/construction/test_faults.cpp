@@ -171,10 +171,28 @@ TEST(Faults, ABoltTriedAgainInPlaceTakesAnotherBolting) {
 // The test: the paper's block with a robot that stops for good and 5 % of the bolts
 // failing. Its team places nothing it had not in hand; the other teams build the rest; the verifier
 // checks that the stopped robot never moves again and every other robot gets home.
+// The first step from `from` on at which SOLL-E `robot` of `plan` stands in no cell of the target:
+// a robot that stops there walls no voxel off (a stopped robot is not removed). An MMIC-I stands
+// inside placed voxels: `from` itself.
+std::int64_t off_the_target(const Scenario& s, const Plan& plan, RobotId robot, std::int64_t from) {
+  const RobotTrajectory& r = plan.robots[robot];
+  if (r.kind != RobotKind::soll_e) return from;
+  for (std::int64_t t = from; t < static_cast<std::int64_t>(r.steps()); ++t) {
+    const auto cells = stance_cells(r.stances[static_cast<std::size_t>(t)]);
+    if (std::none_of(cells.begin(), cells.end(),
+                     [&](const Cell& c) { return s.target.find(c) != geometry::kNoVoxel; }))
+      return t;
+  }
+  return from;
+}
+
 TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) {
   const Scenario s = paper_block();
-  for (const RobotStop stop :
+  const Plan without_stops = build(s, 4, 0.05, 1).plan;
+  for (RobotStop stop :
        {RobotStop{2, 300}, RobotStop{0, 200}, RobotStop{4, 100}, RobotStop{7, 600}}) {
+    // The plan up to the stop is the one without it, so the robot is where that plan has it.
+    stop.t = off_the_target(s, without_stops, stop.robot, stop.t);
     const std::string what =
         "robot " + std::to_string(stop.robot) + " stops at " + std::to_string(stop.t);
     const ConstructionResult r = build(s, 4, 0.05, 1, OrderKind::paper, {stop});

@@ -53,12 +53,13 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
   EXPECT_NE(one[9].error.find("overhang"), std::string::npos);
 }
 
-// A planner that can search almost nothing stalls: the build says so with its own exception, and
-// a sweep records the stalled runs (and goes on) instead of losing the rest.
+// A planner that can search nothing stalls (a fresh look multiplies the budget, and 1 expansion
+// times it is enough for this block): the build says so with its own exception, and a sweep
+// records the stalled runs (and goes on) instead of losing the rest.
 TEST(Sweep, AStalledBuildIsRecordedNotThrown) {
   const Scenario s = scenario_of("block", testing::box(0, 0, 1, 2, 2, 2));
   ConstructionOptions starved;
-  starved.limits.max_expansions = starved.trip_limits.max_expansions = 1;
+  starved.limits.max_expansions = starved.trip_limits.max_expansions = 0;
   EXPECT_THROW(plan_construction(s, starved), BuildStalled);
   const auto results = run_sweep({s}, sweep_runs(1, {.teams_min = 1, .teams_max = 2}), starved, 2);
   ASSERT_EQ(results.size(), 4u);

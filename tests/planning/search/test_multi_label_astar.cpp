@@ -129,6 +129,36 @@ TEST(MultiLabelAStar, VisitsTheGoalsInOrderAndDwells) {
   EXPECT_EQ(path.poses[static_cast<std::size_t>(path.goal_times[1] - 10)], top);
 }
 
+// A trip with two depots, the nearer one behind the robot and the other on its way to the hand-off:
+// the heuristic is taken pose by pose (depot, then hand-off, then home), so the search goes
+// straight to the second depot, expanding about what it does when that depot is the only one. A
+// heuristic that added the moves to the nearest depot and the moves from the depot nearest the
+// hand-off would take the detour's states for a shorter way and look at all of them first.
+TEST(MultiLabelAStar, AmongSeveralDepotsTheHeuristicFollowsTheOneOnTheWay) {
+  const Scenario strip = make_scenario("strip", geometry::Configuration({Cell{0, 0, 1}}),
+                                       BaseRectangle{{-12, -2}, {12, 3}});
+  const Structure base(strip);  // nothing built yet: the bare base
+  const SolleSpace space{base, {}};
+  const Stance start = Stance::of({{-4, 1, 0}, kUp}, {{-4, 2, 0}, kUp});
+  const Stance behind = Stance::of({{-8, 1, 0}, kUp}, {{-8, 2, 0}, kUp});
+  const Stance on_the_way = Stance::of({{4, 1, 0}, kUp}, {{4, 2, 0}, kUp});
+  const Stance handoff = Stance::of({{7, 1, 0}, kUp}, {{7, 2, 0}, kUp});
+  const auto trip = [&](std::vector<Stance> depots) {
+    MultiLabelRequest<Stance> request{start, 0, {{std::move(depots), 2}, {{handoff}, 1}}, start};
+    return multi_label_astar(space, request, ReservationTable{}, 0);
+  };
+  const auto both = trip({behind, on_the_way}), one = trip({on_the_way});
+  ASSERT_TRUE(both.status);
+  ASSERT_TRUE(one.status);
+  const auto from_start = bfs(base, start), from_depot = bfs(base, on_the_way),
+             from_handoff = bfs(base, handoff);
+  ASSERT_LT(from_start.at(behind), from_start.at(on_the_way));  // the nearer depot is behind
+  EXPECT_EQ(static_cast<int>(both.poses.size()) - 1,
+            from_start.at(on_the_way) + 2 + from_depot.at(handoff) + 1 + from_handoff.at(start));
+  EXPECT_EQ(both.poses[static_cast<std::size_t>(both.goal_times[0])], on_the_way);
+  EXPECT_LE(both.expansions, one.expansions + 2) << "one depot: " << one.expansions;
+}
+
 TEST(MultiLabelAStar, AvoidsReservedCellsAndWaitsWhenItMust) {
   BlockSite site;
   const CrawlerSpace space{site.structure};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -131,9 +132,12 @@ struct SearchMemory {
 ///
 /// Cells of a pose at an instant, and of a move or wait between two instants, must be free of other
 /// robots' reservations; the endpoint must be free for ever from the arrival on. The label of a
-/// state counts the goals done; h(pose, label) adds the space's heuristic to the current goal, the
-/// dwells, and the heuristic distances between the remaining goals and the endpoint, so it stays
-/// admissible and consistent and A* returns a path of minimum arrival time. A goal's `not_before`
+/// state counts the goals done; h(pose, label) is the least, over the current goal's poses q, of a
+/// bound on the moves to q plus a bound on the rest of the way from q (its dwell, then the goals
+/// after it and the end, pose by pose), so it stays admissible and consistent and A* returns a
+/// path of minimum arrival time. Taken pose by pose, not goal by goal, it does not assume the
+/// depot nearest the robot is the one nearest the hand-off: on a 100 x 100 base, where those are
+/// far apart, most trips ran out of expansions with the goal-by-goal sum. A goal's `not_before`
 /// adds the time still to wait to h (max(h, not_before - t + what follows)), which keeps it
 /// consistent. Each move and each wait take one step.
 ///
@@ -239,34 +243,37 @@ class MultiLabelAStar {
     return request_->park.empty() ? single_end_ : request_->park;
   }
 
-  /// The heuristic tables of the request: `rest_[l]`, the heuristic from reaching goal l's pose to
-  /// the end; `ready_[l]`, the earliest arrival at the end the not_before of goals l, l + 1, ...
-  /// imply.
+  /// The heuristic tables of the request, goal pose by goal pose (the end's poses are label
+  /// goal_count()): `goal_keys_[l]` (keyed spaces) and `goal_landmarks_[l]` (d(L, q), -1 without a
+  /// landmark) of each pose q of goal l; `via_[l][i]`, a lower bound on the steps from the dwell
+  /// start at pose i of goal l to the end, through the goals after l (0 for the end's poses);
+  /// `rest_[l]`, the least of via_[l]; `ready_[l]`, the earliest arrival at the end the not_before
+  /// of goals l, l + 1, ... imply. O(sum over l of |goal l| · |goal l + 1|) heuristic calls.
   void prepare_heuristic() {
     const Request& request = *request_;
     const std::size_t goals = goal_count();
     single_end_.clear();
     if (request.park.empty()) single_end_.push_back(request.endpoint);
-    if constexpr (KeyedHeuristic<Space>) {
-      goal_keys_.resize(goals + 1);
-      for (std::size_t l = 0; l <= goals; ++l) {
-        const std::vector<Pose>& set = l == goals ? ends() : request.goals[l].poses;
-        goal_keys_[l].clear();
-        for (const Pose& q : set) goal_keys_[l].push_back(Space::heuristic_key(q));
+    goal_keys_.resize(goals + 1);
+    goal_landmarks_.resize(goals + 1);
+    via_.resize(goals + 1);
+    for (std::size_t l = 0; l <= goals; ++l) {
+      const std::vector<Pose>& set = poses_of(l);
+      goal_keys_[l].clear();
+      goal_landmarks_[l].clear();
+      for (const Pose& q : set) {
+        if constexpr (KeyedHeuristic<Space>) goal_keys_[l].push_back(Space::heuristic_key(q));
+        goal_landmarks_[l].push_back(landmark_ ? landmark_->to(q) : -1);
       }
     }
-    if (landmark_) {
-      landmark_goals_.resize(goals + 1);
-      for (std::size_t l = 0; l < goals; ++l)
-        landmark_goals_[l] = landmark_->goal_distances(request.goals[l].poses);
-      landmark_goals_[goals] = landmark_->goal_distances(ends());
-    }
+    via_[goals].assign(poses_of(goals).size(), 0);
     rest_.assign(goals + 1, 0);
     for (std::size_t l = goals; l-- > 0;) {
       const std::vector<Pose>& here = request.goals[l].poses;
-      std::int64_t next = std::numeric_limits<int>::max();
-      for (const Pose& p : here) next = std::min<std::int64_t>(next, to_goal(p, l + 1));
-      rest_[l] = request.goals[l].dwell + next + (l + 1 < goals ? rest_[l + 1] : 0);
+      via_[l].resize(here.size());
+      for (std::size_t i = 0; i < here.size(); ++i)
+        via_[l][i] = request.goals[l].dwell + h(here[i], l + 1);
+      rest_[l] = *std::min_element(via_[l].begin(), via_[l].end());
     }
     ready_.assign(goals + 1, kNoTime);
     for (std::size_t l = goals; l-- > 0;) {
@@ -275,31 +282,33 @@ class MultiLabelAStar {
       if (goal.not_before != kNoTime) ready_[l] = std::max(ready_[l], goal.not_before + rest_[l]);
     }
   }
+  const std::vector<Pose>& poses_of(std::size_t label) const {
+    return label == goal_count() ? ends() : request_->goals[label].poses;
+  }
 
-  /// The space's heuristic from `p` to the nearest pose of goal `label` (the end's if label ==
-  /// goal_count()).
-  int to_set(const Pose& p, std::size_t label) const {
-    int best = std::numeric_limits<int>::max();
-    if constexpr (KeyedHeuristic<Space>) {
-      const auto key = Space::heuristic_key(p);
-      for (const auto& q : goal_keys_[label]) best = std::min(best, Space::heuristic(key, q));
-    } else {
-      const std::vector<Pose>& set = label == goal_count() ? ends() : request_->goals[label].poses;
-      for (const Pose& q : set) best = std::min(best, space_.heuristic(p, q));
+  /// The static part of h, a lower bound on the steps from reaching `p` with `label` goals done to
+  /// the end: the least, over the poses q of the current goal, of a bound on the moves from p to q
+  /// (the space's heuristic, or the landmark bound |d(L, p) - d(L, q)| if larger) plus via q. Each
+  /// term is consistent, so their minimum is; and at a goal pose, h is at most the dwell plus h
+  /// with the label advanced. It depends on (pose, label) only. O(|goal|).
+  std::int64_t h(const Pose& p, std::size_t label) const {
+    const int from = landmark_ ? landmark_->to(p) : -1;
+    const std::vector<std::int64_t>& via = via_[label];
+    const std::vector<int>& marks = goal_landmarks_[label];
+    std::int64_t best = std::numeric_limits<std::int64_t>::max();
+    typename detail::HeuristicKeyOf<Space>::type key{};
+    if constexpr (KeyedHeuristic<Space>) key = Space::heuristic_key(p);
+    for (std::size_t i = 0; i < via.size(); ++i) {
+      int moves;
+      if constexpr (KeyedHeuristic<Space>) {
+        moves = Space::heuristic(key, goal_keys_[label][i]);
+      } else {
+        moves = space_.heuristic(p, poses_of(label)[i]);
+      }
+      if (from >= 0 && marks[i] >= 0) moves = std::max(moves, std::abs(from - marks[i]));
+      best = std::min(best, moves + via[i]);
     }
     return best;
-  }
-  /// A lower bound on the moves from `p` to the poses of goal `label` (the end's if label ==
-  /// goal_count()): the space's heuristic to the nearest, or the landmark bound if larger.
-  std::int64_t to_goal(const Pose& p, std::size_t label) const {
-    const int pairwise = to_set(p, label);
-    if (!landmark_) return pairwise;
-    return std::max(pairwise,
-                    LandmarkDistances<Space>::bound(landmark_->to(p), landmark_goals_[label]));
-  }
-  /// The static part of h: it depends on (pose, label) only.
-  std::int64_t h(const Pose& p, std::size_t label) const {
-    return to_goal(p, label) + (label == goal_count() ? 0 : rest_[label]);
   }
   /// h at time t: no less than the wait the not_before of the goals still to come imposes.
   std::int64_t h_at(std::int64_t static_h, std::size_t label, std::int64_t t) const {
@@ -449,9 +458,11 @@ class MultiLabelAStar {
   RobotId robot_;
   SearchMemory<Pose>& memory_;
   const LandmarkDistances<Space>* landmark_;
-  std::vector<std::vector<int>> landmark_goals_;  // by label: sorted landmark distances of the goal
-  // By label: the heuristic keys of the goal's poses (KeyedHeuristic spaces).
+  // By label, pose by pose (prepare_heuristic): heuristic keys (KeyedHeuristic spaces), landmark
+  // distances, and the bound on the rest of the way.
   std::vector<std::vector<typename detail::HeuristicKeyOf<Space>::type>> goal_keys_;
+  std::vector<std::vector<int>> goal_landmarks_;
+  std::vector<std::vector<std::int64_t>> via_;
   const Request* request_ = nullptr;
   std::vector<Pose> single_end_;
   std::vector<std::int64_t> rest_, ready_;
