@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -627,9 +629,16 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
   std::size_t& first = *list.first_unclaimed;
   while (first < list.voxels.size() && claimed_[list.voxels[first]]) ++first;
   int attempts = 0;  // claims undone because robots are in the way: wait for a change
-  for (std::size_t i = first; i < list.voxels.size(); ++i) {
+  // Only ready voxels can be claimed unless claiming ahead: those are found by their positions.
+  const bool ready_only = options_.claim_ahead <= 0;
+  const auto next = [&](std::size_t i) { return ready_only ? list.ready->next(i) : i; };
+  for (std::size_t i = next(first); i < list.voxels.size(); i = next(i + 1)) {
     const VoxelId v = list.voxels[i];
-    if (claimed_[v] || failed_in_epoch_[v] == epoch_) continue;
+    if (claimed_[v]) {
+      list.ready->erase(i);  // claimed since it became ready
+      continue;
+    }
+    if (failed_in_epoch_[v] == epoch_) continue;
     std::int64_t handoff_after = kAnyTime;
     if (!order_->is_ready(v)) {
       // Claimed ahead: its earlier neighbours are all claimed and placed soon enough.

@@ -21,7 +21,7 @@ class SortedOrder final : public OrderPolicy {
     for (std::size_t i = 0; i < order_.size(); ++i) position_[order_[i]] = i;
   }
   std::optional<ClaimList> claimable(std::size_t) override {
-    return ClaimList{order_, &first_unclaimed_};
+    return ClaimList{order_, &first_unclaimed_, ready_positions(0)};
   }
   void earlier_neighbours(VoxelId v, std::vector<VoxelId>& out) const override {
     for (const Direction d : {Direction::minus_z, Direction::minus_y, Direction::minus_x}) {
@@ -29,9 +29,12 @@ class SortedOrder final : public OrderPolicy {
       if (u != geometry::kNoVoxel) out.push_back(u);
     }
   }
-  void unclaimed(VoxelId v) override {
+
+ protected:
+  void did_unclaim(VoxelId v) override {
     first_unclaimed_ = std::min(first_unclaimed_, position_[v]);
   }
+  std::vector<std::span<const VoxelId>> lists() const override { return {order_}; }
 
  private:
   const geometry::Configuration& target_;
@@ -80,7 +83,8 @@ class PaperOrder final : public OrderPolicy {
       if (!node) return std::nullopt;
       ++progress_[*node].teams;
     }
-    return ClaimList{order_.graph[*node].voxels, &first_unclaimed_in_node_[*node]};
+    return ClaimList{order_.graph[*node].voxels, &first_unclaimed_in_node_[*node],
+                     ready_positions(*node)};
   }
 
   void earlier_neighbours(VoxelId v, std::vector<VoxelId>& out) const override {
@@ -105,7 +109,7 @@ class PaperOrder final : public OrderPolicy {
         ready = progress_[boost::source(*e, order_.graph)].complete;
       if (!ready) continue;
       others_.push_back(v);
-      lists.push_back({order_.graph[v].voxels, &first_unclaimed_in_node_[v]});
+      lists.push_back({order_.graph[v].voxels, &first_unclaimed_in_node_[v], ready_positions(v)});
     }
     return lists;
   }
@@ -120,19 +124,25 @@ class PaperOrder final : public OrderPolicy {
       node.reset();
     }
   }
-  void unclaimed(VoxelId v) override {
+  const graphs::BuildOrder* build_order() const override { return &order_; }
+
+ protected:
+  void did_unclaim(VoxelId v) override {
     const graphs::NodeId node = node_of_voxel_[v];
     ++progress_[node].unclaimed;
     first_unclaimed_in_node_[node] = std::min(first_unclaimed_in_node_[node], rank_in_node_[v]);
   }
-
   void did_place(VoxelId v) override {
     const graphs::NodeId node = node_of_voxel_[v];
     if (++placed_in_node_[node] == order_.graph[node].voxels.size())
       progress_[node].complete = true;
   }
-
-  const graphs::BuildOrder* build_order() const override { return &order_; }
+  // The nodes' lists, by NodeId.
+  std::vector<std::span<const VoxelId>> lists() const override {
+    std::vector<std::span<const VoxelId>> all;
+    for (graphs::NodeId v = 0; v < progress_.size(); ++v) all.emplace_back(order_.graph[v].voxels);
+    return all;
+  }
 
  private:
   const geometry::Configuration& target_;
@@ -166,12 +176,34 @@ void OrderPolicy::count_earlier_neighbours(std::size_t voxels) {
     earlier_neighbours(v, earlier);
     for (const VoxelId u : earlier) later_[fill[u]++] = v;
   }
+  const auto all = lists();
+  list_of_.assign(voxels, 0);
+  position_in_list_.assign(voxels, 0);
+  ready_.clear();
+  for (std::size_t l = 0; l < all.size(); ++l) {
+    ready_.emplace_back(all[l].size());
+    for (std::size_t i = 0; i < all[l].size(); ++i) {
+      list_of_[all[l][i]] = static_cast<std::uint32_t>(l);
+      position_in_list_[all[l][i]] = i;
+    }
+  }
+  for (VoxelId v = 0; v < voxels; ++v)
+    if (!placed_[v]) offer_if_ready(v);
+}
+
+void OrderPolicy::offer_if_ready(VoxelId voxel) {
+  if (is_ready(voxel)) ready_[list_of_[voxel]].insert(position_in_list_[voxel]);
 }
 
 void OrderPolicy::placed(VoxelId voxel) {
   for (std::size_t i = later_begin_[voxel]; i < later_begin_[voxel + 1]; ++i)
-    --unplaced_earlier_[later_[i]];
+    if (--unplaced_earlier_[later_[i]] == 0) offer_if_ready(later_[i]);
   did_place(voxel);
+}
+
+void OrderPolicy::unclaimed(VoxelId voxel) {
+  offer_if_ready(voxel);
+  did_unclaim(voxel);
 }
 
 std::unique_ptr<OrderPolicy> make_order_policy(OrderKind kind,
