@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <deque>
 #include <random>
 #include <unordered_map>
@@ -430,16 +431,13 @@ TEST(LandmarkDistances, AreBreadthFirstDistancesAndBoundTheMovesBetweenAnyTwoSta
     const Stance a = stances[rng() % stances.size()], b = stances[rng() % stances.size()];
     const auto between = bfs(site.structure, a);
     if (!between.count(b)) continue;
-    const std::vector<Stance> goal{b};
-    const int bound = LandmarkDistances<SolleSpace>::bound(from.to(a), from.goal_distances(goal));
+    const int bound = std::abs(from.to(a) - from.to(b));  // as MultiLabelAStar takes it
     ASSERT_LE(bound, between.at(b)) << "trial " << trial;
     exact += bound == between.at(b);
   }
   EXPECT_GT(exact, 0);  // it is exact along shortest paths from the landmark
-  // Unknown poses give no bound.
-  EXPECT_EQ(LandmarkDistances<SolleSpace>::bound(-1, {3}), 0);
-  EXPECT_EQ(LandmarkDistances<SolleSpace>::bound(5, {-1}), 0);
-  EXPECT_EQ(LandmarkDistances<SolleSpace>::bound(5, {1, 4, 9}), 1);
+  // A pose the search did not reach has no distance (and MultiLabelAStar then takes no bound).
+  EXPECT_EQ(from.to(Stance::of({{100, 100, 0}, kUp}, {{101, 100, 0}, kUp})), -1);
 }
 
 // With landmark distances in the heuristic, the search still arrives exactly when the step-by-step

@@ -62,28 +62,6 @@ class LandmarkDistances {
   /// Poses reached.
   std::size_t size() const { return size_; }
 
-  /// The landmark bound on the moves from p to the nearest of `goals`: min over goals g of
-  /// |d(L, p) - d(L, g)|, from their distances `goal_distances` (sorted; see goal_distances);
-  /// 0 if p, or some goal, was not reached. O(log |goals|).
-  static int bound(int from, const std::vector<int>& goal_distances) {
-    if (from < 0 || goal_distances.empty() || goal_distances.front() < 0) return 0;
-    const auto it = std::lower_bound(goal_distances.begin(), goal_distances.end(), from);
-    int best = it == goal_distances.end() ? from - goal_distances.back() : *it - from;
-    if (it != goal_distances.begin()) best = std::min(best, from - *(it - 1));
-    return best;
-  }
-  /// The sorted distances of `goals`, as `bound` takes them: a single -1 if one was not reached.
-  std::vector<int> goal_distances(std::span<const Pose> goals) const {
-    std::vector<int> d;
-    for (const Pose& g : goals) {
-      const int x = to(g);
-      if (x < 0) return {-1};
-      d.push_back(x);
-    }
-    std::sort(d.begin(), d.end());
-    return d;
-  }
-
  private:
   // Open addressing, load <= 1/2: the look-up is on every search state's heuristic, where
   // std::unordered_map cost 18 % of the planning time of a 10,000-voxel build.
