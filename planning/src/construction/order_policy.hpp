@@ -37,7 +37,6 @@ class ListPositions {
     }
     return std::min(size_, w * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
   }
-  std::size_t size() const { return size_; }
 
  private:
   std::vector<std::uint64_t> words_;

@@ -3,9 +3,7 @@
 // to every pose of the pose graph, found once by a breadth-first search and looked up in O(1).
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 #include <span>
 #include <vector>
 
