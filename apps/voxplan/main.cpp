@@ -686,6 +686,7 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
+  std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -746,6 +747,14 @@ struct BuildOptions {
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     command
+        .add_option("--claim-spacing", claim_spacing,
+                    "with --claims ready: a team claims no voxel within R cells (Chebyshev) of "
+                    "one claimed and not yet placed, so sites do not crowd each other (0: none; "
+                    "default: 1 from " +
+                        std::to_string(planning::kSpacedTeams) +
+                        " teams on, else 0; docs/robot-model.md, \"Claim spacing\")")
+        ->check(CLI::Range(std::int64_t{0}, planning::kMaxClaimSpacing));
+    command
         .add_option("--search-weight", search_weight,
                     "weighted A*: paths at most W times the shortest, found with fewer expansions "
                     "(docs/robot-model.md)")
@@ -774,6 +783,7 @@ struct BuildOptions {
     o.seed = seed;
     o.depot_lead = depot_lead;
     o.claim_ahead = claim_ahead;
+    o.claim_spacing = claim_spacing;
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
       o.placement_failure_rate = faults.placement_failure_rate;
@@ -975,6 +985,17 @@ struct PlanCommand {
         "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions, %zu claims undone\n",
         result.planning_seconds, result.searches, result.failed_searches, result.expansions,
         result.undone_claims);
+    if (result.claim_spacing > 0 && options.claims == planning::ClaimRule::ready) {
+      const std::string why = options.claim_spacing
+                                  ? "--claim-spacing"
+                                  : "automatic from " + std::to_string(planning::kSpacedTeams) +
+                                        " teams on; --claim-spacing 0 turns it off";
+      std::printf(
+          "claims: spacing %lld (no team claims a voxel within %lld of one still being placed; "
+          "%s)\n",
+          static_cast<long long>(result.claim_spacing),
+          static_cast<long long>(result.claim_spacing), why.c_str());
+    }
     if (result.relaxed_claims > 0) {
       std::printf(
           "claims in order: %zu relaxed (no team could serve its next voxel and nothing "

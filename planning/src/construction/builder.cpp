@@ -162,7 +162,8 @@ class Builder {
         solle_space_{structure_, options.model.soll_e},
         crawler_space_{structure_},
         depot_(),
-        faults_(options.seed ^ 0x6661756c74730aULL) {}
+        faults_(options.seed ^ 0x6661756c74730aULL),
+        claim_spacing_(claim_spacing_for(options)) {}
 
   ConstructionResult run();
 
@@ -179,6 +180,7 @@ class Builder {
   ConstructionResult result(std::chrono::steady_clock::time_point started);
 
   // One claim: choose a voxel (try_claim, claim_first_ready), find its site, place it.
+  bool near_a_claim_in_flight(VoxelId voxel) const;
   bool try_claim(std::size_t team, std::int64_t now);
   bool claim_first_ready(std::size_t team, std::int64_t now, const ClaimList& list);
   bool claim_next_in_order(std::size_t team, std::int64_t now, const ClaimList& list);
@@ -288,6 +290,8 @@ class Builder {
   // whose claim was undone in the current epoch is not tried again in it.
   std::uint64_t epoch_ = 0;
   std::vector<std::uint64_t> failed_in_epoch_;  // by VoxelId
+  // Teams keep this far (Chebyshev) from the voxels claimed and not yet placed (claim_spacing_for).
+  std::int64_t claim_spacing_ = 0;
   // What changes the structure or the claims next: a voxel placed at t, or, with faults, a voxel
   // claimable again from t (its bolt failed then).
   struct Pending {
@@ -387,6 +391,9 @@ ConstructionResult Builder::run() {
   if (!(options_.placement_failure_rate >= 0 &&
         options_.placement_failure_rate <= kMaxPlacementFailureRate))
     throw std::invalid_argument("the placement failure rate must be in [0, 0.9]");
+  if (claim_spacing_ < 0 || claim_spacing_ > kMaxClaimSpacing)
+    throw std::invalid_argument("the claim spacing must be in [0, " +
+                                std::to_string(kMaxClaimSpacing) + "]");
   set_up_order();
   set_up_teams();
   set_up_stops();
@@ -596,6 +603,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
   result.fresh_looks = fresh_looks_;
+  result.claim_spacing = claim_spacing_;
   result.failed_placements = result.returned_voxels = 0;
   result.build_time = 0;
   for (const PlanEvent& e : result.plan.events) {  // from the plan: stops undo what was planned
@@ -636,7 +644,7 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
       list.ready->erase(i);  // claimed since it became ready
       continue;
     }
-    if (failed_in_epoch_[v] == epoch_) continue;
+    if (failed_in_epoch_[v] == epoch_ || near_a_claim_in_flight(v)) continue;
     std::int64_t handoff_after = kAnyTime;
     if (!order_->is_ready(v)) {
       // Claimed ahead: its earlier neighbours are all claimed and placed soon enough.
@@ -652,6 +660,23 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
       if (++attempts == kClaimAttempts) return false;
     }
   }
+  return false;
+}
+
+// True if a voxel within claim_spacing_ (Chebyshev) of `voxel` is claimed and not yet placed: a
+// team's site would crowd another's (ConstructionOptions::claim_spacing). The claims of teams
+// still at work are those; one whose placement step has passed counts as placed once
+// apply_placements_until reaches it, as before every claim. O((2 spacing + 1)^3).
+bool Builder::near_a_claim_in_flight(VoxelId voxel) const {
+  const auto r = static_cast<std::int32_t>(claim_spacing_);  // at most kMaxClaimSpacing
+  if (r == 0) return false;
+  const Cell& c = cells_[voxel];
+  for (std::int32_t dz = -r; dz <= r; ++dz)
+    for (std::int32_t dy = -r; dy <= r; ++dy)
+      for (std::int32_t dx = -r; dx <= r; ++dx) {
+        const VoxelId u = site_.target.find(Cell{c.x + dx, c.y + dy, c.z + dz});
+        if (u != geometry::kNoVoxel && u != voxel && claimed_[u] && !placed_[u]) return true;
+      }
   return false;
 }
 

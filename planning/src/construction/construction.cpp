@@ -29,6 +29,11 @@ ConstructionResult plan_construction(const Scenario& scenario, const Constructio
   }
 }
 
+std::int64_t claim_spacing_for(const ConstructionOptions& options) {
+  if (options.claim_spacing) return *options.claim_spacing;
+  return options.teams >= kSpacedTeams ? 1 : 0;
+}
+
 TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timings& timings,
                         double useful_factor) {
   TeamChoice choice;

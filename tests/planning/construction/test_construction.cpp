@@ -3,7 +3,9 @@
 // parallelise without changing a result.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <set>
@@ -472,6 +474,92 @@ TEST(Construction, ClaimsAheadHandOffOnlyAfterTheEarlierNeighboursArePlaced) {
     }
   }
   EXPECT_GT(loaded_ahead, 0u);
+}
+
+// The steps at which each voxel is in a team's hands, from its load to its placement, as the plan's
+// events tell them: [load, place).
+std::map<Cell, std::pair<std::int64_t, std::int64_t>> in_hand(const Plan& plan) {
+  std::map<Cell, std::pair<std::int64_t, std::int64_t>> span;
+  for (const PlanEvent& e : plan.events) {
+    if (e.type == PlanEvent::load) span[*e.cell].first = e.t;
+    if (e.type == PlanEvent::place) span[*e.cell].second = e.t;
+  }
+  return span;
+}
+
+// Pairs of voxels within `spacing` (Chebyshev) of each other that were in hand at the same step.
+std::size_t crowded_pairs(const Plan& plan, int spacing) {
+  const auto span = in_hand(plan);
+  std::size_t crowded = 0;
+  for (auto a = span.begin(); a != span.end(); ++a) {
+    for (auto b = std::next(a); b != span.end(); ++b) {
+      const Cell& p = a->first;
+      const Cell& q = b->first;
+      if (std::max({std::abs(p.x - q.x), std::abs(p.y - q.y), std::abs(p.z - q.z)}) > spacing)
+        continue;
+      crowded += a->second.first < b->second.second && b->second.first < a->second.second;
+    }
+  }
+  return crowded;
+}
+
+// Claim spacing (ConstructionOptions::claim_spacing): no team claims a voxel near one another team
+// has claimed and not yet placed, so two voxels within the spacing are never in hand at the same
+// step (a voxel is in hand from its load to its placement, inside the time it is claimed). Without
+// spacing the same builds do put neighbours in hand together, so the check can fail. Every plan
+// passes the verifier; random targets too (fixed seeds).
+TEST(Construction, ClaimSpacingKeepsNeighbouringVoxelsOutOfHandTogether) {
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 6, 6, 2));
+  std::size_t crowded_without = 0;
+  for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+    for (const std::int64_t spacing : {0, 1, 2}) {
+      ConstructionOptions options;
+      options.teams = 8;
+      options.order = order;
+      options.claim_spacing = spacing;
+      const ConstructionResult r = plan_construction(block, options);
+      const std::string what =
+          std::string(to_string(order)) + ", spacing " + std::to_string(spacing);
+      expect_valid(block, r, what);
+      EXPECT_EQ(r.claim_spacing, spacing) << what;
+      if (spacing == 0) {
+        crowded_without += crowded_pairs(r.plan, 1);
+      } else {
+        EXPECT_EQ(crowded_pairs(r.plan, static_cast<int>(spacing)), 0u) << what;
+      }
+    }
+  }
+  EXPECT_GT(crowded_without, 0u);
+  std::mt19937_64 rng(20261222);
+  for (int k = 0; k < 6; ++k) {
+    const Scenario s = scenario_of("random" + std::to_string(k),
+                                   testing::random_grounded_cells(rng, 20 + rng() % 20, 4));
+    ConstructionOptions options;
+    options.teams = 3 + k % 3;
+    options.seed = k;
+    options.claim_spacing = 1 + k % 2;
+    const ConstructionResult r = plan_construction(s, options);
+    expect_valid(s, r, s.name + ", spaced");
+    EXPECT_EQ(crowded_pairs(r.plan, static_cast<int>(*options.claim_spacing)), 0u) << s.name;
+  }
+}
+
+// Left automatic, the spacing is 1 from kSpacedTeams teams on and 0 below; a spacing outside
+// [0, kMaxClaimSpacing] is refused.
+TEST(Construction, ClaimSpacingIsAutomaticFromManyTeamsAndChecked) {
+  ConstructionOptions options;
+  options.teams = kSpacedTeams - 1;
+  EXPECT_EQ(claim_spacing_for(options), 0);
+  options.teams = kSpacedTeams;
+  EXPECT_EQ(claim_spacing_for(options), 1);
+  options.claim_spacing = 0;
+  EXPECT_EQ(claim_spacing_for(options), 0);
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 2, 2, 1));
+  for (const std::int64_t bad : {std::int64_t{-1}, kMaxClaimSpacing + 1}) {
+    ConstructionOptions o;
+    o.claim_spacing = bad;
+    EXPECT_THROW(plan_construction(block, o), std::invalid_argument) << bad;
+  }
 }
 
 // On a bare base a SOLL-E's cells advance one face step per move (no voxel to swing round), so a

@@ -44,6 +44,12 @@ struct RobotStop {
 /// The largest depot lead and claim-ahead (in steps) the CLI and the bindings accept.
 inline constexpr std::int64_t kMaxPacingSteps = 1'000'000;
 
+/// The largest claim spacing the CLI and the bindings accept.
+inline constexpr std::int64_t kMaxClaimSpacing = 64;
+/// The team count from which ConstructionOptions::claim_spacing is 1 when left automatic
+/// (measured: docs/results.md, "Claim spacing").
+inline constexpr std::size_t kSpacedTeams = 64;
+
 /// Options of `plan_construction`.
 struct ConstructionOptions {
   std::size_t teams = 1;
@@ -65,6 +71,13 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
+  /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
+  /// distance (the 26 cells around it for 1) of a voxel claimed and not yet placed, and waits
+  /// instead. Sites next to each other make each other's searches wait in the same few cells, and
+  /// with many teams most of the planning time goes to trips that run out of budget there
+  /// (docs/robot-model.md, "Claim spacing"). 0: no spacing (the paper's rule). nullopt: automatic,
+  /// resolved by claim_spacing_for: 1 from kSpacedTeams teams on, else 0.
+  std::optional<std::int64_t> claim_spacing;
   /// If a build with several teams stalls (BuildStalled), build again with three quarters of the
   /// teams (rounded down), until one builds or a single team stalls too; the result lists the team
   /// counts that stalled. Off: a stall throws (a sweep measures the team counts asked for).
@@ -88,6 +101,10 @@ struct ConstructionOptions {
   std::function<void(std::size_t claimed, std::size_t total)> progress;
 };
 
+/// The claim spacing a build with `options` uses: `options.claim_spacing` if set, else 1 from
+/// kSpacedTeams teams on and 0 below. O(1).
+std::int64_t claim_spacing_for(const ConstructionOptions& options);
+
 /// The outcome of a build.
 struct ConstructionResult {
   Plan plan;
@@ -109,6 +126,8 @@ struct ConstructionResult {
   /// Times every team was idle with voxels left and nothing about to change, and all looked again
   /// with larger search budgets once every robot was done (instead of stalling).
   std::size_t fresh_looks = 0;
+  /// The claim spacing the build used (claim_spacing_for).
+  std::int64_t claim_spacing = 0;
   /// With faults: boltings that failed (`fail` events), and voxels carried back to a depot
   /// (`unload` events: after a failed bolt, or held by a running robot when another stopped).
   std::size_t failed_placements = 0;
