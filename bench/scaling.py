@@ -14,7 +14,9 @@ far the planner gets on this machine; a case is skipped when a smaller one of it
         [--sizes 1000,10000,30000,100000] [--teams 8,32,100] [--depots 1,4] [--timeout 900]
         [--meshes build/tests/data/cgal] [--plot docs/figures/scaling.png]
 
-`plan` runs with --all-teams (the benchmark measures the team counts asked for) and --no-baseline.
+`plan` runs with --all-teams (the benchmark measures the team counts asked for) and --no-baseline,
+and with plan's automatic claim spacing unless --claim-spacing R is given; the spacing used is a
+column.
 Needs Debian's python3-matplotlib for --plot.
 """
 import argparse
@@ -30,7 +32,7 @@ import tempfile
 import time
 from pathlib import Path
 
-FIELDS = ["target", "kind", "voxels", "teams", "depots", "status", "wall_seconds", "cpu_seconds",
+FIELDS = ["target", "kind", "voxels", "teams", "depots", "claim_spacing", "status", "wall_seconds", "cpu_seconds",
           "peak_mb", "makespan", "lower_bound", "searches", "gave_up", "expansions", "verified"]
 
 
@@ -47,11 +49,13 @@ def bunny_resolution(size):
     return round(24 * (size / 2782) ** (1 / 3))
 
 
-def run_case(voxplan, scenario, teams, depots, timeout, plan_path, directory):
+def run_case(voxplan, scenario, teams, depots, timeout, plan_path, directory, claim_spacing):
     """Runs one plan in its own process; returns the row's measured fields (the child's own CPU
-    time and peak resident set, from wait4)."""
+    time and peak resident set, from wait4). claim_spacing None: plan's automatic spacing."""
     command = [voxplan, "plan", str(scenario), "--teams", str(teams), "--depots", str(depots),
                "--all-teams", "--no-baseline", "--plan", str(plan_path)]
+    if claim_spacing is not None:
+        command += ["--claim-spacing", str(claim_spacing)]
     out_path, err_path = Path(directory) / "out.txt", Path(directory) / "err.txt"
     started = time.time()
     with open(out_path, "w") as out_file, open(err_path, "w") as err_file:
@@ -78,8 +82,10 @@ def run_case(voxplan, scenario, teams, depots, timeout, plan_path, directory):
         b = re.search(r"lower bound: (\d+)", out)
         p = re.search(r"planning: ([\d.]+) s, (\d+) searches \((\d+) gave up\), (\d+) A\* "
                       r"expansions", out)
+        spacing = re.search(r"claims: spacing (\d+)", out)
         row.update(makespan=m.group(1), lower_bound=b.group(1), searches=p.group(2),
-                   gave_up=p.group(3), expansions=p.group(4))
+                   gave_up=p.group(3), expansions=p.group(4),
+                   claim_spacing=spacing.group(1) if spacing else "0")
     return row
 
 
@@ -95,6 +101,9 @@ def main():
     parser.add_argument("--verify-up-to", type=int, default=10000)
     parser.add_argument("--meshes", default="build/tests/data/cgal")
     parser.add_argument("--plot", default="")
+    parser.add_argument("--claim-spacing", type=int, default=None,
+                        help="plan's --claim-spacing (default: its automatic spacing, 1 from 64 "
+                             "teams on)")
     parser.add_argument("--from-csv", default="",
                         help="only print the table and draw the figure of CSV files already written "
                              "(comma-separated)")
@@ -141,7 +150,7 @@ def main():
                         continue
                     plan = Path(directory) / "plan.json"
                     row.update(run_case(args.voxplan, path, teams, depots, args.timeout, plan,
-                                        directory))
+                                        directory, args.claim_spacing))
                     if row["status"] == "timeout":
                         timed_out.add((kind, teams, depots))
                     if row["status"] == "ok" and voxels <= args.verify_up_to:
@@ -170,16 +179,18 @@ def write(path, rows):
 
 def markdown(rows):
     """The table of docs/results.md: one row per case."""
-    lines = ["| target | voxels | teams | depots | planning (CPU s) | peak MB | build / bound | "
-             "searches (gave up) | expansions | plan |",
-             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
+    lines = ["| target | voxels | teams | depots | spacing | planning (CPU s) | peak MB | "
+             "build / bound | searches (gave up) | expansions | plan |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
     for r in rows:
+        spacing = r.get("claim_spacing") or ""  # CSVs from before the column: unknown
         if r["status"] != "ok":
             lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
-                         f"{r['status']} ({r.get('wall_seconds', '')} s) | | | | | |")
+                         f"{spacing} | {r['status']} ({r.get('wall_seconds', '')} s) "
+                         "| | | | | |")
             continue
         ratio = int(r["makespan"]) / max(1, int(r["lower_bound"]))
-        lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
+        lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | {spacing} | "
                      f"{r['cpu_seconds']} | {r['peak_mb']} | {r['makespan']} / {r['lower_bound']} "
                      f"= {ratio:.2f} | {r['searches']} ({r['gave_up']}) | {r['expansions']} | "
                      f"{r.get('verified') or 'not verified'} |")
@@ -201,12 +212,15 @@ def plot(rows, path):
     series = {}
     for r in rows:
         if r["status"] == "ok":
-            series.setdefault((r["kind"], int(r["teams"]), int(r["depots"])), []).append(
+            series.setdefault((r["kind"], int(r["teams"]), int(r["depots"]),
+                               int(r.get("claim_spacing") or 0)), []).append(
                 (int(r["voxels"]), float(r["cpu_seconds"])))
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for (kind, teams, depots), points in sorted(series.items()):
+    for (kind, teams, depots, spacing), points in sorted(series.items()):
         points.sort()
         label = f"{kind}, {teams} teams, {depots} depot{'s' if depots > 1 else ''}"
+        if spacing:
+            label += f", spacing {spacing}"
         if len(points) >= 2:
             label += f" (n^{exponent(points):.2f})"
         ax.loglog([v for v, _ in points], [s for _, s in points],

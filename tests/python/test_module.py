@@ -121,6 +121,23 @@ def test_the_depot_lead_and_claims_ahead_are_the_clis(tmp_path):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, claim_ahead=-1)
 
 
+def test_the_claim_spacing_is_the_clis(tmp_path):
+    out = tmp_path / "plan.json"
+    cli("plan", example("block_6x6x6.json"), "--teams", "8", "--claim-spacing", "1",
+        "--no-baseline", "--quiet", "--plan", str(out))
+    p = voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1, claim_spacing=1)
+    assert p.to_json() == out.read_text()
+    # Eight teams are below the automatic spacing's team count: None is the same as 0.
+    assert p.to_json() != voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1).to_json()
+    assert voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1,
+                             claim_spacing=0).to_json() == \
+        voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1).to_json()
+    scenario = open(example("block_6x6x6.json")).read()
+    assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+    with pytest.raises(ValueError, match="claim_spacing"):
+        voxplan.plan_file(example("block_6x6x6.json"), teams=1, claim_spacing=-1)
+
+
 def test_the_verifier_accepts_a_plan_and_refuses_a_broken_one():
     scenario = open(example("four_pillars_3x3x6.json")).read()
     p = voxplan.plan_file(example("four_pillars_3x3x6.json"), teams=2)
