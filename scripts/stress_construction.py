@@ -12,7 +12,7 @@ with `voxplan plan` and checked with `voxplan verify-plan` (exit 1 if one fails 
 
   scripts/stress_construction.py [--voxplan build/apps/voxplan] [--heightmaps 40]
       [--growths 30] [--teams 10] [--verify-teams 4] [--seed 2026] [--jobs 2]
-      [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S]
+      [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S] [--claim-spacing R]
 """
 import csv
 import argparse
@@ -40,12 +40,15 @@ def main():
     parser.add_argument("--claims", default="ready")
     parser.add_argument("--depot-lead", type=int, help="passed to voxplan (default: voxplan's)")
     parser.add_argument("--claim-ahead", type=int, help="passed to voxplan (default: voxplan's)")
+    parser.add_argument("--claim-spacing", type=int, help="passed to voxplan (default: voxplan's)")
     args = parser.parse_args()
     tuning = []
     if args.depot_lead is not None:
         tuning += ["--depot-lead", str(args.depot_lead)]
     if args.claim_ahead is not None:
         tuning += ["--claim-ahead", str(args.claim_ahead)]
+    if args.claim_spacing is not None:
+        tuning += ["--claim-spacing", str(args.claim_spacing)]
     depot_counts = args.depots.split(",")
 
     rng = random.Random(args.seed)
