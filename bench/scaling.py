@@ -32,8 +32,9 @@ import tempfile
 import time
 from pathlib import Path
 
-FIELDS = ["target", "kind", "voxels", "teams", "depots", "claim_spacing", "status", "wall_seconds", "cpu_seconds",
-          "peak_mb", "makespan", "lower_bound", "searches", "gave_up", "expansions", "verified"]
+FIELDS = ["target", "kind", "voxels", "teams", "depots", "claim_spacing", "status", "wall_seconds",
+          "cpu_seconds", "peak_mb", "makespan", "lower_bound", "searches", "gave_up", "expansions",
+          "verified"]
 
 
 def block(size):
@@ -190,8 +191,9 @@ def markdown(rows):
                          "| | | | | |")
             continue
         ratio = int(r["makespan"]) / max(1, int(r["lower_bound"]))
-        lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | {spacing} | "
-                     f"{r['cpu_seconds']} | {r['peak_mb']} | {r['makespan']} / {r['lower_bound']} "
+        lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
+                     f"{spacing} | {r['cpu_seconds']} | {r['peak_mb']} | "
+                     f"{r['makespan']} / {r['lower_bound']} "
                      f"= {ratio:.2f} | {r['searches']} ({r['gave_up']}) | {r['expansions']} | "
                      f"{r.get('verified') or 'not verified'} |")
     return "\n".join(lines)

@@ -127,8 +127,8 @@ def test_the_claim_spacing_is_the_clis(tmp_path):
         "--no-baseline", "--quiet", "--plan", str(out))
     p = voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1, claim_spacing=1)
     assert p.to_json() == out.read_text()
-    # Eight teams are below the automatic spacing's team count: None is the same as 0.
     assert p.to_json() != voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1).to_json()
+    # Eight teams are below the automatic spacing's team count: None is the same as 0.
     assert voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1,
                              claim_spacing=0).to_json() == \
         voxplan.plan_file(example("block_6x6x6.json"), teams=8, seed=1).to_json()
