@@ -503,11 +503,11 @@ std::size_t crowded_pairs(const Plan& plan, int spacing) {
   return crowded;
 }
 
-// Claim spacing (ConstructionOptions::claim_spacing): no team claims a voxel near one another team
-// has claimed and not yet placed, so two voxels within the spacing are never in hand at the same
-// step (a voxel is in hand from its load to its placement, inside the time it is claimed). Without
-// spacing the same builds do put neighbours in hand together, so the check can fail. Every plan
-// passes the verifier; random targets too (fixed seeds).
+// Claim spacing (ConstructionOptions::claim_spacing): no team claims a voxel near one claimed (by
+// any team, its own included) and not yet placed, so two voxels within the spacing are never in
+// hand at the same step (a voxel is in hand from its load to its placement, inside the time it is
+// claimed). Without spacing the same builds do put neighbours in hand together, so the check can
+// fail. Every plan passes the verifier; random targets too (fixed seeds).
 TEST(Construction, ClaimSpacingKeepsNeighbouringVoxelsOutOfHandTogether) {
   const Scenario block = scenario_of("block", testing::box(0, 0, 1, 6, 6, 2));
   std::size_t crowded_without = 0;
