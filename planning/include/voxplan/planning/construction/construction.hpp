@@ -74,9 +74,10 @@ struct ConstructionOptions {
   /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
   /// distance (the 26 cells around it for 1) of a voxel claimed (by any team, its own included)
   /// and not yet placed, and waits instead. Sites next to each other make each other's searches
-  /// wait in the same few cells, and with many teams most of the planning time goes to trips that run out of budget there
-  /// (docs/robot-model.md, "Claim spacing"). 0: no spacing (the paper's rule). nullopt: automatic,
-  /// resolved by claim_spacing_for: 1 from kSpacedTeams teams on, else 0.
+  /// wait in the same few cells, and with many teams most of the planning time goes to trips
+  /// that run out of budget there (docs/robot-model.md, "Claim spacing"). 0: no spacing (the
+  /// paper's rule). nullopt: automatic, resolved by claim_spacing_for: 1 from kSpacedTeams teams
+  /// on, else 0.
   std::optional<std::int64_t> claim_spacing;
   /// If a build with several teams stalls (BuildStalled), build again with three quarters of the
   /// teams (rounded down), until one builds or a single team stalls too; the result lists the team
