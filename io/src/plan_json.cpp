@@ -1,6 +1,9 @@
 #include "voxplan/io/plan_json.hpp"
 
+#include <fstream>
+#include <functional>
 #include <string_view>
+#include <vector>
 
 #include "json_common.hpp"
 
@@ -111,102 +114,249 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
       << ",\"load\":" << plan.timings.load << ",\"move\":" << plan.timings.move << "}}\n";
 }
 
-planning::Plan parse_plan(const std::string& text, const std::string& source) {
-  const Json doc = detail::parse_json(text, source);
-  if (!doc.is_object()) throw FormatError(source, "a plan must be a JSON object");
-  planning::Plan plan;
-  if (const auto it = doc.find("scenario"); it != doc.end() && it->is_string())
-    plan.scenario = it->get<std::string>();
-  plan.makespan = integer(detail::member(doc, "makespan", "the plan", source), "makespan", source);
-  const Json& base = detail::member(doc, "base", "the plan", source);
-  const auto lo =
-      detail::coordinates<2>(detail::member(base, "min", "base", source), "base.min", source);
-  const auto hi =
-      detail::coordinates<2>(detail::member(base, "max", "base", source), "base.max", source);
-  plan.base = {{lo[0], lo[1]}, {hi[0], hi[1]}};
-  if (const auto it = doc.find("depots"); it != doc.end()) {
-    detail::array(*it, "\"depots\"", source);
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const auto d = detail::coordinates<2>((*it)[i], "depots[" + std::to_string(i) + "]", source);
-      plan.depots.push_back({d[0], d[1]});
-    }
-  } else {
-    const auto d =
-        detail::coordinates<2>(detail::member(doc, "depot", "the plan", source), "depot", source);
-    plan.depots.push_back({d[0], d[1]});
+namespace {
+
+planning::PlanEvent event_of(const Json& j, const std::string& path, const std::string& source) {
+  PlanEvent e;
+  e.t = integer(detail::member(j, "t", path, source), path + ".t", source);
+  const Json& type = detail::member(j, "type", path, source);
+  const auto type_value =
+      type.is_string() ? planning::event_type_named(type.get<std::string>()) : std::nullopt;
+  if (!type_value)
+    throw FormatError(source, path + ".type is not load, handoff, place, fail, unload or stop");
+  e.type = *type_value;
+  if (!e.is_team_event()) {
+    e.robot = static_cast<planning::RobotId>(
+        integer(detail::member(j, "robot", path, source), path + ".robot", source));
+  } else if (const auto it = j.find("team"); it != j.end() && it->is_number_integer()) {
+    e.team = it->get<int>();
   }
-  if (plan.depots.empty()) throw FormatError(source, "the plan has no depot");
-  if (const auto it = doc.find("timings"); it != doc.end()) {
-    plan.timings.move = static_cast<int>(
-        integer(detail::member(*it, "move", "timings", source), "timings.move", source));
-    plan.timings.load = static_cast<int>(
-        integer(detail::member(*it, "load", "timings", source), "timings.load", source));
-    plan.timings.handoff = static_cast<int>(
-        integer(detail::member(*it, "handoff", "timings", source), "timings.handoff", source));
-    plan.timings.bolt = static_cast<int>(
-        integer(detail::member(*it, "bolt", "timings", source), "timings.bolt", source));
-  }
-  if (const auto it = doc.find("prebuilt"); it != doc.end())
-    plan.prebuilt = it->is_boolean() && it->get<bool>();
-  const Json& robots =
-      detail::array(detail::member(doc, "robots", "the plan", source), "\"robots\"", source);
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const std::string path = "robots[" + std::to_string(i) + "]";
-    planning::RobotTrajectory r;
-    r.id = static_cast<planning::RobotId>(
-        integer(detail::member(robots[i], "id", path, source), path + ".id", source));
-    const Json& kind = detail::member(robots[i], "kind", path, source);
-    const auto kind_value =
-        kind.is_string() ? planning::robot_kind_named(kind.get<std::string>()) : std::nullopt;
-    if (!kind_value) throw FormatError(source, path + ".kind is neither \"soll-e\" nor \"mmic-i\"");
-    r.kind = *kind_value;
-    if (const auto it = robots[i].find("role"); it != robots[i].end() && it->is_string())
-      r.role = planning::role_named(it->get<std::string>()).value_or(Role::free);
-    if (const auto it = robots[i].find("team"); it != robots[i].end() && it->is_number_integer())
-      r.team = it->get<int>();
-    const Json& poses =
-        detail::array(detail::member(robots[i], "poses", path, source), path + ".poses", source);
-    for (std::size_t t = 0; t < poses.size(); ++t) {
-      const std::string at = path + ".poses[" + std::to_string(t) + "]";
-      if (r.kind == RobotKind::soll_e) {
-        const Json& feet =
-            detail::array(detail::member(poses[t], "feet", at, source), at + ".feet", source);
-        if (feet.size() != 2) throw FormatError(source, at + ".feet must hold two feet");
-        r.stances.push_back(planning::Stance::of(face_of(feet[0], at + ".feet[0]", source),
-                                                 face_of(feet[1], at + ".feet[1]", source)));
-      } else {
-        r.cells.push_back(
-            detail::cell(detail::member(poses[t], "cell", at, source), at + ".cell", source));
-      }
-    }
-    plan.robots.push_back(std::move(r));
-  }
-  const Json& events =
-      detail::array(detail::member(doc, "events", "the plan", source), "\"events\"", source);
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const std::string path = "events[" + std::to_string(i) + "]";
-    PlanEvent e;
-    e.t = integer(detail::member(events[i], "t", path, source), path + ".t", source);
-    const Json& type = detail::member(events[i], "type", path, source);
-    const auto type_value =
-        type.is_string() ? planning::event_type_named(type.get<std::string>()) : std::nullopt;
-    if (!type_value)
-      throw FormatError(source, path + ".type is not load, handoff, place, fail, unload or stop");
-    e.type = *type_value;
-    if (!e.is_team_event()) {
-      e.robot = static_cast<planning::RobotId>(
-          integer(detail::member(events[i], "robot", path, source), path + ".robot", source));
-    } else if (const auto it = events[i].find("team");
-               it != events[i].end() && it->is_number_integer()) {
-      e.team = it->get<int>();
-    }
-    if (const auto it = events[i].find("cell"); it != events[i].end())
-      e.cell = detail::cell(*it, path + ".cell", source);
-    plan.events.push_back(e);
-  }
-  return plan;
+  if (const auto it = j.find("cell"); it != j.end())
+    e.cell = detail::cell(*it, path + ".cell", source);
+  return e;
 }
 
-planning::Plan read_plan(const std::string& path) { return parse_plan(read_text_file(path), path); }
+/// Appends pose `j` (at `path`) to `r`, a robot of kind `r.kind`.
+void add_pose(planning::RobotTrajectory& r, const Json& j, const std::string& path,
+              const std::string& source) {
+  if (r.kind == RobotKind::soll_e) {
+    const Json& feet =
+        detail::array(detail::member(j, "feet", path, source), path + ".feet", source);
+    if (feet.size() != 2) throw FormatError(source, path + ".feet must hold two feet");
+    r.stances.push_back(planning::Stance::of(face_of(feet[0], path + ".feet[0]", source),
+                                             face_of(feet[1], path + ".feet[1]", source)));
+  } else {
+    r.cells.push_back(
+        detail::cell(detail::member(j, "cell", path, source), path + ".cell", source));
+  }
+}
+
+// Reads a plan as nlohmann's parser goes (a parser callback), so that no JSON tree of the whole
+// plan is ever built: each pose, robot and event is converted when its closing bracket is read
+// and then discarded from the tree. The tree of a plan took about 16 times the file's size (5.4 GB
+// for a 345 MB plan); what stays is the plan itself. The checks and messages are the ones of a
+// reader of the whole tree; robots and events are checked in file order, as they are read, and the
+// other members when the document ends. A member given twice counts once, the last, as in
+// nlohmann's tree.
+class PlanReader {
+ public:
+  explicit PlanReader(const std::string& source) : source_(source) {}
+
+  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+    using Event = Json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        if (depth == 2 && in_robots()) robot_ = {};
+        open_.push_back({event == Event::object_start, {}, 0});
+        return true;
+      case Event::key:
+        on_key(parsed.get_ref<const std::string&>());
+        return true;
+      case Event::value:
+        return completed(depth, parsed);
+      case Event::object_end:
+      case Event::array_end:
+        open_.pop_back();
+        return completed(depth, parsed);
+    }
+    return true;
+  }
+
+  /// The plan, from `doc`: what is left of the document once robots and events were read.
+  planning::Plan finish(const Json& doc) {
+    if (!doc.is_object()) throw FormatError(source_, "a plan must be a JSON object");
+    if (const auto it = doc.find("scenario"); it != doc.end() && it->is_string())
+      plan_.scenario = it->get<std::string>();
+    plan_.makespan =
+        integer(detail::member(doc, "makespan", "the plan", source_), "makespan", source_);
+    const Json& base = detail::member(doc, "base", "the plan", source_);
+    const auto lo =
+        detail::coordinates<2>(detail::member(base, "min", "base", source_), "base.min", source_);
+    const auto hi =
+        detail::coordinates<2>(detail::member(base, "max", "base", source_), "base.max", source_);
+    plan_.base = {{lo[0], lo[1]}, {hi[0], hi[1]}};
+    if (const auto it = doc.find("depots"); it != doc.end()) {
+      detail::array(*it, "\"depots\"", source_);
+      for (std::size_t i = 0; i < it->size(); ++i) {
+        const auto d =
+            detail::coordinates<2>((*it)[i], "depots[" + std::to_string(i) + "]", source_);
+        plan_.depots.push_back({d[0], d[1]});
+      }
+    } else {
+      const auto d = detail::coordinates<2>(detail::member(doc, "depot", "the plan", source_),
+                                            "depot", source_);
+      plan_.depots.push_back({d[0], d[1]});
+    }
+    if (plan_.depots.empty()) throw FormatError(source_, "the plan has no depot");
+    if (const auto it = doc.find("timings"); it != doc.end()) {
+      auto timing = [&](const char* key) {
+        return static_cast<int>(integer(detail::member(*it, key, "timings", source_),
+                                        std::string("timings.") + key, source_));
+      };
+      plan_.timings.move = timing("move");
+      plan_.timings.load = timing("load");
+      plan_.timings.handoff = timing("handoff");
+      plan_.timings.bolt = timing("bolt");
+    }
+    if (const auto it = doc.find("prebuilt"); it != doc.end())
+      plan_.prebuilt = it->is_boolean() && it->get<bool>();
+    // Read already when they were arrays; these throw for what was not.
+    detail::array(detail::member(doc, "robots", "the plan", source_), "\"robots\"", source_);
+    detail::array(detail::member(doc, "events", "the plan", source_), "\"events\"", source_);
+    return std::move(plan_);
+  }
+
+ private:
+  struct Open {
+    bool is_object;
+    std::string key;       ///< the last key read in it (objects)
+    std::size_t elements;  ///< the elements completed in it (arrays)
+  };
+  struct Robot {
+    std::optional<RobotKind> kind;        ///< "kind", once read and valid
+    planning::RobotTrajectory poses;      ///< poses read with `kind` known
+    std::vector<Json> poses_before_kind;  ///< poses read before "kind" (unusual key order)
+  };
+
+  bool member_array(std::size_t depth, const char* key) const {
+    return open_.size() > depth + 1 && open_[depth].is_object && open_[depth].key == key &&
+           !open_[depth + 1].is_object;
+  }
+  bool in_robots() const { return open_.size() == 2 && member_array(0, "robots"); }
+  bool in_events() const { return open_.size() == 2 && member_array(0, "events"); }
+  bool in_poses() const {
+    return open_.size() == 4 && member_array(0, "robots") && member_array(2, "poses");
+  }
+  bool in_robot() const {
+    return open_.size() == 3 && member_array(0, "robots") && open_[2].is_object;
+  }
+
+  void on_key(const std::string& key) {
+    open_.back().key = key;
+    if (open_.size() == 1 && key == "robots") plan_.robots.clear();
+    if (open_.size() == 1 && key == "events") plan_.events.clear();
+    if (in_robot() && key == "poses") {
+      robot_.poses.stances.clear();
+      robot_.poses.cells.clear();
+      robot_.poses_before_kind.clear();
+    }
+  }
+
+  /// A value at `depth` is complete; false discards it from the tree.
+  bool completed(int depth, const Json& value) {
+    if (open_.empty()) return true;
+    if (depth == 2 && (in_robots() || in_events())) {
+      const bool robot = in_robots();
+      const std::string path = std::string(robot ? "robots[" : "events[") +
+                               std::to_string(open_.back().elements++) + "]";
+      if (robot) {
+        plan_.robots.push_back(robot_of(value, path));
+      } else {
+        plan_.events.push_back(event_of(value, path, source_));
+      }
+      return false;
+    }
+    if (depth == 3 && in_robot() && open_.back().key == "kind" && value.is_string()) {
+      // Poses already read keep the kind they were read with; robot_of refuses a later other one.
+      if (robot_.poses.steps() == 0) {
+        robot_.kind = planning::robot_kind_named(value.get_ref<const std::string&>());
+        robot_.poses.kind = robot_.kind.value_or(RobotKind::soll_e);
+      }
+      return true;
+    }
+    if (depth == 4 && in_poses()) {
+      const std::size_t t = open_.back().elements++;
+      if (robot_.kind) {
+        add_pose(robot_.poses, value, pose_path(t), source_);
+      } else {
+        robot_.poses_before_kind.push_back(value);
+      }
+      return false;
+    }
+    return true;
+  }
+
+  std::string pose_path(std::size_t t) const {
+    return "robots[" + std::to_string(open_[1].elements) + "].poses[" + std::to_string(t) + "]";
+  }
+
+  planning::RobotTrajectory robot_of(const Json& j, const std::string& path) {
+    planning::RobotTrajectory r;
+    r.id = static_cast<planning::RobotId>(
+        integer(detail::member(j, "id", path, source_), path + ".id", source_));
+    const Json& kind = detail::member(j, "kind", path, source_);
+    const auto kind_value =
+        kind.is_string() ? planning::robot_kind_named(kind.get<std::string>()) : std::nullopt;
+    if (!kind_value)
+      throw FormatError(source_, path + ".kind is neither \"soll-e\" nor \"mmic-i\"");
+    r.kind = *kind_value;
+    if (const auto it = j.find("role"); it != j.end() && it->is_string())
+      r.role = planning::role_named(it->get<std::string>()).value_or(Role::free);
+    if (const auto it = j.find("team"); it != j.end() && it->is_number_integer())
+      r.team = it->get<int>();
+    detail::array(detail::member(j, "poses", path, source_), path + ".poses", source_);
+    if (!robot_.poses_before_kind.empty()) {
+      for (std::size_t t = 0; t < robot_.poses_before_kind.size(); ++t)
+        add_pose(r, robot_.poses_before_kind[t], path + ".poses[" + std::to_string(t) + "]",
+                 source_);
+    } else if (robot_.poses.steps() > 0) {
+      if (robot_.kind != r.kind) throw FormatError(source_, path + ".kind is given twice");
+      r.stances = std::move(robot_.poses.stances);
+      r.cells = std::move(robot_.poses.cells);
+    }
+    return r;
+  }
+
+  const std::string& source_;
+  std::vector<Open> open_;
+  Robot robot_;
+  planning::Plan plan_;
+};
+
+template <typename Input>
+planning::Plan read_plan_from(Input&& input, const std::string& source) {
+  PlanReader reader(source);
+  Json doc;
+  try {
+    doc = Json::parse(std::forward<Input>(input), std::ref(reader));
+  } catch (const Json::exception& e) {
+    throw FormatError(source, "malformed JSON: " + detail::without_exception_id(e.what()));
+  }
+  return reader.finish(doc);
+}
+
+}  // namespace
+
+planning::Plan parse_plan(const std::string& text, const std::string& source) {
+  return read_plan_from(text, source);
+}
+
+planning::Plan read_plan(const std::string& path) {
+  std::ifstream in = open_text_file(path);
+  planning::Plan plan = read_plan_from(in, path);
+  if (in.bad()) throw FormatError(path, "cannot read file");
+  return plan;
+}
 
 }  // namespace voxplan::io

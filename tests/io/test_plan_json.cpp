@@ -2,6 +2,9 @@
 // malformed plan files are refused with the JSON path of the problem.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "support/configurations.hpp"
@@ -62,14 +65,123 @@ TEST(PlanJson, AConstructionPlanRoundTrips) {
   EXPECT_TRUE(planning::verify_plan(built.site, read));
 }
 
+Plan two_team_plan() {
+  planning::ConstructionOptions options;
+  options.teams = 2;
+  const auto scenario = planning::make_scenario(
+      "block", geometry::Configuration(voxplan::testing::box(0, 0, 1, 3, 3, 2)));
+  return planning::plan_construction(scenario, options).plan;
+}
+
+std::string text_of(const Plan& plan) {
+  std::ostringstream out;
+  write_plan_json(out, plan);
+  return out.str();
+}
+
+// `j` with the members of every object in reverse order: the reader must not depend on the order
+// the writer uses (a robot's "kind" then comes after its "poses", "robots" after "events").
+nlohmann::ordered_json reversed(const nlohmann::json& j) {
+  if (j.is_object()) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    std::vector<std::string> keys;
+    for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+    for (auto k = keys.rbegin(); k != keys.rend(); ++k) out[*k] = reversed(j.at(*k));
+    return out;
+  }
+  if (j.is_array()) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const auto& e : j) out.push_back(reversed(e));
+    return out;
+  }
+  return nlohmann::ordered_json::parse(j.dump());
+}
+
+std::string problem_of(const std::string& text) {
+  try {
+    parse_plan(text, "p.json");
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(PlanJson, TheReaderTakesMembersInAnyOrderAndFromAFile) {
+  const Plan plan = two_team_plan();
+  const std::string text = text_of(plan);
+  const std::string backwards = reversed(nlohmann::json::parse(text)).dump(1);
+  ASSERT_LT(backwards.find("\"poses\""), backwards.find("\"kind\""));
+  expect_same(plan, parse_plan(backwards, "backwards.json"));
+
+  const std::string path = ::testing::TempDir() + "voxplan_plan_reader.json";
+  std::ofstream(path, std::ios::binary) << backwards;
+  expect_same(plan, read_plan(path));
+  std::remove(path.c_str());
+  try {
+    read_plan(path);
+    ADD_FAILURE() << "a missing file was read";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open file"), std::string::npos) << e.what();
+  }
+}
+
+// The reader converts robots, poses and events as it reads them; its messages still name the JSON
+// path of the problem, in the writer's member order and in the reverse one.
+TEST(PlanJson, StreamedRobotsPosesAndEventsNameTheirPath) {
+  const nlohmann::json good = nlohmann::json::parse(text_of(two_team_plan()));
+  ASSERT_GE(good["robots"].size(), 2u);
+  ASSERT_GE(good["robots"][1]["poses"].size(), 3u);
+  ASSERT_GE(good["events"].size(), 4u);
+  auto both_orders = [&](const nlohmann::json& doc, const std::string& expected) {
+    for (const std::string& text : {doc.dump(), reversed(doc).dump()}) {
+      const std::string message = problem_of(text);
+      EXPECT_NE(message.find(expected), std::string::npos) << message;
+    }
+  };
+  nlohmann::json doc = good;
+  doc["robots"][1]["poses"][2]["feet"].erase(1);
+  both_orders(doc, "robots[1].poses[2].feet must hold two feet");
+  doc = good;
+  doc["robots"][1]["poses"][2] = 7;
+  both_orders(doc, "robots[1].poses[2] is not an object");
+  doc = good;
+  doc["robots"][1]["kind"] = "rover";
+  both_orders(doc, "robots[1].kind is neither");
+  doc = good;
+  doc["robots"][0] = nlohmann::json::array();
+  both_orders(doc, "robots[0] is not an object");
+  doc = good;
+  doc["robots"] = nlohmann::json::object();
+  both_orders(doc, "\"robots\" is not an array");
+  doc = good;
+  doc["events"][3]["type"] = "teleport";
+  both_orders(doc, "events[3].type is not load");
+  doc = good;
+  doc["events"][2].erase("t");
+  both_orders(doc, "missing \"t\" in events[2]");
+  doc = good;
+  doc.erase("events");
+  both_orders(doc, "missing \"events\" in the plan");
+
+  // A member given twice counts once, the last, as in a JSON tree; a robot whose "kind" changes
+  // after its poses were read is refused.
+  std::string twice = text_of(two_team_plan());
+  const std::size_t first_kind = twice.find("\"kind\":\"soll-e\"");
+  ASSERT_NE(first_kind, std::string::npos);
+  const std::size_t after_poses = twice.find("],\"role\"", first_kind);
+  twice.insert(after_poses + 1, ",\"kind\":\"mmic-i\"");
+  EXPECT_NE(problem_of(twice).find("robots[0].kind is given twice"), std::string::npos)
+      << problem_of(twice);
+}
+
 TEST(PlanJson, ADeliveryPlanRoundTrips) {
   const auto scenario = planning::make_scenario(
       "block", geometry::Configuration(voxplan::testing::box(0, 0, 1, 3, 3, 3)));
   const Plan plan = planning::plan_deliveries(scenario, {3, 2, 5, {}, {}});
   const Plan read = round_trip(plan);
   expect_same(plan, read);
-  EXPECT_TRUE(planning::verify_plan(scenario, read,
-                                    planning::PlanExpectations{{}, planning::PlanMode::deliveries}));
+  EXPECT_TRUE(planning::verify_plan(
+      scenario, read, planning::PlanExpectations{{}, planning::PlanMode::deliveries}));
 }
 
 TEST(PlanJson, MalformedPlansNameTheProblem) {
