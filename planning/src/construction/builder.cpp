@@ -249,7 +249,8 @@ class Builder {
   void refresh_landmark();
   Plan plan_;
   std::vector<Team> teams_;
-  std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, undone_claims_ = 0;
+  std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, failed_expansions_ = 0,
+              undone_claims_ = 0;
   std::size_t relaxed_claims_ = 0;
   std::size_t fresh_looks_ = 0;   // times every team was idle and looked again
   std::size_t budget_scale_ = 1;  // search limits times this (kFreshLookBudget in a fresh look)
@@ -600,6 +601,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.searches = searches_;
   result.expansions = expansions_;
   result.failed_searches = failed_searches_;
+  result.failed_expansions = failed_expansions_;
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
   result.fresh_looks = fresh_looks_;
@@ -1437,6 +1439,7 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
                 : leg.path.status              ? SearchOutcome::solved
                 : leg.path.status.is_no_path() ? SearchOutcome::no_path
                                                : SearchOutcome::out_of_budget;
+  if (leg.outcome != SearchOutcome::solved) failed_expansions_ += leg.path.expansions;
   return leg;
 }
 

@@ -2,7 +2,9 @@
 // cannot leave either.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <utility>
 
 #include "support/configurations.hpp"
 #include "voxplan/planning/search/multi_label_astar.hpp"
@@ -158,6 +160,107 @@ TEST(ReachableEventually, IsExactWhenEveryReservationIsForGood) {
   // Both answers occur often, so the agreement means something either way.
   EXPECT_GT(no_path, rounds / 10);
   EXPECT_GT(rounds - no_path, rounds / 10);
+}
+
+// The check by its definition, written as simply as it can be: a search in levels of time over
+// (pose, goals done), each pair taken at its earliest step and checked open at that step (the
+// breadth-first search reachable_eventually was before it became an A* search). O(pairs^2).
+template <PoseSpace Space>
+bool reachable_by_levels(const Space& space, const MultiLabelRequest<typename Space::Pose>& request,
+                         const ReservationTable& table, RobotId robot) {
+  using Pose = typename Space::Pose;
+  std::vector<std::vector<Pose>> sets;
+  for (const auto& goal : request.goals) sets.push_back(goal.poses);
+  sets.push_back(request.park.empty() ? std::vector<Pose>{request.endpoint} : request.park);
+  const std::size_t last = sets.size() - 1;
+  auto in = [&](const Pose& p, std::size_t stage) {
+    return std::find(sets[stage].begin(), sets[stage].end(), p) != sets[stage].end();
+  };
+  std::multimap<std::int64_t, std::pair<Pose, std::size_t>> by_step;
+  std::vector<std::pair<Pose, std::size_t>> settled;
+  std::vector<Cell> cells;
+  std::vector<Pose> around;
+  by_step.emplace(request.start_time, std::pair{request.start, std::size_t{0}});
+  while (!by_step.empty()) {
+    const auto [step, pair] = *by_step.begin();
+    by_step.erase(by_step.begin());
+    const auto& [p, stage] = pair;
+    if (std::find(settled.begin(), settled.end(), pair) != settled.end()) continue;
+    const bool start = stage == 0 && p == request.start;
+    if (!start && !detail::open_at(space, table, robot, p, step, cells)) continue;
+    settled.push_back(pair);
+    if (stage == last && in(p, last)) return true;
+    if (stage < last && in(p, stage)) {
+      const auto& goal = request.goals[stage];
+      by_step.emplace(std::max(step, goal.not_before) + goal.dwell, std::pair{p, stage + 1});
+    }
+    around.clear();
+    space.neighbours(p, around);
+    for (const Pose& q : around) by_step.emplace(step + 1, std::pair{q, stage});
+  }
+  return false;
+}
+
+// Seeded: cells of a block closing for good at random steps, other cells held for a while, and
+// requests through up to two goals of up to three poses with dwells and not_before, for SOLL-E
+// stances and MMIC-I cells. The A* search answers as the search by levels of time does.
+template <PoseSpace Space>
+void expect_the_answer_of_the_search_by_levels(const Space& space,
+                                               const std::vector<typename Space::Pose>& poses,
+                                               const std::vector<Cell>& cells, unsigned seed) {
+  std::mt19937 rng(seed);
+  int yes = 0;
+  const int rounds = 300;
+  for (int round = 0; round < rounds; ++round) {
+    ReservationTable table;
+    MultiLabelRequest<typename Space::Pose> request;
+    request.start = poses[rng() % poses.size()];
+    request.start_time = static_cast<std::int64_t>(rng() % 3);
+    request.endpoint = poses[rng() % poses.size()];
+    for (const Cell& c : cells) {
+      if (rng() % 4 == 0) {
+        (void)table.reserve_from(c, instant(static_cast<std::int64_t>(rng() % 7)), kOther);
+      } else if (rng() % 4 == 0) {
+        (void)table.reserve(c, instant(static_cast<std::int64_t>(rng() % 12)), kOther);
+      }
+    }
+    const auto goals = rng() % 3;
+    for (std::size_t g = 0; g < goals; ++g) {
+      typename MultiLabelRequest<typename Space::Pose>::Goal goal;
+      for (auto k = 1 + rng() % 3; k-- > 0;) goal.poses.push_back(poses[rng() % poses.size()]);
+      goal.dwell = static_cast<int>(rng() % 3);
+      if (rng() % 2) goal.not_before = static_cast<std::int64_t>(rng() % 10);
+      request.goals.push_back(goal);
+    }
+    const bool expected = reachable_by_levels(space, request, table, kRobot);
+    yes += expected;
+    EXPECT_EQ(reachable_eventually(space, request, table, kRobot), expected) << "round " << round;
+  }
+  EXPECT_GT(yes, rounds / 10);
+  EXPECT_GT(rounds - yes, rounds / 10);
+}
+
+TEST(ReachableEventually, AnswersAsTheSearchByLevelsOfTime) {
+  const Site site(testing::box(0, 0, 1, 3, 3, 2));
+  std::vector<Cell> cells(site.scenario.target.cells().begin(), site.scenario.target.cells().end());
+  expect_the_answer_of_the_search_by_levels(CrawlerSpace{site.structure}, cells, cells, 21);
+  const Site row(testing::box(0, 0, 1, 8, 2, 1));
+  std::vector<Cell> row_cells(row.scenario.target.cells().begin(),
+                              row.scenario.target.cells().end());
+  expect_the_answer_of_the_search_by_levels(CrawlerSpace{row.structure}, row_cells, row_cells, 23);
+  // The SOLL-E's poses stand on the outside: the cells around the block and the base near it.
+  std::vector<Cell> outside;
+  for (int x = -1; x <= 3; ++x)
+    for (int y = -1; y <= 3; ++y)
+      for (int z = 1; z <= 3; ++z)
+        if (!site.structure.is_occupied({x, y, z})) outside.push_back({x, y, z});
+  const SolleSpace solle{site.structure, {}};
+  std::vector<Stance> stances = all_stances(site.structure, {});
+  std::erase_if(stances, [&](const Stance& s) {
+    return std::find(outside.begin(), outside.end(), s.a.outside()) == outside.end();
+  });
+  ASSERT_GT(stances.size(), 50u);
+  expect_the_answer_of_the_search_by_levels(solle, stances, outside, 22);
 }
 
 }  // namespace

@@ -120,6 +120,9 @@ struct ConstructionResult {
   /// Searches that gave up (not in time, or the expansion limit), and claims undone because a
   /// robot could not be served for now (docs/robot-model.md).
   std::size_t failed_searches = 0;
+  /// The expansions of the searches that gave up (part of `expansions`): the work spent on
+  /// nothing.
+  std::size_t failed_expansions = 0;
   std::size_t undone_claims = 0;
   /// With ClaimRule::in_order: claims that took a later ready voxel because no team could serve
   /// its next one and nothing would change (the strict rule would have stalled).

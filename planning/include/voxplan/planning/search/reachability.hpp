@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <limits>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -29,14 +29,14 @@ bool open_at(const Space& space, const ReservationTable& table, RobotId robot,
   });
 }
 
-/// A set of (pose, stage) pairs by open addressing (load <= 1/2) that empties in O(1): a slot
-/// counts only if it was written in the current generation. reachable_eventually visits up to
-/// every pose of the structure per check; in a std::unordered_set per stage, allocating and
-/// rehashing took a fifth of the planning time of a 10^5-voxel build.
+/// A map from (pose, stage) pairs to a step, by open addressing (load <= 1/2), that empties in
+/// O(1): a slot counts only if it was written in the current generation. reachable_eventually
+/// visits up to every pose of the structure per check; in a std::unordered_set per stage,
+/// allocating and rehashing took a fifth of the planning time of a 10^5-voxel build.
 template <class Pose, class Hash>
-class PoseStageSet {
+class PoseStageMap {
  public:
-  /// Empties the set. O(1), but O(capacity) once every 2^32 calls.
+  /// Empties the map. O(1), but O(capacity) once every 2^32 calls.
   void clear() {
     size_ = 0;
     if (++generation_ == 0) {
@@ -44,17 +44,22 @@ class PoseStageSet {
       generation_ = 1;
     }
   }
-  /// Inserts (p, stage); false if it was there already. O(1) expected.
-  bool insert(const Pose& p, std::uint32_t stage) {
+  /// The step of (p, stage), inserted with `step` if it was not there; second: whether it was
+  /// inserted. The pointer holds until the next insertion. O(1) expected.
+  std::pair<std::int64_t*, bool> try_emplace(const Pose& p, std::uint32_t stage,
+                                             std::int64_t step) {
     if (2 * (size_ + 1) > slots_.size()) grow();
     Slot& s = find(p, stage);
-    if (s.generation == generation_) return false;
-    s = {p, stage, generation_};
+    if (s.generation == generation_) return {&s.step, false};
+    s = {p, stage, generation_, step};
     ++size_;
-    return true;
+    return {&s.step, true};
   }
-  bool contains(const Pose& p, std::uint32_t stage) const {
-    return !slots_.empty() && find(p, stage).generation == generation_;
+  /// The step of (p, stage), or nullptr if it is not there.
+  const std::int64_t* find_step(const Pose& p, std::uint32_t stage) const {
+    if (slots_.empty()) return nullptr;
+    const Slot& s = find(p, stage);
+    return s.generation == generation_ ? &s.step : nullptr;
   }
   std::size_t size() const { return size_; }
 
@@ -63,6 +68,7 @@ class PoseStageSet {
     Pose pose{};
     std::uint32_t stage = 0;
     std::uint32_t generation = 0;  // 0: never written
+    std::int64_t step = 0;
   };
   std::size_t index(const Pose& p, std::uint32_t stage) const {
     auto h = static_cast<std::uint64_t>(Hash{}(p)) + stage * 0x9E3779B97F4A7C15ULL;
@@ -100,13 +106,20 @@ class PoseStageSet {
 /// robot could get there is removed; some pose of the second goal lies in the part reached from the
 /// first goal's poses after their dwell, and so on to a pose to end at. Every other reservation
 /// ends, so a robot that waits long enough gets through; the earliest steps are lower bounds (the
-/// breadth-first depth, a goal's not_before, its dwell), so a cell that closes after them counts as
-/// open and `true` can still mean "only in time", which the search decides, but `false` proves that
-/// no path exists at any time: a trip whose way home is shut by the voxels it helps place is found
-/// without exhausting every safe interval. A breadth-first search in levels of time over (pose,
-/// goals done) that stops once an end pose is met, or, undecided, once it has visited
-/// `max_visits` pairs: then it answers true and the search decides (a walled-in region that large
-/// costs the search its limit, no more). O(min(max_visits, poses visited · (goals + 1))).
+/// shortest way's length, a goal's not_before, its dwell), so a cell that closes after them counts
+/// as open and `true` can still mean "only in time", which the search decides, but `false` proves
+/// that no path exists at any time: a trip whose way home is shut by the voxels it helps place is
+/// found without exhausting every safe interval.
+///
+/// An A* search without time over (pose, goals done), which stops once an end pose is met, or,
+/// undecided, once it has visited `max_visits` pairs: then it answers true and the search decides
+/// (a walled-in region that large costs the search its limit, no more). Its heuristic is
+/// MultiLabelAStar's without landmarks (the space's bound to each pose of the current goal plus a
+/// bound on the rest of the way from there) and is consistent, so a pair is taken from the open
+/// list at its earliest step, the step the pair is checked open at: the answer is that of a
+/// breadth-first search in levels of time, which visits every pair within the way's length of the
+/// start — on a 10^5-voxel block most of the top for every cargo trip. O(min(max_visits, pairs
+/// visited) · (log of them + poses per goal)).
 template <PoseSpace Space>
 bool reachable_eventually(const Space& space,
                           const MultiLabelRequest<typename Space::Pose>& request,
@@ -114,9 +127,6 @@ bool reachable_eventually(const Space& space,
                           std::size_t max_visits = std::numeric_limits<std::size_t>::max()) {
   using Pose = typename Space::Pose;
   std::vector<geometry::Cell> cells;
-  auto open = [&](const Pose& p, std::int64_t step) {
-    return detail::open_at(space, table, robot, p, step, cells);
-  };
   std::vector<const std::vector<Pose>*> sets;
   for (const auto& goal : request.goals) sets.push_back(&goal.poses);
   const std::vector<Pose> end{request.endpoint};
@@ -125,59 +135,82 @@ bool reachable_eventually(const Space& space,
   auto in = [&](const Pose& p, std::size_t stage) {
     return std::find(sets[stage]->begin(), sets[stage]->end(), p) != sets[stage]->end();
   };
-  // seen: (pose, stage) reached, `stage` goals done. Entering a stage's goal set starts its
-  // dwell; the next stage starts there once the dwell is over (`later`, by step).
-  thread_local detail::PoseStageSet<Pose, typename Space::PoseHash> seen;
-  seen.clear();
-  std::vector<std::pair<Pose, std::size_t>> current, next;
-  std::multimap<std::int64_t, std::pair<Pose, std::size_t>> later;
-  // Reaches p with `stage` goals done at `step` (into `next`); true once the request is served.
-  auto arrive = [&](const Pose& p, std::size_t stage, std::int64_t step) {
-    if (!seen.insert(p, static_cast<std::uint32_t>(stage))) return false;
-    if (stage == last && in(p, last)) return true;
-    if (seen.size() >= max_visits) return true;  // undecided
-    next.emplace_back(p, stage);
-    if (stage < last && in(p, stage)) {
-      const auto& goal = request.goals[stage];
-      const std::int64_t done = std::max(step, goal.not_before) + goal.dwell;
-      if (open(p, done)) later.emplace(done, std::pair{p, stage + 1});
-    }
-    return false;
-  };
-  // Dwells over by `step` start their next stage there.
-  auto join = [&](std::int64_t step) {
-    while (!later.empty() && later.begin()->first <= step) {
-      const auto [p, stage] = later.begin()->second;
-      later.erase(later.begin());
-      if (arrive(p, stage, step)) return true;
-    }
-    return false;
-  };
-  // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
-  std::int64_t step = request.start_time;
-  if (arrive(request.start, 0, step) || join(step)) return true;
-  std::vector<Pose> around;
-  for (;;) {
-    current.swap(next);
-    next.clear();
-    if (current.empty()) {  // nothing moves on until the next dwell is over
-      if (later.empty()) return false;
-      step = std::max(step, later.begin()->first);
-      if (join(step)) return true;
-      continue;
-    }
-    ++step;
-    if (join(step)) return true;
-    for (const auto& [p, stage] : current) {
-      around.clear();
-      space.neighbours(p, around);
-      for (const Pose& q : around) {
-        if (seen.contains(q, static_cast<std::uint32_t>(stage)) || !open(q, step)) continue;
-        if (arrive(q, stage, step)) return true;
-      }
-    }
-    if (join(step)) return true;  // dwells that began and ended at this step
+  // h(p, stage): the least, over the poses q of the stage's goal, of the space's bound on the moves
+  // from p to q plus via[stage][i], a bound on the rest from q (its dwell, then the next stage's
+  // h at q). Consistent: each term changes by at most one per move, and at a goal pose h is at
+  // most the dwell plus the next stage's h.
+  std::vector<std::vector<std::int64_t>> via(sets.size());
+  using Key = typename detail::HeuristicKeyOf<Space>::type;
+  std::vector<std::vector<Key>> keys(sets.size());
+  if constexpr (KeyedHeuristic<Space>) {
+    for (std::size_t stage = 0; stage <= last; ++stage)
+      for (const Pose& q : *sets[stage]) keys[stage].push_back(Space::heuristic_key(q));
   }
+  auto h = [&](const Pose& p, std::size_t stage) {
+    std::int64_t best = std::numeric_limits<std::int64_t>::max();
+    [[maybe_unused]] Key key{};
+    if constexpr (KeyedHeuristic<Space>) key = Space::heuristic_key(p);
+    for (std::size_t i = 0; i < sets[stage]->size(); ++i) {
+      std::int64_t moves;
+      if constexpr (KeyedHeuristic<Space>) {
+        moves = Space::heuristic(key, keys[stage][i]);
+      } else {
+        moves = space.heuristic(p, (*sets[stage])[i]);
+      }
+      best = std::min(best, moves + via[stage][i]);
+    }
+    return best;
+  };
+  via[last].assign(sets[last]->size(), 0);
+  for (std::size_t stage = last; stage-- > 0;) {
+    for (const Pose& q : *sets[stage])
+      via[stage].push_back(request.goals[stage].dwell + h(q, stage + 1));
+  }
+  // earliest: the earliest step found for (pose, stage); the open list by (f, -step).
+  thread_local detail::PoseStageMap<Pose, typename Space::PoseHash> earliest;
+  earliest.clear();
+  struct Open {
+    std::int64_t f, step;
+    Pose pose;
+    std::uint32_t stage;
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : step < o.step; }
+  };
+  std::vector<Open> open;
+  // Reaches p with `stage` goals done at `step`; true once undecided.
+  auto reach = [&](const Pose& p, std::uint32_t stage, std::int64_t step) {
+    const auto [known, inserted] = earliest.try_emplace(p, stage, step);
+    if (!inserted) {
+      if (*known <= step) return false;
+      *known = step;
+    } else if (earliest.size() >= max_visits) {
+      return true;
+    }
+    open.push_back({step + h(p, stage), step, p, stage});
+    std::push_heap(open.begin(), open.end(), std::greater<>{});
+    return false;
+  };
+  if (reach(request.start, 0, request.start_time)) return true;
+  std::vector<Pose> around;
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const Open at = open.back();
+    open.pop_back();
+    if (*earliest.find_step(at.pose, at.stage) < at.step) continue;  // reached earlier since
+    // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
+    const bool start = at.stage == 0 && at.pose == request.start;
+    if (!start && !detail::open_at(space, table, robot, at.pose, at.step, cells)) continue;
+    if (at.stage == last && in(at.pose, last)) return true;
+    if (at.stage < last && in(at.pose, at.stage)) {
+      const auto& goal = request.goals[at.stage];
+      if (reach(at.pose, at.stage + 1, std::max(at.step, goal.not_before) + goal.dwell))
+        return true;
+    }
+    around.clear();
+    space.neighbours(at.pose, around);
+    for (const Pose& q : around)
+      if (reach(q, at.stage, at.step + 1)) return true;
+  }
+  return false;
 }
 
 /// False if a robot at `from` from step `t` on is walled into a region of fewer than `limit` poses
