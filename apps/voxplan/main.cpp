@@ -687,6 +687,7 @@ struct BuildOptions {
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
+  std::string way_home = "joint";
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -755,6 +756,13 @@ struct BuildOptions {
                         " teams on, else 0; docs/robot-model.md, \"Claim spacing\")")
         ->check(CLI::Range(std::int64_t{0}, planning::kMaxClaimSpacing));
     command
+        .add_option("--way-home", way_home,
+                    "joint: a cargo robot's way home is planned in the search of its trip; "
+                    "separate: by a search of its own from the end of the hand-off "
+                    "(docs/robot-model.md, \"The way home\")")
+        ->check(CLI::IsMember({"joint", "separate"}))
+        ->capture_default_str();
+    command
         .add_option("--search-weight", search_weight,
                     "weighted A*: paths at most W times the shortest, found with fewer expansions "
                     "(docs/robot-model.md)")
@@ -784,6 +792,7 @@ struct BuildOptions {
     o.depot_lead = depot_lead;
     o.claim_ahead = claim_ahead;
     o.claim_spacing = claim_spacing;
+    o.separate_way_home = way_home == "separate";
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
       o.placement_failure_rate = faults.placement_failure_rate;

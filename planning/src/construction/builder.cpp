@@ -1003,7 +1003,24 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
       std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
   MultiLabelRequest<Stance> request;
   request.goals = {{loading, time.load}, {std::move(open_handoffs), time.handoff, ready}};
-  return plan(solle_space_, soll_, team.cargo, start, request, false);
+  if (!options_.separate_way_home)
+    return plan(solle_space_, soll_, team.cargo, start, request, false);
+  // The trip to the end of the hand-off, then the way home from there; if there is none then,
+  // the trip is planned again in one search with the way home (whose timing may need another
+  // hand-off stance or time).
+  const Saved<Stance> before(team.cargo, start);
+  request.ends_at_last_goal = true;
+  Leg<Stance> trip = plan(solle_space_, soll_, team.cargo, start, request, false);
+  if (!trip) return trip;
+  const Leg<Stance> home = plan(solle_space_, soll_, team.cargo, trip.arrival(), {}, false);
+  if (!home) {
+    restore<SolleSpace>(soll_, team.cargo, before);
+    request.ends_at_last_goal = false;
+    return plan(solle_space_, soll_, team.cargo, start, request, false);
+  }
+  trip.path.poses.insert(trip.path.poses.end(), home.path.poses.begin() + 1, home.path.poses.end());
+  trip.path.expansions += home.path.expansions;
+  return trip;
 }
 
 // Bolting: the crane holds still from the hand-off (or the end of a relay's walk) to the end of the

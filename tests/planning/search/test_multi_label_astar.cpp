@@ -130,6 +130,38 @@ TEST(MultiLabelAStar, VisitsTheGoalsInOrderAndDwells) {
   EXPECT_EQ(path.poses[static_cast<std::size_t>(path.goal_times[1] - 10)], top);
 }
 
+// A request that ends at its last goal stops where that goal's dwell is over, as early as the full
+// request's path gets there; planned on from there to the end, the two paths together are as long
+// as the full request's.
+TEST(MultiLabelAStar, ARequestEndingAtItsLastGoalStopsAfterItsDwell) {
+  BlockSite site;
+  const SolleSpace space{site.structure, {}};
+  const Stance start = Stance::of({{-3, 0, 0}, kUp}, {{-2, 0, 0}, kUp});
+  const Stance depot = Stance::of({{5, 5, 0}, kUp}, {{5, 4, 0}, kUp});
+  const Stance top = Stance::of({{1, 1, 3}, kUp}, {{2, 1, 3}, kUp});
+  MultiLabelRequest<Stance> full{start, 10, {{{depot}, 2}, {{top}, 1, 40}}, start};
+  const auto whole = multi_label_astar(space, full, ReservationTable{}, 0);
+  ASSERT_TRUE(whole.status);
+  MultiLabelRequest<Stance> trip = full;
+  trip.ends_at_last_goal = true;
+  const auto to_top = multi_label_astar(space, trip, ReservationTable{}, 0);
+  ASSERT_TRUE(to_top.status);
+  ASSERT_EQ(to_top.goal_times.size(), 2u);
+  EXPECT_EQ(to_top.goal_times, whole.goal_times);
+  EXPECT_EQ(to_top.poses.back(), top);
+  EXPECT_EQ(10 + static_cast<std::int64_t>(to_top.poses.size()) - 1, to_top.goal_times[1] + 1);
+  const MultiLabelRequest<Stance> home{top, to_top.goal_times[1] + 1, {}, start};
+  const auto back = multi_label_astar(space, home, ReservationTable{}, 0);
+  ASSERT_TRUE(back.status);
+  EXPECT_EQ(to_top.poses.size() + back.poses.size() - 1, whole.poses.size());
+  // Without goals the flag changes nothing: the path still ends at the endpoint.
+  MultiLabelRequest<Stance> no_goals{start, 0, {}, depot};
+  no_goals.ends_at_last_goal = true;
+  const auto plain = multi_label_astar(space, no_goals, ReservationTable{}, 0);
+  ASSERT_TRUE(plain.status);
+  EXPECT_EQ(plain.poses.back(), depot);
+}
+
 // A trip with two depots, the nearer one behind the robot and the other on its way to the hand-off:
 // the heuristic is taken pose by pose (depot, then hand-off, then home), so the search goes
 // straight to the second depot, expanding about what it does when that depot is the only one. A

@@ -189,7 +189,8 @@ bool reachable_by_levels(const Space& space, const MultiLabelRequest<typename Sp
     const bool start = stage == 0 && p == request.start;
     if (!start && !detail::open_at(space, table, robot, p, step, cells)) continue;
     settled.push_back(pair);
-    if (stage == last && in(p, last)) return true;
+    const bool any_end = request.ends_at_last_goal && !request.goals.empty();
+    if (stage == last && (any_end || in(p, last))) return true;
     if (stage < last && in(p, stage)) {
       const auto& goal = request.goals[stage];
       by_step.emplace(std::max(step, goal.not_before) + goal.dwell, std::pair{p, stage + 1});
@@ -202,8 +203,9 @@ bool reachable_by_levels(const Space& space, const MultiLabelRequest<typename Sp
 }
 
 // Seeded: cells of a block closing for good at random steps, other cells held for a while, and
-// requests through up to two goals of up to three poses with dwells and not_before, for SOLL-E
-// stances and MMIC-I cells. The A* search answers as the search by levels of time does.
+// requests through up to two goals of up to three poses with dwells and not_before, some ending at
+// their last goal, for SOLL-E stances and MMIC-I cells. The A* search answers as the search by
+// levels of time does.
 template <PoseSpace Space>
 void expect_the_answer_of_the_search_by_levels(const Space& space,
                                                const std::vector<typename Space::Pose>& poses,
@@ -232,6 +234,7 @@ void expect_the_answer_of_the_search_by_levels(const Space& space,
       if (rng() % 2) goal.not_before = static_cast<std::int64_t>(rng() % 10);
       request.goals.push_back(goal);
     }
+    request.ends_at_last_goal = rng() % 4 == 0;
     const bool expected = reachable_by_levels(space, request, table, kRobot);
     yes += expected;
     EXPECT_EQ(reachable_eventually(space, request, table, kRobot), expected) << "round " << round;

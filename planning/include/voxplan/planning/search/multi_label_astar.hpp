@@ -66,6 +66,10 @@ struct MultiLabelRequest {
   /// If not empty, the path ends instead at any of these poses, parked: free of other robots'
   /// reservations for ever from the arrival on (a crane waiting at a site until it is released).
   std::vector<Pose> park{};
+  /// If true (and there are goals), the path ends instead where the last goal's dwell is over,
+  /// whatever may follow: the caller plans on from there (a cargo robot's way home, searched
+  /// apart from its trip). `endpoint` and `park` are then not used.
+  bool ends_at_last_goal = false;
 };
 
 /// A path: the pose at start_time, start_time + 1, ..., arrival at the endpoint.
@@ -218,7 +222,8 @@ class MultiLabelAStar {
       if (!current) continue;  // an earlier arrival won
       const Node node = memory_.nodes[static_cast<std::size_t>(index)];
       ++expansions_;
-      if (node.label == goal_count() && node.end == kForever && is_end_pose(node.pose)) {
+      if (node.label == goal_count() &&
+          (ends_at_last_goal() || (node.end == kForever && is_end_pose(node.pose)))) {
         rebuild_path(index, result);
         result.status.code = PlannerStatus::solved;
         result.expansions = expansions_;
@@ -239,6 +244,7 @@ class MultiLabelAStar {
   };
 
   std::size_t goal_count() const { return request_->goals.size(); }
+  bool ends_at_last_goal() const { return request_->ends_at_last_goal && goal_count() > 0; }
   const std::vector<Pose>& ends() const {
     return request_->park.empty() ? single_end_ : request_->park;
   }
@@ -292,6 +298,7 @@ class MultiLabelAStar {
   /// term is consistent, so their minimum is; and at a goal pose, h is at most the dwell plus h
   /// with the label advanced. It depends on (pose, label) only. O(|goal|).
   std::int64_t h(const Pose& p, std::size_t label) const {
+    if (label == goal_count() && ends_at_last_goal()) return 0;
     const int from = landmark_ ? landmark_->to(p) : -1;
     const std::vector<std::int64_t>& via = via_[label];
     const std::vector<int>& marks = goal_landmarks_[label];

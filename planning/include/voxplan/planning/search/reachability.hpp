@@ -146,7 +146,10 @@ bool reachable_eventually(const Space& space,
     for (std::size_t stage = 0; stage <= last; ++stage)
       for (const Pose& q : *sets[stage]) keys[stage].push_back(Space::heuristic_key(q));
   }
+  // A request that ends where its last goal's dwell is over is served once that stage is reached.
+  const bool ends_at_last_goal = request.ends_at_last_goal && !request.goals.empty();
   auto h = [&](const Pose& p, std::size_t stage) {
+    if (stage == last && ends_at_last_goal) return std::int64_t{0};
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
     [[maybe_unused]] Key key{};
     if constexpr (KeyedHeuristic<Space>) key = Space::heuristic_key(p);
@@ -199,7 +202,7 @@ bool reachable_eventually(const Space& space,
     // The start only has to be free now (multi_label_astar checks it): the robot moves off it.
     const bool start = at.stage == 0 && at.pose == request.start;
     if (!start && !detail::open_at(space, table, robot, at.pose, at.step, cells)) continue;
-    if (at.stage == last && in(at.pose, last)) return true;
+    if (at.stage == last && (ends_at_last_goal || in(at.pose, last))) return true;
     if (at.stage < last && in(at.pose, at.stage)) {
       const auto& goal = request.goals[at.stage];
       if (reach(at.pose, at.stage + 1, std::max(at.step, goal.not_before) + goal.dwell))
