@@ -313,12 +313,18 @@ struct PlanResult {
 };
 
 const std::int64_t kDefaultDepotLead = planning::ConstructionOptions{}.depot_lead;
+const char* const kDefaultWayHome =
+    planning::ConstructionOptions{}.separate_way_home ? "separate" : "joint";
 
 PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
                          std::uint64_t seed, std::size_t depots, bool all_teams,
                          std::int64_t depot_lead, std::int64_t claim_ahead,
-                         std::optional<std::int64_t> claim_spacing, py::object progress) {
+                         std::optional<std::int64_t> claim_spacing, const std::string& way_home,
+                         py::object progress) {
   planning::ConstructionOptions options;
+  if (way_home != "joint" && way_home != "separate")
+    throw py::value_error("way_home must be \"joint\" or \"separate\"");
+  options.separate_way_home = way_home == "separate";
   options.teams = teams;
   options.seed = seed;
   for (const auto& [name, steps] :
@@ -507,32 +513,34 @@ PYBIND11_MODULE(voxplan, m) {
       "plan",
       [](py::handle voxels, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
-         std::optional<std::int64_t> claim_spacing, py::object progress, const std::string& name) {
+         std::optional<std::int64_t> claim_spacing, const std::string& way_home,
+         py::object progress, const std::string& name) {
         return plan_scenario(
             planning::make_scenario(name, geometry::Configuration(cells_from(voxels))), teams,
-            order, seed, depots, all_teams, depot_lead, claim_ahead, claim_spacing,
+            order, seed, depots, all_teams, depot_lead, claim_ahead, claim_spacing, way_home,
             std::move(progress));
       },
       py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
-      py::arg("claim_spacing") = py::none(), py::arg("progress") = py::none(),
-      py::arg("name") = "voxels",
+      py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
+      py::arg("progress") = py::none(), py::arg("name") = "voxels",
       "Builds the voxels with `teams` teams as `voxplan plan` does (same plan for the same input "
       "and seed).");
   m.def(
       "plan_file",
       [](const std::string& path, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
-         std::optional<std::int64_t> claim_spacing, py::object progress) {
+         std::optional<std::int64_t> claim_spacing, const std::string& way_home,
+         py::object progress) {
         return plan_scenario(io::read_target(path), teams, order, seed, depots, all_teams,
-                             depot_lead, claim_ahead, claim_spacing, std::move(progress));
+                             depot_lead, claim_ahead, claim_spacing, way_home, std::move(progress));
       },
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
-      py::arg("claim_spacing") = py::none(), py::arg("progress") = py::none(),
-      "plan() for a scenario JSON or a voxel file.");
+      py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
+      py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
   m.def(
       "sweep",
       [](const std::vector<std::string>& paths, std::pair<std::size_t, std::size_t> teams,

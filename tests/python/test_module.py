@@ -138,6 +138,19 @@ def test_the_claim_spacing_is_the_clis(tmp_path):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, claim_spacing=-1)
 
 
+def test_the_way_home_is_the_clis(tmp_path):
+    scenario = open(example("block_6x6x6.json")).read()
+    for way in ("joint", "separate"):
+        out = tmp_path / f"plan_{way}.json"
+        cli("plan", example("block_6x6x6.json"), "--teams", "4", "--way-home", way,
+            "--no-baseline", "--quiet", "--plan", str(out))
+        p = voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1, way_home=way)
+        assert p.to_json() == out.read_text()
+        assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+    with pytest.raises(ValueError, match="way_home"):
+        voxplan.plan_file(example("block_6x6x6.json"), teams=1, way_home="teleport")
+
+
 def test_the_verifier_accepts_a_plan_and_refuses_a_broken_one():
     scenario = open(example("four_pillars_3x3x6.json")).read()
     p = voxplan.plan_file(example("four_pillars_3x3x6.json"), teams=2)

@@ -291,6 +291,10 @@ class Builder {
   // whose claim was undone in the current epoch is not tried again in it.
   std::uint64_t epoch_ = 0;
   std::vector<std::uint64_t> failed_in_epoch_;  // by VoxelId
+  // By team: the step at which its cargo robot, away from its endpoint, could make no trip at all
+  // (try_claim); set by send_cargo through trip_blocked_away_.
+  std::vector<std::int64_t> trip_blocked_at_;
+  bool trip_blocked_away_ = false;
   // Teams keep this far (Chebyshev) from the voxels claimed and not yet placed (claim_spacing_for).
   std::int64_t claim_spacing_ = 0;
   // What changes the structure or the claims next: a voxel placed at t, or, with faults, a voxel
@@ -339,6 +343,7 @@ void Builder::set_up_teams() {
   plan_.prebuilt = false;
   plan_.robots.resize(3 * options_.teams);
   teams_.resize(options_.teams);
+  trip_blocked_at_.assign(options_.teams, -1);
   for (std::size_t k = 0; k < options_.teams; ++k) {
     const Stance cargo_end = endpoints[2 * k], crane_end = endpoints[2 * k + 1];
     const Cell bolter_end = crane_end.a.cell;  // a base cell under the crane's endpoint
@@ -622,11 +627,19 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
 
 // --- One claim ----------------------------------------------------------------------------
 
+// A cargo robot away from its endpoint whose trips were all blocked (no path at any time, or
+// walled in) stands in a part of the site that is closing: it has a way out, the path it was on,
+// but any trip from there fails the same way, after a whole search each (on a 4,000-voxel block
+// with 32 teams, two thirds of such failures were the same robot asked again at the same step).
+// Its team is not asked again at that step.
 bool Builder::try_claim(std::size_t k, std::int64_t now) {
+  if (trip_blocked_at_[k] == now) return false;
   const std::optional<ClaimList> list = order_->claimable(k);
   if (!list) return false;
+  trip_blocked_away_ = false;
   const bool claimed = options_.claims == ClaimRule::in_order ? claim_next_in_order(k, now, *list)
                                                               : claim_first_ready(k, now, *list);
+  if (!claimed && trip_blocked_away_) trip_blocked_at_[k] = now;
   if (!claimed) return false;
   order_->claimed(k);
   return true;
@@ -1005,18 +1018,23 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
   request.goals = {{loading, time.load}, {std::move(open_handoffs), time.handoff, ready}};
   if (!options_.separate_way_home)
     return plan(solle_space_, soll_, team.cargo, start, request, false);
+  const bool away = !(team.cargo.at(start) == team.cargo.endpoint);
+  auto noted = [&](Leg<Stance> leg) {
+    if (!leg && leg.is_blocked() && away) trip_blocked_away_ = true;
+    return leg;
+  };
   // The trip to the end of the hand-off, then the way home from there; if there is none then,
   // the trip is planned again in one search with the way home (whose timing may need another
   // hand-off stance or time).
   const Saved<Stance> before(team.cargo, start);
   request.ends_at_last_goal = true;
   Leg<Stance> trip = plan(solle_space_, soll_, team.cargo, start, request, false);
-  if (!trip) return trip;
+  if (!trip) return noted(std::move(trip));
   const Leg<Stance> home = plan(solle_space_, soll_, team.cargo, trip.arrival(), {}, false);
   if (!home) {
     restore<SolleSpace>(soll_, team.cargo, before);
     request.ends_at_last_goal = false;
-    return plan(solle_space_, soll_, team.cargo, start, request, false);
+    return noted(plan(solle_space_, soll_, team.cargo, start, request, false));
   }
   trip.path.poses.insert(trip.path.poses.end(), home.path.poses.begin() + 1, home.path.poses.end());
   trip.path.expansions += home.path.expansions;
