@@ -687,7 +687,7 @@ struct BuildOptions {
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
-  std::string way_home = "joint";
+  std::string way_home = planning::ConstructionOptions{}.separate_way_home ? "separate" : "joint";
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -757,9 +757,9 @@ struct BuildOptions {
         ->check(CLI::Range(std::int64_t{0}, planning::kMaxClaimSpacing));
     command
         .add_option("--way-home", way_home,
-                    "joint: a cargo robot's way home is planned in the search of its trip; "
-                    "separate: by a search of its own from the end of the hand-off "
-                    "(docs/robot-model.md, \"The way home\")")
+                    "separate: a cargo robot's way home is planned by a search of its own from "
+                    "the end of the hand-off; joint: in the search of its trip (the planner "
+                    "before 2026-12-22; docs/robot-model.md, \"The way home\")")
         ->check(CLI::IsMember({"joint", "separate"}))
         ->capture_default_str();
     command

@@ -71,12 +71,13 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
-  /// How a cargo robot's way home is planned (docs/robot-model.md, "The way home"). false: in the
-  /// one search of its trip, to the depot, the hand-off and home. true: the trip's search ends
-  /// where the hand-off does, and a search of its own plans the way home from there (the one
-  /// search again if that finds none). A wait on the way home then no longer makes the trip's
-  /// search look at every equally short way to the depot and the hand-off first.
-  bool separate_way_home = false;
+  /// How a cargo robot's way home is planned (docs/robot-model.md, "The way home"). true (the
+  /// default): the trip's search ends where the hand-off does, and a search of its own plans the
+  /// way home from there (the one search again if that finds none). A wait on the way home then
+  /// no longer makes the trip's search look at every equally short way to the depot and the
+  /// hand-off first. false: the way home in the one search of the trip, to the depot, the
+  /// hand-off and home (the planner before 2026-12-22).
+  bool separate_way_home = true;
   /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
   /// distance (the 26 cells around it for 1) of a voxel claimed (by any team, its own included)
   /// and not yet placed, and waits instead. Sites next to each other make each other's searches
