@@ -544,33 +544,38 @@ TEST(Construction, ClaimSpacingKeepsNeighbouringVoxelsOutOfHandTogether) {
   }
 }
 
-// The way home searched apart from the trip (ConstructionOptions::separate_way_home): plans pass
-// the verifier (which also checks every robot ends at its endpoint) on a block in both orders with
-// one and four depots, and on random targets.
-TEST(Construction, AWayHomeSearchedApartStillBuildsValidPlans) {
+// Both ways of planning a cargo robot's way home (ConstructionOptions::separate_way_home; the other
+// tests build with the default, apart): plans pass the verifier, which also checks every robot
+// ends at its endpoint, on a block in both orders with one and four depots and on random targets.
+TEST(Construction, BothWaysHomeBuildValidPlans) {
   const Scenario block = scenario_of("block", testing::box(0, 0, 1, 6, 6, 3));
-  for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
-    for (const std::size_t depots : {1u, 4u}) {
-      ConstructionOptions options;
-      options.teams = 6;
-      options.order = order;
-      options.separate_way_home = true;
-      const Scenario site = depots == 1 ? block : with_default_depots(block, depots);
-      const ConstructionResult r = plan_construction(site, options);
-      expect_valid(site, r,
-                   std::string(to_string(order)) + ", " + std::to_string(depots) + " depots");
-    }
-  }
   std::mt19937_64 rng(20261223);
-  for (int k = 0; k < 8; ++k) {
-    const Scenario s = scenario_of("random" + std::to_string(k),
-                                   testing::random_grounded_cells(rng, 20 + rng() % 30, 4));
-    ConstructionOptions options;
-    options.teams = 2 + k % 5;
-    options.seed = k;
-    options.separate_way_home = true;
-    const ConstructionResult r = plan_construction(s, options);
-    expect_valid(s, r, s.name + ", way home apart");
+  std::vector<Scenario> randoms;
+  for (int k = 0; k < 6; ++k)
+    randoms.push_back(scenario_of("random" + std::to_string(k),
+                                  testing::random_grounded_cells(rng, 20 + rng() % 30, 4)));
+  for (const bool apart : {false, true}) {
+    const std::string way = apart ? "apart" : "joint";
+    for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+      for (const std::size_t depots : {1u, 4u}) {
+        ConstructionOptions options;
+        options.teams = 6;
+        options.order = order;
+        options.separate_way_home = apart;
+        const Scenario site = depots == 1 ? block : with_default_depots(block, depots);
+        expect_valid(
+            site, plan_construction(site, options),
+            way + ", " + std::string(to_string(order)) + ", " + std::to_string(depots) + " depots");
+      }
+    }
+    for (std::size_t k = 0; k < randoms.size(); ++k) {
+      ConstructionOptions options;
+      options.teams = 2 + k % 5;
+      options.seed = k;
+      options.separate_way_home = apart;
+      expect_valid(randoms[k], plan_construction(randoms[k], options),
+                   randoms[k].name + ", " + way);
+    }
   }
 }
 
