@@ -23,14 +23,22 @@ inline std::string without_exception_id(std::string what) {
   return what;
 }
 
-/// Parses JSON text. @throws FormatError "malformed JSON: ..." with nlohmann's position, for a
-/// syntax error and for a number no double holds (1e400: nlohmann's out_of_range).
-inline Json parse_json(const std::string& text, const std::string& source) {
+/// Parses JSON from `input` (text, or a stream nlohmann reads as it goes) through nlohmann's parser
+/// `callback` (nullptr: none). @throws FormatError "malformed JSON: ..." with nlohmann's position,
+/// for a syntax error and for a number no double holds (1e400: nlohmann's out_of_range); what the
+/// callback throws passes through.
+template <class Input>
+Json parse_json(Input&& input, const Json::parser_callback_t& callback, const std::string& source) {
   try {
-    return Json::parse(text);
+    return Json::parse(std::forward<Input>(input), callback);
   } catch (const Json::exception& e) {
     throw FormatError(source, "malformed JSON: " + without_exception_id(e.what()));
   }
+}
+
+/// Parses JSON text. @throws FormatError as above.
+inline Json parse_json(const std::string& text, const std::string& source) {
+  return parse_json(text, nullptr, source);
 }
 
 /// A short description of a value for messages: scalars as written, containers by their type only

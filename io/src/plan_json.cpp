@@ -337,12 +337,7 @@ class PlanReader {
 template <typename Input>
 planning::Plan read_plan_from(Input&& input, const std::string& source) {
   PlanReader reader(source);
-  Json doc;
-  try {
-    doc = Json::parse(std::forward<Input>(input), std::ref(reader));
-  } catch (const Json::exception& e) {
-    throw FormatError(source, "malformed JSON: " + detail::without_exception_id(e.what()));
-  }
+  const Json doc = detail::parse_json(std::forward<Input>(input), std::ref(reader), source);
   return reader.finish(doc);
 }
 
