@@ -87,6 +87,9 @@ TEST(ReachableEventually, AGoalWhoseWayOnClosesBeforeTheRobotCanLeaveItIsUnreach
   // search decides); with one above it, the same answer as without.
   EXPECT_TRUE(reachable_eventually(space, request, at6, kRobot, 3));
   EXPECT_FALSE(reachable_eventually(space, request, at6, kRobot, 100000));
+  // A goal without poses is never reached.
+  request.goals.push_back({});
+  EXPECT_FALSE(reachable_eventually(space, request, ReservationTable{}, kRobot));
 }
 
 // Seeded: random permanent walls on a 4x4x2 block; from every cell, a dead end by can_leave (any

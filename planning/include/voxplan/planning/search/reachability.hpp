@@ -132,6 +132,9 @@ bool reachable_eventually(const Space& space,
   const std::vector<Pose> end{request.endpoint};
   sets.push_back(request.park.empty() ? &end : &request.park);
   const std::size_t last = sets.size() - 1;
+  // A goal without poses is never reached (and its h would be infinite).
+  for (const auto& goal : request.goals)
+    if (goal.poses.empty()) return false;
   auto in = [&](const Pose& p, std::size_t stage) {
     return std::find(sets[stage]->begin(), sets[stage]->end(), p) != sets[stage]->end();
   };
