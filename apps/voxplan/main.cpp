@@ -991,9 +991,8 @@ struct PlanCommand {
     }
     print_depot_usage(planning::depot_usage(result.plan));
     std::printf(
-        "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions (%zu in searches that "
-        "gave "
-        "up), %zu claims undone\n",
+        "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions "
+        "(%zu in searches that gave up), %zu claims undone\n",
         result.planning_seconds, result.searches, result.failed_searches, result.expansions,
         result.failed_expansions, result.undone_claims);
     if (result.claim_spacing > 0 && options.claims == planning::ClaimRule::ready) {

@@ -140,13 +140,19 @@ def test_the_claim_spacing_is_the_clis(tmp_path):
 
 def test_the_way_home_is_the_clis(tmp_path):
     scenario = open(example("block_6x6x6.json")).read()
+    plans = {}
     for way in ("joint", "separate"):
         out = tmp_path / f"plan_{way}.json"
         cli("plan", example("block_6x6x6.json"), "--teams", "4", "--way-home", way,
             "--no-baseline", "--quiet", "--plan", str(out))
-        p = voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1, way_home=way)
-        assert p.to_json() == out.read_text()
-        assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+        plans[way] = voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1,
+                                       way_home=way).to_json()
+        assert plans[way] == out.read_text()
+        assert voxplan.verify_plan(scenario, plans[way]) == (True, "valid")
+    # The two ways plan differently here, so the equalities above say the option is passed on.
+    assert plans["joint"] != plans["separate"]
+    assert voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1).to_json() == \
+        plans["separate"]  # the default
     with pytest.raises(ValueError, match="way_home"):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, way_home="teleport")
 
