@@ -1037,7 +1037,6 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
     return noted(plan(solle_space_, soll_, team.cargo, start, request, false));
   }
   trip.path.poses.insert(trip.path.poses.end(), home.path.poses.begin() + 1, home.path.poses.end());
-  trip.path.expansions += home.path.expansions;
   return trip;
 }
 
