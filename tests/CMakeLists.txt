@@ -22,7 +22,7 @@ voxplan_add_test(test_graphs
   graphs/test_build_order_properties.cpp
   LIBS voxplan::graphs)
 voxplan_add_test(test_planning
-  planning/model/test_pose_graph.cpp planning/site/test_scenario.cpp planning/site/test_lattice_distance.cpp
+  planning/model/test_pose_graph.cpp planning/model/test_pose_runs.cpp planning/site/test_scenario.cpp planning/site/test_lattice_distance.cpp
   planning/search/test_reservation_table.cpp planning/search/test_multi_label_astar.cpp
   planning/search/test_reachability.cpp
   planning/construction/test_team_assignment.cpp planning/construction/test_construction.cpp

@@ -265,18 +265,20 @@ struct PlanResult {
         py::array_t<std::int32_t> poses(
             {static_cast<py::ssize_t>(r.stances.size()), py::ssize_t{2}, py::ssize_t{4}});
         auto w = poses.mutable_unchecked<3>();
-        for (std::size_t t = 0; t < r.stances.size(); ++t) {
-          const geometry::Face* feet[2] = {&r.stances[t].a, &r.stances[t].b};
+        std::size_t t = 0;
+        for (const planning::Stance& stance : r.stances) {
+          const geometry::Face* feet[2] = {&stance.a, &stance.b};
           for (int k = 0; k < 2; ++k) {
             w(t, k, 0) = feet[k]->cell.x;
             w(t, k, 1) = feet[k]->cell.y;
             w(t, k, 2) = feet[k]->cell.z;
             w(t, k, 3) = geometry::index(feet[k]->normal);
           }
+          ++t;
         }
         robot["poses"] = poses;
       } else {
-        robot["poses"] = array_of(r.cells);
+        robot["poses"] = array_of(std::vector<geometry::Cell>(r.cells.begin(), r.cells.end()));
       }
       out.append(robot);
     }

@@ -88,19 +88,22 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
     out << (i ? ",{" : "{") << "\"id\":" << r.id << ",\"kind\":";
     text(planning::to_string(r.kind));
     out << ",\"poses\":[";
+    bool first = true;
     if (r.kind == RobotKind::soll_e) {
-      for (std::size_t k = 0; k < r.stances.size(); ++k) {
-        out << (k ? ",{" : "{") << "\"feet\":[";
-        face(r.stances[k].a);
+      for (const planning::Stance& s : r.stances) {
+        out << (first ? "{" : ",{") << "\"feet\":[";
+        face(s.a);
         out << ',';
-        face(r.stances[k].b);
+        face(s.b);
         out << "]}";
+        first = false;
       }
     } else {
-      for (std::size_t k = 0; k < r.cells.size(); ++k) {
-        out << (k ? ",{" : "{") << "\"cell\":";
-        cell(r.cells[k]);
+      for (const geometry::Cell& c : r.cells) {
+        out << (first ? "{" : ",{") << "\"cell\":";
+        cell(c);
         out << '}';
+        first = false;
       }
     }
     out << "],\"role\":";

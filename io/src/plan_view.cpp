@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -94,24 +95,41 @@ std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& 
 
 /// Calls visit(t) for the steps 0, stride, 2 stride, ... at which the robot's pose differs from the
 /// one at the previous such step (always for t = 0), and at its last step if that differs.
-template <class Visit>
-void for_each_run(const planning::RobotTrajectory& robot, std::size_t stride, Visit&& visit) {
-  const std::size_t steps = robot.steps();
-  auto same = [&](std::size_t a, std::size_t b) {
-    return robot.kind == RobotKind::soll_e ? robot.stances[a] == robot.stances[b]
-                                           : robot.cells[a] == robot.cells[b];
+/// O(runs + steps / stride).
+template <class Poses, class Visit>
+void for_each_run(const Poses& poses, std::size_t stride, Visit&& visit) {
+  const std::size_t steps = poses.size();
+  const auto& runs = poses.runs();
+  std::size_t run = 0, previous_run = 0;
+  auto run_at = [&](std::size_t t) {  // t never decreases
+    while (run + 1 < runs.size() && runs[run + 1].from <= static_cast<std::int64_t>(t)) ++run;
+    return run;
   };
   std::size_t previous = 0;
   for (std::size_t t = 0; t < steps; t += stride) {
-    if (t == 0 || !same(t, previous)) visit(t);
+    const std::size_t r = run_at(t);
+    if (t == 0 || !(runs[r].pose == runs[previous_run].pose)) visit(t, runs[r].pose);
     previous = t;
+    previous_run = r;
   }
-  if (steps > 0 && previous != steps - 1 && !same(steps - 1, previous)) visit(steps - 1);
+  if (steps > 0 && previous != steps - 1) {
+    const std::size_t r = run_at(steps - 1);
+    if (!(runs[r].pose == runs[previous_run].pose)) visit(steps - 1, runs[r].pose);
+  }
+}
+template <class Visit>
+void for_each_run(const planning::RobotTrajectory& robot, std::size_t stride, Visit&& visit) {
+  if (robot.kind == RobotKind::soll_e) {
+    for_each_run(robot.stances, stride, visit);
+  } else {
+    for_each_run(robot.cells, stride, visit);
+  }
 }
 
 std::size_t count_runs(const planning::Plan& plan, std::size_t stride) {
   std::size_t runs = 0;
-  for (const auto& r : plan.robots) for_each_run(r, stride, [&](std::size_t) { ++runs; });
+  for (const auto& r : plan.robots)
+    for_each_run(r, stride, [&](std::size_t, const auto&) { ++runs; });
   return runs;
 }
 
@@ -123,14 +141,13 @@ void write_poses(std::ostream& out, const planning::RobotTrajectory& robot, std:
     out << ',' << f.cell.x << ',' << f.cell.y << ',' << f.cell.z << ','
         << geometry::index(f.normal);
   };
-  for_each_run(robot, stride, [&](std::size_t t) {
+  for_each_run(robot, stride, [&](std::size_t t, const auto& pose) {
     out << (first ? "" : ",") << t;
-    if (robot.kind == RobotKind::soll_e) {
-      face(robot.stances[t].a);
-      face(robot.stances[t].b);
+    if constexpr (std::is_same_v<std::decay_t<decltype(pose)>, planning::Stance>) {
+      face(pose.a);
+      face(pose.b);
     } else {
-      const geometry::Cell& c = robot.cells[t];
-      out << ',' << c.x << ',' << c.y << ',' << c.z;
+      out << ',' << pose.x << ',' << pose.y << ',' << pose.z;
     }
     first = false;
   });

@@ -96,13 +96,15 @@ template <class Pose>
 struct Member {
   RobotId id = 0;
   Pose endpoint;
-  std::vector<Pose>* line = nullptr;  // the plan's trajectory of this robot
-  std::int64_t available = 0;         // first step it may be given a new path from
-  bool parked = false;                // its last path ends parked away from its endpoint
+  PoseRuns<Pose>* line = nullptr;  // the plan's trajectory of this robot
+  std::int64_t available = 0;      // first step it may be given a new path from
+  bool parked = false;             // its last path ends parked away from its endpoint
   const Pose& at(std::int64_t t) const {
     return (*line)[static_cast<std::size_t>(
         std::min<std::int64_t>(t, static_cast<std::int64_t>(line->size()) - 1))];
   }
+  /// Cuts the trajectory after step t, holding its last pose on to t if it ended earlier.
+  void keep_until(std::int64_t t) const { line->resize(static_cast<std::size_t>(t) + 1); }
 };
 
 /// What a robot had planned from `start` on, to undo a claim: the poses from index `kept` on of
@@ -111,12 +113,12 @@ template <class Pose>
 struct Saved {
   std::int64_t start = 0;
   std::size_t kept = 0;
-  std::vector<Pose> tail;
+  PoseRuns<Pose> tail;
   bool parked = false;
   Saved(const Member<Pose>& robot, std::int64_t from)
       : start(from),
         kept(std::min(robot.line->size(), static_cast<std::size_t>(from))),
-        tail(robot.line->begin() + static_cast<std::ptrdiff_t>(kept), robot.line->end()),
+        tail(robot.line->suffix(kept)),
         parked(robot.parked) {}
 };
 
@@ -1270,9 +1272,7 @@ void Builder::stop_robot(const RobotStop& stop) {
   // Every robot's plan cut where it stands, then parked there (the stopped one for ever).
   auto cut = [&](auto& member, ReservationTable& table) {
     const std::int64_t at = alive(member.id) ? keep[member.id] : t;
-    auto& line = *member.line;
-    while (static_cast<std::int64_t>(line.size()) < at + 1) line.push_back(line.back());
-    line.resize(static_cast<std::size_t>(at) + 1);
+    member.keep_until(at);
     table.release_from(member.id, move_after(at));
   };
   auto park = [&](auto& member, ReservationTable& table) {
@@ -1418,9 +1418,7 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
   request.start_time = start;
   request.endpoint = robot.endpoint;
   const Saved<Pose> before(robot, start);
-  std::vector<Pose>& line = *robot.line;
-  while (static_cast<std::int64_t>(line.size()) < start + 1) line.push_back(line.back());
-  line.resize(static_cast<std::size_t>(start) + 1);
+  robot.keep_until(start);
   table.release_from(robot.id, move_after(start));
   Leg<Pose> leg = search(space, table, robot, request);
   leg.start = start;
@@ -1432,7 +1430,7 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
   reserve_path<Space>(table, leg.path.poses, start, robot.id);
   robot.parked = park;
   if (park) park_at(table, robot, leg.path.poses.back(), leg.arrival());
-  line.insert(line.end(), leg.path.poses.begin() + 1, leg.path.poses.end());
+  robot.line->append(leg.path.poses.begin() + 1, leg.path.poses.end());
   return leg;
 }
 
@@ -1497,14 +1495,14 @@ void Builder::park_at(ReservationTable& table, const Member<Pose>& robot, const 
 template <class Space, class Pose>
 void Builder::restore(ReservationTable& table, Member<Pose>& robot, const Saved<Pose>& saved) {
   table.release_from(robot.id, move_after(saved.start));
-  std::vector<Pose>& line = *robot.line;
+  PoseRuns<Pose>& line = *robot.line;
   line.resize(saved.kept);
-  line.insert(line.end(), saved.tail.begin(), saved.tail.end());
+  line.append(saved.tail);
   robot.parked = saved.parked;
   const auto last = static_cast<std::int64_t>(line.size()) - 1;
   if (last > saved.start) {
-    const std::vector<Pose> rest(line.begin() + saved.start, line.end());
-    reserve_path<Space>(table, rest, saved.start, robot.id);
+    const PoseRuns<Pose> rest = line.suffix(static_cast<std::size_t>(saved.start));
+    reserve_path<Space>(table, std::vector<Pose>(rest.begin(), rest.end()), saved.start, robot.id);
   }
   if (saved.parked) park_at(table, robot, line.back(), std::max(last, saved.start));
 }

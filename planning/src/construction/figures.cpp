@@ -1,6 +1,7 @@
 #include "voxplan/planning/construction/figures.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <unordered_map>
 #include <utility>
@@ -129,16 +130,24 @@ std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
     if (r.role == Role::free) continue;
     const auto role = static_cast<std::size_t>(r.role);
     std::size_t busy = 0, waiting = 0;
-    for (std::size_t t = 0; t < steps && t + 1 < r.steps(); ++t) {
-      const bool moved = r.kind == RobotKind::soll_e ? !(r.stances[t] == r.stances[t + 1])
-                                                     : !(r.cells[t] == r.cells[t + 1]);
-      const bool home = r.kind == RobotKind::soll_e ? r.stances[t] == r.stances.front()
-                                                    : r.cells[t] == r.cells.front();
-      if (moved || working[i][t]) {
-        ++busy;
-      } else if (!home) {
-        ++waiting;
+    auto count_steps = [&](const auto& poses) {
+      auto it = poses.begin();
+      for (std::size_t t = 0; t < steps && t + 1 < poses.size(); ++t) {
+        const auto next = std::next(it);
+        const bool moved = !(*it == *next);
+        const bool home = *it == poses.front();
+        if (moved || working[i][t]) {
+          ++busy;
+        } else if (!home) {
+          ++waiting;
+        }
+        it = next;
       }
+    };
+    if (r.kind == RobotKind::soll_e) {
+      count_steps(r.stances);
+    } else {
+      count_steps(r.cells);
     }
     usage[role].busy += static_cast<double>(busy) / static_cast<double>(steps);
     usage[role].waiting += static_cast<double>(waiting) / static_cast<double>(steps);
@@ -187,13 +196,16 @@ std::vector<DepotUsage> depot_usage(const Plan& plan) {
     held[d].assign(static_cast<std::size_t>(usage[d].end - usage[d].first), 0);
   for (const RobotTrajectory& r : plan.robots) {
     if (r.kind != RobotKind::soll_e) continue;
-    for (std::size_t t = 0; t < r.stances.size(); ++t) {
-      for (const Face& foot : {r.stances[t].a, r.stances[t].b}) {
+    const auto& runs = r.stances.runs();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::int64_t end =
+          k + 1 < runs.size() ? runs[k + 1].from : static_cast<std::int64_t>(r.stances.size());
+      for (const Face& foot : {runs[k].pose.a, runs[k].pose.b}) {
         const auto it = depot_of_cell.find(geometry::pack(foot.outside()));
         if (it == depot_of_cell.end()) continue;
         const DepotUsage& u = usage[it->second];
-        const auto step = static_cast<std::int64_t>(t);
-        if (step >= u.first && step < u.end)
+        for (std::int64_t step = std::max(runs[k].from, u.first); step < std::min(end, u.end);
+             ++step)
           held[it->second][static_cast<std::size_t>(step - u.first)] = 1;
       }
     }

@@ -126,8 +126,8 @@ Plan plan_deliveries(const Scenario& given, const DeliveryOptions& options, Deli
     }
     reserve_path<SolleSpace>(table, path.poses, t, r);
     auto& timeline = plan.robots[r].stances;
-    while (static_cast<std::int64_t>(timeline.size()) < t + 1) timeline.push_back(endpoints[r]);
-    timeline.insert(timeline.end(), path.poses.begin() + 1, path.poses.end());
+    timeline.resize(static_cast<std::size_t>(t) + 1, endpoints[r]);
+    timeline.append(path.poses.begin() + 1, path.poses.end());
     plan.events.push_back({path.goal_times[0], PlanEvent::load, r, std::nullopt, std::nullopt});
     depot.record_load(path.poses[static_cast<std::size_t>(path.goal_times[0] - t)],
                       path.goal_times[0], timings.load);

@@ -199,7 +199,7 @@ TEST(Construction, TheVerifierRefusesARelayCraneThatMovesWhileBoltingOrTakesTwoV
     ASSERT_EQ(crane.role, Role::crane);
     const auto start = static_cast<std::size_t>(place->t - r.plan.timings.bolt);
     ASSERT_FALSE(crane.stances[start - 1] == crane.stances[start]) << "arrives before bolting";
-    crane.stances[start] = crane.stances[start - 1];
+    crane.stances.set(start, crane.stances[start - 1]);
     const PlanVerdict v = verify_plan(r.site, late);
     EXPECT_EQ(v.fault, PlanFault::placement) << v.message;
     EXPECT_NE(v.message.find("without the crane that took it holding it still"), std::string::npos)

@@ -42,13 +42,19 @@ std::size_t count(const Plan& plan, PlanEvent::Type type) {
 // that stays valid if it was (a time dilation, to make room for a bolt tried again).
 Plan dilate(const Plan& plan, std::int64_t at, std::int64_t by) {
   Plan out = plan;
-  const auto i = static_cast<std::ptrdiff_t>(at);
+  const auto i = static_cast<std::size_t>(at);
   const auto n = static_cast<std::size_t>(by);
+  auto wait = [&](auto& poses) {
+    const auto rest = poses.suffix(i);
+    poses.resize(i);
+    poses.resize(i + n, rest.front());
+    poses.append(rest);
+  };
   for (RobotTrajectory& r : out.robots) {
     if (r.kind == RobotKind::soll_e)
-      r.stances.insert(r.stances.begin() + i, n, r.stances[static_cast<std::size_t>(at)]);
+      wait(r.stances);
     else
-      r.cells.insert(r.cells.begin() + i, n, r.cells[static_cast<std::size_t>(at)]);
+      wait(r.cells);
   }
   for (PlanEvent& e : out.events)
     if (e.t > at) e.t += by;
@@ -304,7 +310,7 @@ TEST(Faults, TheVerifierRefusesAStoppedRobotThatMovesOn) {
   ASSERT_TRUE(verify_plan(r.site, r.plan));
   Plan broken = r.plan;  // the stopped cargo robot goes home after all
   RobotTrajectory& stopped = broken.robots[0];
-  stopped.stances.back() = stopped.stances.front();
+  stopped.stances.set(stopped.stances.size() - 1, stopped.stances.front());
   PlanVerdict v = verify_plan(r.site, broken);
   EXPECT_FALSE(v);
   Plan unstopped = r.plan;  // no stop event: the robot never gets home
@@ -330,12 +336,16 @@ TEST(Faults, AStoppedBolterBoltsNothingAndAStoppedCraneTakesNothing) {
     Plan plan = r.plan;
     RobotTrajectory& robot = plan.robots[id];
     const auto at = static_cast<std::size_t>(t);
+    auto hold = [&](auto& poses) {
+      const auto pose = poses[at];
+      const std::size_t steps = poses.size();
+      poses.resize(at);
+      poses.resize(steps, pose);
+    };
     if (robot.kind == RobotKind::soll_e)
-      std::fill(robot.stances.begin() + static_cast<std::ptrdiff_t>(at), robot.stances.end(),
-                robot.stances[at]);
+      hold(robot.stances);
     else
-      std::fill(robot.cells.begin() + static_cast<std::ptrdiff_t>(at), robot.cells.end(),
-                robot.cells[at]);
+      hold(robot.cells);
     plan.events.push_back({t, PlanEvent::stop, id, std::nullopt, std::nullopt});
     return plan;
   };

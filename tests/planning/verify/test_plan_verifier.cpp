@@ -55,14 +55,14 @@ TEST_F(BrokenPlans, Teleport) {
   std::size_t t = 1;
   while (t < stances.size() && stances[t] == stances[0]) ++t;  // the first step it moves
   ASSERT_LT(t, stances.size());
-  stances[t] = Stance::of({{-4, 5, 0}, Direction::plus_z}, {{-4, 6, 0}, Direction::plus_z});
+  stances.set(t, Stance::of({{-4, 5, 0}, Direction::plus_z}, {{-4, 6, 0}, Direction::plus_z}));
   expect_refused(broken, PlanFault::move, "teleport");
 }
 
 TEST_F(BrokenPlans, FootOnACoveredFace) {
   Plan broken = plan;
-  broken.robots[0].stances[0] = Stance::of({{0, 0, 0}, Direction::plus_z},
-                                           {{1, 0, 0}, Direction::plus_z});  // under the block
+  broken.robots[0].stances.set(0, Stance::of({{0, 0, 0}, Direction::plus_z},
+                                             {{1, 0, 0}, Direction::plus_z}));  // under the block
   expect_refused(broken, PlanFault::pose, "not on a foothold");
 }
 
@@ -155,14 +155,15 @@ TEST(PlanVerifier, APlacementNeedsItsTeamsHandOffCraneAndBolter) {
     for (const Cell& c : stance_cells(aside))
       clear = clear && std::find(cargo_cells.begin(), cargo_cells.end(), c) == cargo_cells.end();
     if (!clear) continue;
-    k.stances[t] = aside;
+    k.stances.set(t, aside);
     moved = true;
     break;
   }
   ASSERT_TRUE(moved);
   const PlanVerdict v = verify_plan(built.site, wiggle);
   EXPECT_FALSE(v);
-  EXPECT_NE(v.message.find("without the crane that took it holding it still"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("without the crane that took it holding it still"), std::string::npos)
+      << v.message;
 }
 
 // A plan that only claims a long makespan is refused before its steps are walked (it hung), and
@@ -212,7 +213,7 @@ TEST(PlanVerifier, RejectsBrokenBuilds) {
     const auto place = first(broken, PlanEvent::place);
     RobotTrajectory& bolter = broken.robots[2];
     ASSERT_EQ(bolter.role, Role::bolter);
-    bolter.cells[static_cast<std::size_t>(place->t - 1)] = bolter.cells.front();
+    bolter.cells.set(static_cast<std::size_t>(place->t - 1), bolter.cells.front());
     EXPECT_FALSE(verify_plan(r.site, broken));
   }
 }

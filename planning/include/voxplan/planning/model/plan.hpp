@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "voxplan/planning/model/pose_graph.hpp"
+#include "voxplan/planning/model/pose_runs.hpp"
 #include "voxplan/planning/model/robot_model.hpp"
 
 namespace voxplan::planning {
@@ -16,7 +17,8 @@ enum class RobotKind : std::uint8_t { soll_e, mmic_i };
 enum class Role : std::uint8_t { cargo, crane, bolter, free };
 
 /// The names of robot kinds, roles and event types in plan files and summaries: "soll-e",
-/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place", "fail", "unload", "stop".
+/// "mmic-i"; "cargo", "crane", "bolter", "free"; "load", "handoff", "place", "fail", "unload",
+/// "stop".
 std::string_view to_string(RobotKind kind);
 std::string_view to_string(Role role);
 /// The value named `name`, or nullopt.
@@ -24,14 +26,14 @@ std::optional<RobotKind> robot_kind_named(std::string_view name);
 std::optional<Role> role_named(std::string_view name);
 
 /// One robot's trajectory: its pose at t = 0, 1, ..., makespan (stances for a SOLL-E, cells for an
-/// MMIC-I). It starts and ends at its dedicated endpoint.
+/// MMIC-I), held as runs (PoseRuns). It starts and ends at its dedicated endpoint.
 struct RobotTrajectory {
   RobotId id = 0;
   RobotKind kind = RobotKind::soll_e;
   Role role = Role::free;
   std::optional<int> team;
-  std::vector<Stance> stances;        ///< SOLL-E poses, one per step
-  std::vector<geometry::Cell> cells;  ///< MMIC-I poses, one per step
+  PoseRuns<Stance> stances;        ///< SOLL-E poses, by step
+  PoseRuns<geometry::Cell> cells;  ///< MMIC-I poses, by step
   std::size_t steps() const { return kind == RobotKind::soll_e ? stances.size() : cells.size(); }
 };
 
@@ -39,7 +41,8 @@ struct RobotTrajectory {
 /// hands it off (for `handoff` steps from t), or a team's voxel becomes part of the structure at t.
 /// With faults (docs/robot-model.md, "Faults"): a team's bolting ends at t without the bolt taking
 /// (`fail`: the crane still holds the voxel; it bolts again or carries it back), or a SOLL-E
-/// unloads a voxel it holds at a depot (`unload`, for `load` steps from t), or a robot stops for good
+/// unloads a voxel it holds at a depot (`unload`, for `load` steps from t), or a robot stops for
+/// good
 /// (`stop`: from t on it keeps its pose and does nothing, an obstacle to the others).
 struct PlanEvent {
   enum Type : std::uint8_t { load, handoff, place, fail, unload, stop };
