@@ -279,6 +279,34 @@ class ProgressBar {
 
 // --- Option groups shared by several commands -----------------------------------------------
 
+/// Where and how a command writes its plan JSON: `--plan FILE` and `--plan-poses`.
+struct PlanFileOptions {
+  std::string path;
+  std::string poses = std::string(io::to_string(io::PoseEncoding::automatic));
+
+  void add_to(CLI::App& command, const std::string& what) {
+    command.add_option("--plan", path, what);
+    command
+        .add_option("--plan-poses", poses,
+                    "steps: a pose per robot and step; runs: a pose per change (\"pose_runs\"); "
+                    "auto: runs above " +
+                        std::to_string(io::kPoseStepsWrittenEveryStep) +
+                        " robot steps (docs/robot-model.md, \"Plan JSON\")")
+        ->check(CLI::IsMember({"auto", "steps", "runs"}))
+        ->capture_default_str();
+  }
+  /// Writes `plan` to `path` (if given) and says so, naming the encoding when it is runs.
+  void write(const planning::Plan& plan) const {
+    if (path.empty()) return;
+    const io::PoseEncoding encoding =
+        io::resolve(io::pose_encoding_named(poses).value_or(io::PoseEncoding::automatic), plan);
+    write_file(path, [&](std::ostream& out) { io::write_plan_json(out, plan, encoding); });
+    std::cout << "wrote " << path
+              << (encoding == io::PoseEncoding::runs ? " (poses as runs: \"pose_runs\")" : "")
+              << "\n";
+  }
+};
+
 /// How a mesh given as SCENARIO (or MESH) becomes a target: the grid and the transform.
 struct MeshOptions {
   double resolution = 0, pitch = 0, scale = 1;
@@ -828,7 +856,8 @@ struct DepotsOption {
 };
 
 struct PlanCommand {
-  std::string scenario, plan_path, dot, html;
+  std::string scenario, dot, html;
+  PlanFileOptions plan_file;
   std::size_t teams = 0;
   bool all_teams = false, no_baseline = false, quiet = false;
   double progress_every = ProgressBar::kProgressLogSeconds;
@@ -858,7 +887,7 @@ struct PlanCommand {
                 "plan)");
     build.add_to(*c, true);
     depots.add_to(*c);
-    c->add_option("--plan", plan_path, "write the plan JSON (docs/robot-model.md)");
+    plan_file.add_to(*c, "write the plan JSON (docs/robot-model.md)");
     c->add_option("--dot", dot, "write G_C as GraphViz DOT");
     c->add_option("--html", html,
                   "write a page that animates the build (one self-contained HTML file, "
@@ -868,7 +897,7 @@ struct PlanCommand {
   }
 
   int run() const {
-    refuse_overwrite("--plan", plan_path, scenario, "scenario");
+    refuse_overwrite("--plan", plan_file.path, scenario, "scenario");
     refuse_overwrite("--dot", dot, scenario, "scenario");
     refuse_overwrite("--html", html, scenario, "scenario");
     const std::optional<ViewerPage> viewer =
@@ -907,10 +936,7 @@ struct PlanCommand {
     const planning::ConstructionResult& result = built_and_baseline.first;
     const planning::PaperBaseline& baseline = built_and_baseline.second;
     print_summary(target, options, result, baseline);
-    if (!plan_path.empty()) {
-      write_file(plan_path, [&](std::ostream& out) { io::write_plan_json(out, result.plan); });
-      std::cout << "wrote " << plan_path << "\n";
-    }
+    plan_file.write(result.plan);
     if (!dot.empty()) {
       // The sorted order has no G_C of its own: draw the one the paper's order would follow.
       const graphs::BuildOrder order =
@@ -1178,7 +1204,8 @@ struct ViewCommand {
 };
 
 struct DeliveriesCommand {
-  std::string scenario, plan_path;
+  std::string scenario;
+  PlanFileOptions plan_file;
   DepotsOption depots;
   planning::DeliveryOptions options;
   ModelOption model;
@@ -1200,14 +1227,14 @@ struct DeliveriesCommand {
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     depots.add_to(*c);
-    c->add_option("--plan", plan_path, "write the plan JSON");
+    plan_file.add_to(*c, "write the plan JSON");
     model.add_to(*c);
     mesh.add_to(*c);
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
 
   int run() {
-    refuse_overwrite("--plan", plan_path, scenario, "scenario");
+    refuse_overwrite("--plan", plan_file.path, scenario, "scenario");
     options.model = model.read();
     const planning::Scenario target = depots.apply(scenario, mesh.read(scenario));
     planning::DeliveryStats stats;
@@ -1221,10 +1248,7 @@ struct DeliveriesCommand {
     std::printf("makespan: %lld steps\nplanning: %.3f s, %zu A* expansions (%.0f expansions/s)\n",
                 static_cast<long long>(plan.makespan), stats.planning_seconds, stats.expansions,
                 static_cast<double>(stats.expansions) / std::max(stats.planning_seconds, 1e-9));
-    if (!plan_path.empty()) {
-      write_file(plan_path, [&](std::ostream& out) { io::write_plan_json(out, plan); });
-      std::cout << "wrote " << plan_path << "\n";
-    }
+    plan_file.write(plan);
     return 0;
   }
 };

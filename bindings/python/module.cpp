@@ -247,9 +247,11 @@ py::object int_or_none(const std::optional<int>& value) {
 struct PlanResult {
   planning::PlanAsAsked built;
 
-  std::string to_json() const {
+  std::string to_json(const std::string& poses) const {
+    const auto encoding = io::pose_encoding_named(poses);
+    if (!encoding) throw py::value_error("poses must be \"auto\", \"steps\" or \"runs\"");
     std::ostringstream out;
-    io::write_plan_json(out, built.result.plan);
+    io::write_plan_json(out, built.result.plan, *encoding);
     return out.str();
   }
   py::list robots() const {
@@ -508,7 +510,8 @@ PYBIND11_MODULE(voxplan, m) {
           "per robot: id, kind, role, team, poses ((steps, 2, 4) foothold cell and normal index "
           "per foot for a SOLL-E, (steps, 3) cells for an MMIC-I)")
       .def_property_readonly("events", &PlanResult::events)
-      .def("to_json", &PlanResult::to_json, "The plan JSON of `voxplan plan --plan`.")
+      .def("to_json", &PlanResult::to_json, py::arg("poses") = "auto",
+           "The plan JSON of `voxplan plan --plan` (`poses` as its --plan-poses).")
       .def("to_html", &PlanResult::to_html, py::arg("viewer_page"),
            "The viewer page (docs/viewer.md) for this plan, from the built viewer's index.html.");
   m.def(

@@ -1,8 +1,10 @@
 #include "voxplan/io/plan_json.hpp"
 
+#include <array>
 #include <fstream>
 #include <functional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "json_common.hpp"
@@ -32,13 +34,37 @@ std::int64_t integer(const Json& j, const std::string& path, const std::string& 
   return j.get<std::int64_t>();
 }
 
+constexpr std::array<std::pair<PoseEncoding, std::string_view>, 3> kPoseEncodingNames{
+    {{PoseEncoding::automatic, "auto"},
+     {PoseEncoding::every_step, "steps"},
+     {PoseEncoding::runs, "runs"}}};
+
 }  // namespace
+
+PoseEncoding resolve(PoseEncoding encoding, const planning::Plan& plan) {
+  if (encoding != PoseEncoding::automatic) return encoding;
+  const std::size_t steps = plan.robots.size() * static_cast<std::size_t>(plan.makespan + 1);
+  return steps > kPoseStepsWrittenEveryStep ? PoseEncoding::runs : PoseEncoding::every_step;
+}
+
+std::string_view to_string(PoseEncoding encoding) {
+  for (const auto& [value, name] : kPoseEncodingNames)
+    if (value == encoding) return name;
+  return kPoseEncodingNames.front().second;
+}
+
+std::optional<PoseEncoding> pose_encoding_named(std::string_view name) {
+  for (const auto& [value, n] : kPoseEncodingNames)
+    if (n == name) return value;
+  return std::nullopt;
+}
 
 // Written as it goes, not built as a document first: a plan is one pose per robot and step, and a
 // JSON tree of it took ten times the file's size (145 MB for a 1,000-voxel build, 463 MB for
 // 2,890). The bytes are what nlohmann::json's dump() gives for the same document: no spaces, the
 // keys of every object in sorted order.
-void write_plan_json(std::ostream& out, const planning::Plan& plan) {
+void write_plan_json(std::ostream& out, const planning::Plan& plan, PoseEncoding encoding) {
+  const bool runs = resolve(encoding, plan) == PoseEncoding::runs;
   auto cell = [&](const geometry::Cell& c) {
     out << '[' << c.x << ',' << c.y << ',' << c.z << ']';
   };
@@ -87,24 +113,41 @@ void write_plan_json(std::ostream& out, const planning::Plan& plan) {
     const planning::RobotTrajectory& r = plan.robots[i];
     out << (i ? ",{" : "{") << "\"id\":" << r.id << ",\"kind\":";
     text(planning::to_string(r.kind));
-    out << ",\"poses\":[";
-    bool first = true;
+    // Keys in sorted order: "cell" and "feet" before "t".
+    auto stance = [&](const planning::Stance& s) {
+      out << "\"feet\":[";
+      face(s.a);
+      out << ',';
+      face(s.b);
+      out << ']';
+    };
+    auto crawler = [&](const geometry::Cell& c) {
+      out << "\"cell\":";
+      cell(c);
+    };
+    auto write = [&](const auto& poses, const auto& pose) {
+      bool first = true;
+      if (runs) {
+        for (const auto& run : poses.runs()) {
+          out << (first ? "{" : ",{");
+          pose(run.pose);
+          out << ",\"t\":" << run.from << '}';
+          first = false;
+        }
+      } else {
+        for (const auto& p : poses) {
+          out << (first ? "{" : ",{");
+          pose(p);
+          out << '}';
+          first = false;
+        }
+      }
+    };
+    out << (runs ? ",\"pose_runs\":[" : ",\"poses\":[");
     if (r.kind == RobotKind::soll_e) {
-      for (const planning::Stance& s : r.stances) {
-        out << (first ? "{" : ",{") << "\"feet\":[";
-        face(s.a);
-        out << ',';
-        face(s.b);
-        out << "]}";
-        first = false;
-      }
+      write(r.stances, stance);
     } else {
-      for (const geometry::Cell& c : r.cells) {
-        out << (first ? "{" : ",{") << "\"cell\":";
-        cell(c);
-        out << '}';
-        first = false;
-      }
+      write(r.cells, crawler);
     }
     out << "],\"role\":";
     text(planning::to_string(r.role));
@@ -139,9 +182,22 @@ planning::PlanEvent event_of(const Json& j, const std::string& path, const std::
   return e;
 }
 
-/// Appends pose `j` (at `path`) to `r`, a robot of kind `r.kind`.
+/// Appends pose `j` (at `path`) to `r`, a robot of kind `r.kind`: the pose of the next step, or
+/// for a run (`run`) the pose from its step "t" on, the one before held until then.
 void add_pose(planning::RobotTrajectory& r, const Json& j, const std::string& path,
-              const std::string& source) {
+              const std::string& source, bool run) {
+  if (run) {
+    const std::int64_t t = integer(detail::member(j, "t", path, source), path + ".t", source);
+    const auto steps = static_cast<std::int64_t>(r.steps());
+    if (steps == 0 && t != 0) throw FormatError(source, path + ".t must be 0: the first run");
+    if (steps > 0 && t < steps)
+      throw FormatError(source, path + ".t is not after the run before it");
+    if (r.kind == RobotKind::soll_e) {
+      r.stances.resize(static_cast<std::size_t>(t));
+    } else {
+      r.cells.resize(static_cast<std::size_t>(t));
+    }
+  }
   if (r.kind == RobotKind::soll_e) {
     const Json& feet =
         detail::array(detail::member(j, "feet", path, source), path + ".feet", source);
@@ -227,6 +283,20 @@ class PlanReader {
     // Read already when they were arrays; these throw for what was not.
     detail::array(detail::member(doc, "robots", "the plan", source_), "\"robots\"", source_);
     detail::array(detail::member(doc, "events", "the plan", source_), "\"events\"", source_);
+    // The last run of a robot holds to the makespan.
+    for (const std::size_t i : robots_in_runs_) {
+      planning::RobotTrajectory& r = plan_.robots[i];
+      const auto steps = static_cast<std::int64_t>(r.steps());
+      if (steps == 0) continue;
+      if (steps > plan_.makespan + 1)
+        throw FormatError(
+            source_, "robots[" + std::to_string(i) + "].pose_runs has a run after the makespan");
+      if (r.kind == RobotKind::soll_e) {
+        r.stances.resize(static_cast<std::size_t>(plan_.makespan) + 1);
+      } else {
+        r.cells.resize(static_cast<std::size_t>(plan_.makespan) + 1);
+      }
+    }
     return std::move(plan_);
   }
 
@@ -237,6 +307,7 @@ class PlanReader {
     std::size_t elements;  ///< the elements completed in it (arrays)
   };
   struct Robot {
+    bool runs = false;                    ///< its poses are "pose_runs"
     std::optional<RobotKind> kind;        ///< "kind", once read and valid
     planning::RobotTrajectory poses;      ///< poses read with `kind` known
     std::vector<Json> poses_before_kind;  ///< poses read before "kind" (unusual key order)
@@ -249,7 +320,8 @@ class PlanReader {
   bool in_robots() const { return open_.size() == 2 && member_array(0, "robots"); }
   bool in_events() const { return open_.size() == 2 && member_array(0, "events"); }
   bool in_poses() const {
-    return open_.size() == 4 && member_array(0, "robots") && member_array(2, "poses");
+    return open_.size() == 4 && member_array(0, "robots") &&
+           (member_array(2, "poses") || member_array(2, "pose_runs"));
   }
   bool in_robot() const {
     return open_.size() == 3 && member_array(0, "robots") && open_[2].is_object;
@@ -259,7 +331,8 @@ class PlanReader {
     open_.back().key = key;
     if (open_.size() == 1 && key == "robots") plan_.robots.clear();
     if (open_.size() == 1 && key == "events") plan_.events.clear();
-    if (in_robot() && key == "poses") {
+    if (in_robot() && (key == "poses" || key == "pose_runs")) {
+      robot_.runs = key == "pose_runs";
       robot_.poses.stances.clear();
       robot_.poses.cells.clear();
       robot_.poses_before_kind.clear();
@@ -291,7 +364,7 @@ class PlanReader {
     if (depth == 4 && in_poses()) {
       const std::size_t t = open_.back().elements++;
       if (robot_.kind) {
-        add_pose(robot_.poses, value, pose_path(t), source_);
+        add_pose(robot_.poses, value, pose_path(t), source_, robot_.runs);
       } else {
         robot_.poses_before_kind.push_back(value);
       }
@@ -301,8 +374,11 @@ class PlanReader {
   }
 
   std::string pose_path(std::size_t t) const {
-    return "robots[" + std::to_string(open_[1].elements) + "].poses[" + std::to_string(t) + "]";
+    return "robots[" + std::to_string(open_[1].elements) + "]." + poses_key() + "[" +
+           std::to_string(t) + "]";
   }
+
+  const char* poses_key() const { return robot_.runs ? "pose_runs" : "poses"; }
 
   planning::RobotTrajectory robot_of(const Json& j, const std::string& path) {
     planning::RobotTrajectory r;
@@ -318,11 +394,15 @@ class PlanReader {
       r.role = planning::role_named(it->get<std::string>()).value_or(Role::free);
     if (const auto it = j.find("team"); it != j.end() && it->is_number_integer())
       r.team = it->get<int>();
-    detail::array(detail::member(j, "poses", path, source_), path + ".poses", source_);
+    if (j.contains("poses") && j.contains("pose_runs"))
+      throw FormatError(source_, path + " has both \"poses\" and \"pose_runs\"");
+    const std::string key = j.contains("pose_runs") ? "pose_runs" : "poses";
+    detail::array(detail::member(j, key.c_str(), path, source_), path + "." + key, source_);
+    if (key == "pose_runs") robots_in_runs_.push_back(plan_.robots.size());
     if (!robot_.poses_before_kind.empty()) {
       for (std::size_t t = 0; t < robot_.poses_before_kind.size(); ++t)
-        add_pose(r, robot_.poses_before_kind[t], path + ".poses[" + std::to_string(t) + "]",
-                 source_);
+        add_pose(r, robot_.poses_before_kind[t], path + "." + key + "[" + std::to_string(t) + "]",
+                 source_, robot_.runs);
     } else if (robot_.poses.steps() > 0) {
       if (robot_.kind != r.kind) throw FormatError(source_, path + ".kind is given twice");
       r.stances = std::move(robot_.poses.stances);
@@ -335,6 +415,7 @@ class PlanReader {
   std::vector<Open> open_;
   Robot robot_;
   planning::Plan plan_;
+  std::vector<std::size_t> robots_in_runs_;  ///< the robots whose poses were runs
 };
 
 template <typename Input>

@@ -409,6 +409,25 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
       voxplan("plan " + scenario + " --teams 2 --claims in-order --plan " + plan);
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan).exit_code, 0);
+  // Poses as runs: the same plan, which verify-plan reads; deliveries write them too.
+  const std::string steps = temp("steps.json");
+  ASSERT_EQ(voxplan("plan " + scenario + " --teams 2 --plan " + steps).exit_code, 0);
+  const CommandResult runs =
+      voxplan("plan " + scenario + " --teams 2 --plan-poses runs --plan " + plan);
+  ASSERT_EQ(runs.exit_code, 0) << runs.err;
+  EXPECT_NE(runs.out.find("(poses as runs: \"pose_runs\")"), std::string::npos) << runs.out;
+  EXPECT_NE(slurp(plan).find("\"pose_runs\""), std::string::npos);
+  EXPECT_LT(slurp(plan).size(), slurp(steps).size());
+  const CommandResult read = voxplan("verify-plan " + scenario + " " + plan);
+  EXPECT_EQ(read.exit_code, 0) << read.out << read.err;
+  EXPECT_EQ(read.out, voxplan("verify-plan " + scenario + " " + steps).out);
+  ASSERT_EQ(
+      voxplan("deliveries " + scenario + " --robots 2 --tasks 2 --plan-poses runs --plan " + plan)
+          .exit_code,
+      0);
+  EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan + " --deliveries").exit_code, 0);
+  expect_bad_input("plan " + scenario + " --teams 2 --plan-poses every --plan " + plan,
+                   "--plan-poses");
 }
 
 // Not on a terminal (here stderr is a file), plan writes a line every --progress-every seconds,

@@ -184,6 +184,65 @@ TEST(PlanJson, ADeliveryPlanRoundTrips) {
       scenario, read, planning::PlanExpectations{{}, planning::PlanMode::deliveries}));
 }
 
+// Poses as runs: the same plan read back, in fewer bytes, from a file holding one pose per change
+// ("pose_runs" in place of "poses"); the reader takes runs in any member order, and refuses runs
+// that do not start at 0, go back, or outlast the makespan.
+TEST(PlanJson, PosesWrittenAsRunsReadBackAsTheSamePlan) {
+  const Plan plan = two_team_plan();
+  std::ostringstream steps, runs;
+  write_plan_json(steps, plan, PoseEncoding::every_step);
+  write_plan_json(runs, plan, PoseEncoding::runs);
+  EXPECT_EQ(steps.str(), text_of(plan)) << "a small plan is written a pose per step by default";
+  const Plan read = parse_plan(runs.str(), "runs.json");
+  expect_same(plan, read);
+  const nlohmann::json doc = nlohmann::json::parse(runs.str());
+  std::size_t changes = 0;
+  for (const auto& r : plan.robots)
+    changes +=
+        r.kind == planning::RobotKind::soll_e ? r.stances.runs().size() : r.cells.runs().size();
+  std::size_t written = 0;
+  for (const auto& r : doc["robots"]) {
+    EXPECT_FALSE(r.contains("poses"));
+    written += r["pose_runs"].size();
+  }
+  EXPECT_EQ(written, changes);
+  EXPECT_LT(written, plan.robots.size() * static_cast<std::size_t>(plan.makespan + 1) / 2);
+  EXPECT_LT(runs.str().size(), steps.str().size());
+  expect_same(plan, parse_plan(reversed(doc).dump(), "reversed.json"));
+
+  auto with = [&](auto edit) {
+    nlohmann::json broken = doc;
+    edit(broken["robots"][1]["pose_runs"]);
+    return problem_of(broken.dump());
+  };
+  EXPECT_NE(with([](auto& r) { r[0]["t"] = 1; }).find("robots[1].pose_runs[0].t must be 0"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& r) {
+              r[2]["t"] = r[1]["t"];
+            }).find("robots[1].pose_runs[2].t is not after the run before it"),
+            std::string::npos);
+  EXPECT_NE(with([&](auto& r) {
+              r.back()["t"] = plan.makespan + 1;
+            }).find("robots[1].pose_runs has a run after the makespan"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& r) { r[1].erase("t"); }).find("robots[1].pose_runs[1]"),
+            std::string::npos);
+  nlohmann::json both = doc;
+  both["robots"][0]["poses"] = both["robots"][0]["pose_runs"];
+  EXPECT_NE(problem_of(both.dump()).find("robots[0] has both \"poses\" and \"pose_runs\""),
+            std::string::npos);
+  // The automatic choice: runs only for plans past kPoseStepsWrittenEveryStep robot steps.
+  EXPECT_EQ(resolve(PoseEncoding::automatic, plan), PoseEncoding::every_step);
+  Plan long_plan = plan;
+  long_plan.makespan = static_cast<std::int64_t>(kPoseStepsWrittenEveryStep / plan.robots.size());
+  EXPECT_EQ(resolve(PoseEncoding::automatic, long_plan), PoseEncoding::runs);
+  EXPECT_EQ(resolve(PoseEncoding::every_step, long_plan), PoseEncoding::every_step);
+  for (const PoseEncoding e :
+       {PoseEncoding::automatic, PoseEncoding::every_step, PoseEncoding::runs})
+    EXPECT_EQ(pose_encoding_named(to_string(e)), e);
+  EXPECT_EQ(pose_encoding_named("every"), std::nullopt);
+}
+
 TEST(PlanJson, MalformedPlansNameTheProblem) {
   auto problem = [](const std::string& text) {
     try {

@@ -105,6 +105,15 @@ def test_a_plan_is_the_clis_byte_for_byte(tmp_path, seed):
     assert from_arrays.to_json() == out.read_text()
     assert from_file.makespan == json.loads(out.read_text())["makespan"]
     assert from_file.build_time >= from_file.lower_bound > 0
+    # Poses as runs, as --plan-poses runs writes them.
+    runs = tmp_path / "runs.json"
+    cli("plan", example("block_6x6x6.json"), "--teams", "4", "--seed", str(seed), "--no-baseline",
+        "--quiet", "--plan-poses", "runs", "--plan", str(runs))
+    assert from_file.to_json(poses="runs") == runs.read_text()
+    assert all("pose_runs" in r and "poses" not in r for r in json.loads(runs.read_text())["robots"])
+    assert from_file.to_json(poses="steps") == out.read_text()
+    with pytest.raises(ValueError, match="poses must be"):
+        from_file.to_json(poses="every")
 
 
 def test_the_depot_lead_and_claims_ahead_are_the_clis(tmp_path):
