@@ -19,9 +19,9 @@ namespace voxplan::io {
 /// last holds to the makespan). `automatic` writes runs when the plan has more than
 /// kPoseStepsWrittenEveryStep robot steps, where a pose per step makes files of gigabytes.
 enum class PoseEncoding : std::uint8_t { automatic, every_step, runs };
-/// Robot steps (robots · (makespan + 1)) up to which `automatic` writes a pose per step: 10^7,
-/// about 0.6 GB of plan JSON.
-inline constexpr std::size_t kPoseStepsWrittenEveryStep = 10'000'000;
+/// Robot steps (robots · (makespan + 1)) up to which `automatic` writes a pose per step: 2·10^6,
+/// about 120 MB of plan JSON (62 bytes per robot and step, measured on the bunny's plans).
+inline constexpr std::size_t kPoseStepsWrittenEveryStep = 2'000'000;
 /// The encoding `encoding` means for `plan` (never `automatic`). O(1).
 PoseEncoding resolve(PoseEncoding encoding, const planning::Plan& plan);
 /// The names "auto", "steps", "runs", and the value named `name` (nullopt if none).
