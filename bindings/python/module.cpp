@@ -254,7 +254,9 @@ struct PlanResult {
     io::write_plan_json(out, built.result.plan, *encoding);
     return out.str();
   }
-  py::list robots() const {
+  /// Per robot: id, kind, role, team and its poses — a pose per step, or with `runs` a pose per
+  /// change and, in "from", the step each starts at (the last holds to the makespan).
+  py::list robots(bool runs) const {
     py::list out;
     for (const planning::RobotTrajectory& r : built.result.plan.robots) {
       py::dict robot;
@@ -263,28 +265,52 @@ struct PlanResult {
       robot["role"] = std::string(planning::to_string(r.role));
       robot["team"] = int_or_none(r.team);
       if (r.kind == planning::RobotKind::soll_e) {
-        // (steps, 2, 4): per step and foot, the foothold cell and the index of its face normal.
-        py::array_t<std::int32_t> poses(
-            {static_cast<py::ssize_t>(r.stances.size()), py::ssize_t{2}, py::ssize_t{4}});
-        auto w = poses.mutable_unchecked<3>();
-        std::size_t t = 0;
-        for (const planning::Stance& stance : r.stances) {
-          const geometry::Face* feet[2] = {&stance.a, &stance.b};
-          for (int k = 0; k < 2; ++k) {
-            w(t, k, 0) = feet[k]->cell.x;
-            w(t, k, 1) = feet[k]->cell.y;
-            w(t, k, 2) = feet[k]->cell.z;
-            w(t, k, 3) = geometry::index(feet[k]->normal);
-          }
-          ++t;
+        if (runs) {
+          std::vector<planning::Stance> poses;
+          for (const auto& run : r.stances.runs()) poses.push_back(run.pose);
+          robot["poses"] = stance_array(poses);
+          robot["from"] = run_starts(r.stances);
+        } else {
+          robot["poses"] = stance_array(r.stances);
         }
-        robot["poses"] = poses;
+      } else if (runs) {
+        std::vector<geometry::Cell> poses;
+        for (const auto& run : r.cells.runs()) poses.push_back(run.pose);
+        robot["poses"] = array_of(poses);
+        robot["from"] = run_starts(r.cells);
       } else {
         robot["poses"] = array_of(std::vector<geometry::Cell>(r.cells.begin(), r.cells.end()));
       }
       out.append(robot);
     }
     return out;
+  }
+  /// (n, 2, 4): per stance and foot, the foothold cell and the index of its face normal.
+  template <class Stances>
+  static py::array_t<std::int32_t> stance_array(const Stances& stances) {
+    py::array_t<std::int32_t> poses(
+        {static_cast<py::ssize_t>(stances.size()), py::ssize_t{2}, py::ssize_t{4}});
+    auto w = poses.template mutable_unchecked<3>();
+    std::size_t t = 0;
+    for (const planning::Stance& stance : stances) {
+      const geometry::Face* feet[2] = {&stance.a, &stance.b};
+      for (int k = 0; k < 2; ++k) {
+        w(t, k, 0) = feet[k]->cell.x;
+        w(t, k, 1) = feet[k]->cell.y;
+        w(t, k, 2) = feet[k]->cell.z;
+        w(t, k, 3) = geometry::index(feet[k]->normal);
+      }
+      ++t;
+    }
+    return poses;
+  }
+  template <class Poses>
+  static py::array_t<std::int64_t> run_starts(const Poses& poses) {
+    py::array_t<std::int64_t> from(static_cast<py::ssize_t>(poses.runs().size()));
+    auto w = from.template mutable_unchecked<1>();
+    for (std::size_t k = 0; k < poses.runs().size(); ++k)
+      w(static_cast<py::ssize_t>(k)) = poses.runs()[k].from;
+    return from;
   }
   py::list events() const {
     py::list out;
@@ -506,9 +532,13 @@ PYBIND11_MODULE(voxplan, m) {
       .def_property_readonly("teams_held_back",
                              [](const PlanResult& p) { return p.built.choice.held_back; })
       .def_property_readonly(
-          "robots", &PlanResult::robots,
+          "robots", [](const PlanResult& p) { return p.robots(false); },
           "per robot: id, kind, role, team, poses ((steps, 2, 4) foothold cell and normal index "
           "per foot for a SOLL-E, (steps, 3) cells for an MMIC-I)")
+      .def_property_readonly(
+          "robot_runs", [](const PlanResult& p) { return p.robots(true); },
+          "as robots, with a pose per change of pose ((runs, 2, 4) or (runs, 3)) and 'from', the "
+          "step each run starts at ((runs,) int64; the last holds to the makespan)")
       .def_property_readonly("events", &PlanResult::events)
       .def("to_json", &PlanResult::to_json, py::arg("poses") = "auto",
            "The plan JSON of `voxplan plan --plan` (`poses` as its --plan-poses).")

@@ -114,6 +114,14 @@ def test_a_plan_is_the_clis_byte_for_byte(tmp_path, seed):
     assert from_file.to_json(poses="steps") == out.read_text()
     with pytest.raises(ValueError, match="poses must be"):
         from_file.to_json(poses="every")
+    # The same runs as arrays: each robot's poses, expanded by their steps, are its poses by step.
+    for by_step, by_run, written in zip(from_file.robots, from_file.robot_runs,
+                                        json.loads(runs.read_text())["robots"]):
+        assert by_run["id"] == by_step["id"] and len(by_run["from"]) == len(written["pose_runs"])
+        assert list(by_run["from"]) == [r["t"] for r in written["pose_runs"]]
+        lengths = np.diff(np.append(by_run["from"], len(by_step["poses"])))
+        assert (np.repeat(by_run["poses"], lengths, axis=0) == by_step["poses"]).all()
+        assert len(by_run["poses"]) < len(by_step["poses"])
 
 
 def test_the_depot_lead_and_claims_ahead_are_the_clis(tmp_path):
