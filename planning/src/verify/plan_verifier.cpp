@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -234,8 +235,9 @@ class PlanChecker {
                               // checks it stands still from then on)
     for (const PlanEvent& e : plan_.events)
       if (e.type == PlanEvent::stop) stops.insert(e.robot);
+    const std::vector<std::int64_t> checked = changing_steps();
     for (const RobotTrajectory& robot : plan_.robots) {
-      for (std::int64_t t = 0; t < steps_; ++t) {
+      for (const std::int64_t t : checked) {
         const PlanVerdict verdict =
             robot.kind == RobotKind::soll_e ? solle_pose(robot, t) : crawler_pose(robot, t);
         if (!verdict) return verdict;
@@ -282,9 +284,9 @@ class PlanChecker {
   }
 
   // No two SOLL-E bodies in a cell at a step or during a move; no two MMIC-Is in a cell or
-  // swapping. Instant by instant and move by move.
+  // swapping. Instant by instant and move by move, at the steps where something changes.
   PlanVerdict conflicts() const {
-    for (std::int64_t t = 0; t < steps_; ++t) {
+    for (const std::int64_t t : changing_steps()) {
       std::unordered_map<Cell, RobotId, geometry::CellHash> at, during, crawler_at;
       std::map<std::pair<std::uint64_t, std::uint64_t>, RobotId> crawler_moves;
       for (const RobotTrajectory& robot : plan_.robots) {
@@ -551,15 +553,50 @@ class PlanChecker {
     return nullptr;
   }
   // True if the robot keeps one pose over steps [from, to] (both inside the plan).
+  // (Runs are kept canonical — adjacent runs differ — so the run holding `from` must outlast `to`.)
   bool still(const RobotTrajectory& r, std::int64_t from, std::int64_t to) const {
     if (from < 0 || to >= steps_) return false;
     const auto f = static_cast<std::size_t>(from);
-    for (auto u = f; u <= static_cast<std::size_t>(to); ++u) {
-      const bool same =
-          r.kind == RobotKind::soll_e ? r.stances[u] == r.stances[f] : r.cells[u] == r.cells[f];
-      if (!same) return false;
+    const auto run = r.kind == RobotKind::soll_e ? r.stances.run_bounds(f) : r.cells.run_bounds(f);
+    return run.second > to;
+  }
+
+  // The steps at which something may change, in order: 0, every step at which a robot's pose
+  // changes and the one before it (its move), and every event's step (a placement changes the
+  // structure). Between two of them every robot keeps its pose and the structure stays, so a check
+  // of poses, moves and conflicts at each of them answers for every step — and a plan of poses as
+  // runs that claims a makespan of 10^15 steps is not walked step by step. O(R log R + robots · S)
+  // for R runs and S such steps.
+  std::vector<std::int64_t> changing_steps() const {
+    std::vector<std::int64_t> steps{0}, more, merged;
+    // Merged robot by robot, so that what is held is the distinct steps, not every run's.
+    auto merge = [&] {
+      std::sort(more.begin(), more.end());
+      merged.clear();
+      std::merge(steps.begin(), steps.end(), more.begin(), more.end(), std::back_inserter(merged));
+      merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+      steps.swap(merged);
+      more.clear();
+    };
+    auto add = [&](const auto& poses) {
+      for (const auto& run : poses.runs()) {
+        if (run.from > 0) more.push_back(run.from - 1);
+        more.push_back(run.from);
+      }
+    };
+    for (const RobotTrajectory& r : plan_.robots) {
+      if (r.kind == RobotKind::soll_e) {
+        add(r.stances);
+      } else {
+        add(r.cells);
+      }
+      merge();
     }
-    return true;
+    for (const PlanEvent& e : plan_.events)
+      if (e.t >= 0 && e.t < steps_) more.push_back(e.t);
+    merge();
+    while (!steps.empty() && steps.back() >= steps_) steps.pop_back();
+    return steps;
   }
 
   const Scenario& scenario_;

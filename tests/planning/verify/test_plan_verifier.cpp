@@ -49,6 +49,28 @@ TEST_F(BrokenPlans, Collision) {
   expect_refused(broken, PlanFault::collision, "SOLL-E bodies collide");
 }
 
+// Poses held as runs let a plan claim 10^15 steps in a few bytes (a plan file of "pose_runs"):
+// the verifier checks the steps where something changes, so it answers at once — valid for robots
+// that wait at their endpoints all that time, and a teleport at step 10^14 refused at that step.
+TEST_F(BrokenPlans, AHugeMakespanIsCheckedWhereSomethingChanges) {
+  constexpr std::int64_t kSteps = 1'000'000'000'000'000;
+  Plan longer = plan;
+  longer.makespan = kSteps - 1;
+  for (RobotTrajectory& r : longer.robots) r.stances.resize(static_cast<std::size_t>(kSteps));
+  EXPECT_TRUE(verify_plan(scenario, longer, kDeliveries));
+  Plan broken = longer;
+  constexpr std::size_t kLate = 100'000'000'000'000;
+  broken.robots[0].stances.set(
+      kLate, Stance::of({{-4, 5, 0}, Direction::plus_z}, {{-4, 6, 0}, Direction::plus_z}));
+  const PlanVerdict v = verify_plan(scenario, broken, kDeliveries);
+  EXPECT_EQ(v.fault, PlanFault::move) << v.message;
+  EXPECT_EQ(v.t, static_cast<std::int64_t>(kLate));
+  // A robot that walks off at the end, its last step a step away from home.
+  Plan away = longer;
+  away.robots[1].stances.set(static_cast<std::size_t>(kSteps - 1), away.robots[1].stances[1]);
+  EXPECT_FALSE(verify_plan(scenario, away, kDeliveries));
+}
+
 TEST_F(BrokenPlans, Teleport) {
   Plan broken = plan;
   auto& stances = broken.robots[0].stances;
