@@ -3,6 +3,7 @@
 #include <array>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -192,6 +193,8 @@ void add_pose(planning::RobotTrajectory& r, const Json& j, const std::string& pa
     if (steps == 0 && t != 0) throw FormatError(source, path + ".t must be 0: the first run");
     if (steps > 0 && t < steps)
       throw FormatError(source, path + ".t is not after the run before it");
+    if (t == std::numeric_limits<std::int64_t>::max())
+      throw FormatError(source, path + ".t is past every makespan");
     if (r.kind == RobotKind::soll_e) {
       r.stances.resize(static_cast<std::size_t>(t));
     } else {
@@ -283,8 +286,11 @@ class PlanReader {
     // Read already when they were arrays; these throw for what was not.
     detail::array(detail::member(doc, "robots", "the plan", source_), "\"robots\"", source_);
     detail::array(detail::member(doc, "events", "the plan", source_), "\"events\"", source_);
-    // The last run of a robot holds to the makespan.
-    for (const std::size_t i : robots_in_runs_) {
+    // The last run of a robot holds to the makespan (one that is no step count is the verifier's
+    // to refuse: the trajectories are left as read).
+    const bool counts_steps =
+        plan_.makespan >= 0 && plan_.makespan < std::numeric_limits<std::int64_t>::max();
+    for (const std::size_t i : counts_steps ? robots_in_runs_ : std::vector<std::size_t>{}) {
       planning::RobotTrajectory& r = plan_.robots[i];
       const auto steps = static_cast<std::int64_t>(r.steps());
       if (steps == 0) continue;

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -227,6 +228,23 @@ TEST(PlanJson, PosesWrittenAsRunsReadBackAsTheSamePlan) {
             std::string::npos);
   EXPECT_NE(with([](auto& r) { r[1].erase("t"); }).find("robots[1].pose_runs[1]"),
             std::string::npos);
+  EXPECT_NE(with([](auto& r) {
+              r.back()["t"] = std::numeric_limits<std::int64_t>::max();
+            }).find("past every makespan"),
+            std::string::npos);
+  // A makespan that is no step count is read as it is, for the verifier to refuse.
+  for (const std::int64_t makespan : {std::int64_t{-1}, std::numeric_limits<std::int64_t>::max()}) {
+    nlohmann::json odd = doc;
+    odd["makespan"] = makespan;
+    const Plan read_odd = parse_plan(odd.dump(), "odd.json");
+    EXPECT_EQ(read_odd.robots[0].stances.size(), plan.robots[0].stances.runs().back().from + 1);
+    EXPECT_EQ(planning::verify_plan(
+                  planning::make_scenario(
+                      "block", geometry::Configuration(voxplan::testing::box(0, 0, 1, 3, 3, 2))),
+                  read_odd)
+                  .fault,
+              planning::PlanFault::malformed);
+  }
   nlohmann::json both = doc;
   both["robots"][0]["poses"] = both["robots"][0]["pose_runs"];
   EXPECT_NE(problem_of(both.dump()).find("robots[0] has both \"poses\" and \"pose_runs\""),
