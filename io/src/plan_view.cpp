@@ -93,9 +93,9 @@ std::vector<std::vector<std::int64_t>> carrying_intervals(const planning::Plan& 
   return carrying;
 }
 
-/// Calls visit(t) for the steps 0, stride, 2 stride, ... at which the robot's pose differs from the
-/// one at the previous such step (always for t = 0), and at its last step if that differs.
-/// O(runs + steps / stride).
+/// Calls visit(t, pose) for the steps 0, stride, 2 stride, ... at which the robot's pose differs
+/// from the one at the previous such step (always for t = 0), and at its last step if that
+/// differs. O(runs + steps / stride).
 template <class Poses, class Visit>
 void for_each_run(const Poses& poses, std::size_t stride, Visit&& visit) {
   const std::size_t steps = poses.size();

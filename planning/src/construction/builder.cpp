@@ -104,7 +104,7 @@ struct Member {
         std::min<std::int64_t>(t, static_cast<std::int64_t>(line->size()) - 1))];
   }
   /// Cuts the trajectory after step t, holding its last pose on to t if it ended earlier.
-  void keep_until(std::int64_t t) const { line->resize(static_cast<std::size_t>(t) + 1); }
+  void keep_until(std::int64_t t) { line->resize(static_cast<std::size_t>(t) + 1); }
 };
 
 /// What a robot had planned from `start` on, to undo a claim: the poses from index `kept` on of

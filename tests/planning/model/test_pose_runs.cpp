@@ -54,6 +54,10 @@ TEST(PoseRuns, AWaitIsOneRun) {
   EXPECT_EQ(runs.runs().size(), 1u);
   EXPECT_EQ(runs, Runs({7, 7, 7, 7}));
   EXPECT_FALSE(runs == Runs({7, 7, 7}));
+  Runs none;
+  EXPECT_THROW(none.resize(3), std::invalid_argument) << "no pose to hold on";
+  none.resize(3, 5);
+  expect_holds(none, {5, 5, 5});
 }
 
 // Random edits of every kind, each checked against a vector holding one pose per step.

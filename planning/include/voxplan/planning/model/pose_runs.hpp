@@ -109,10 +109,11 @@ class PoseRuns {
       extend(static_cast<std::size_t>(steps_ + next - more.runs_[i].from), more.runs_[i].pose);
     }
   }
-  /// Keeps the first n steps (n <= size()), or holds the last pose on up to n steps.
-  /// Precondition: !empty() or n == 0.
+  /// Keeps the first n steps (n <= size()), or holds the last pose on up to n steps (then it must
+  /// have one: std::invalid_argument if empty()).
   void resize(std::size_t n) {
     if (n > size()) {
+      if (runs_.empty()) throw std::invalid_argument("PoseRuns::resize: no pose to hold on");
       steps_ = static_cast<std::int64_t>(n);
       return;
     }
