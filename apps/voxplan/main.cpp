@@ -279,6 +279,15 @@ class ProgressBar {
 
 // --- Option groups shared by several commands -----------------------------------------------
 
+/// The names (to_string, found by the value's namespace) of every value in `values`, for CLI11's
+/// IsMember.
+template <class Values>
+std::vector<std::string> names_of(const Values& values) {
+  std::vector<std::string> names;
+  for (const auto value : values) names.emplace_back(to_string(value));
+  return names;
+}
+
 /// Where and how a command writes its plan JSON: `--plan FILE` and `--plan-poses`.
 struct PlanFileOptions {
   std::string path;
@@ -292,7 +301,7 @@ struct PlanFileOptions {
                     "auto: runs above " +
                         std::to_string(io::kPoseStepsWrittenEveryStep) +
                         " robot steps (docs/robot-model.md, \"Plan JSON\")")
-        ->check(CLI::IsMember({"auto", "steps", "runs"}))
+        ->check(CLI::IsMember(names_of(io::kPoseEncodings)))
         ->capture_default_str();
   }
   /// Writes `plan` to `path` (if given) and says so, naming the encoding when it is runs.
@@ -698,14 +707,6 @@ struct VoxelizeCommand {
     return 0;
   }
 };
-
-/// The names (to_string) of every value in `values`, for CLI11's IsMember.
-template <class Values>
-std::vector<std::string> names_of(const Values& values) {
-  std::vector<std::string> names;
-  for (const auto value : values) names.emplace_back(planning::to_string(value));
-  return names;
-}
 
 /// The options every build shares: order, seed, depot lead, robot model.
 struct BuildOptions {

@@ -255,9 +255,7 @@ TEST(PlanJson, PosesWrittenAsRunsReadBackAsTheSamePlan) {
   long_plan.makespan = static_cast<std::int64_t>(kPoseStepsWrittenEveryStep / plan.robots.size());
   EXPECT_EQ(resolve(PoseEncoding::automatic, long_plan), PoseEncoding::runs);
   EXPECT_EQ(resolve(PoseEncoding::every_step, long_plan), PoseEncoding::every_step);
-  for (const PoseEncoding e :
-       {PoseEncoding::automatic, PoseEncoding::every_step, PoseEncoding::runs})
-    EXPECT_EQ(pose_encoding_named(to_string(e)), e);
+  for (const PoseEncoding e : kPoseEncodings) EXPECT_EQ(pose_encoding_named(to_string(e)), e);
   EXPECT_EQ(pose_encoding_named("every"), std::nullopt);
 }
 

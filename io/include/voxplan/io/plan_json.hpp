@@ -2,6 +2,7 @@
 // the events.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -19,6 +20,8 @@ namespace voxplan::io {
 /// last holds to the makespan). `automatic` writes runs when the plan has more than
 /// kPoseStepsWrittenEveryStep robot steps, where a pose per step makes files of gigabytes.
 enum class PoseEncoding : std::uint8_t { automatic, every_step, runs };
+inline constexpr std::array kPoseEncodings{PoseEncoding::automatic, PoseEncoding::every_step,
+                                           PoseEncoding::runs};
 /// Robot steps (robots · (makespan + 1)) up to which `automatic` writes a pose per step: 2·10^6,
 /// about 120 MB of plan JSON (62 bytes per robot and step, measured on the bunny's plans).
 inline constexpr std::size_t kPoseStepsWrittenEveryStep = 2'000'000;

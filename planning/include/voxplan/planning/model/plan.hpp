@@ -1,4 +1,4 @@
-// A multi-robot plan: every robot's pose at every step and the events (docs/robot-model.md, "Plan
+// A multi-robot plan: every robot's pose at every step (held as runs) and the events
 // JSON").
 #pragma once
 
