@@ -131,6 +131,7 @@ class PlanChecker {
   PlanVerdict check() {
     PlanVerdict verdict = contract();
     if (verdict) verdict = lengths();
+    if (verdict) checked_ = changing_steps();
     if (verdict) verdict = poses_and_moves();
     if (verdict) verdict = conflicts();
     if (verdict) verdict = events();
@@ -235,9 +236,8 @@ class PlanChecker {
                               // checks it stands still from then on)
     for (const PlanEvent& e : plan_.events)
       if (e.type == PlanEvent::stop) stops.insert(e.robot);
-    const std::vector<std::int64_t> checked = changing_steps();
     for (const RobotTrajectory& robot : plan_.robots) {
-      for (const std::int64_t t : checked) {
+      for (const std::int64_t t : checked_) {
         const PlanVerdict verdict =
             robot.kind == RobotKind::soll_e ? solle_pose(robot, t) : crawler_pose(robot, t);
         if (!verdict) return verdict;
@@ -286,7 +286,7 @@ class PlanChecker {
   // No two SOLL-E bodies in a cell at a step or during a move; no two MMIC-Is in a cell or
   // swapping. Instant by instant and move by move, at the steps where something changes.
   PlanVerdict conflicts() const {
-    for (const std::int64_t t : changing_steps()) {
+    for (const std::int64_t t : checked_) {
       std::unordered_map<Cell, RobotId, geometry::CellHash> at, during, crawler_at;
       std::map<std::pair<std::uint64_t, std::uint64_t>, RobotId> crawler_moves;
       for (const RobotTrajectory& robot : plan_.robots) {
@@ -605,6 +605,7 @@ class PlanChecker {
   const SolleModel& model_;
   const Occupancy structure_;
   const std::int64_t steps_;
+  std::vector<std::int64_t> checked_;  ///< changing_steps(), once the lengths are known good
   // Construction: hand-offs not yet placed, by (team, packed cell).
   struct Handed {
     std::int64_t from = 0;                     // the hand-off's step
