@@ -265,32 +265,32 @@ struct PlanResult {
       robot["role"] = std::string(planning::to_string(r.role));
       robot["team"] = int_or_none(r.team);
       if (r.kind == planning::RobotKind::soll_e) {
-        if (runs) {
-          std::vector<planning::Stance> poses;
-          for (const auto& run : r.stances.runs()) poses.push_back(run.pose);
-          robot["poses"] = stance_array(poses);
-          robot["from"] = run_starts(r.stances);
-        } else {
-          robot["poses"] = stance_array(r.stances);
-        }
-      } else if (runs) {
-        std::vector<geometry::Cell> poses;
-        for (const auto& run : r.cells.runs()) poses.push_back(run.pose);
-        robot["poses"] = array_of(poses);
-        robot["from"] = run_starts(r.cells);
+        robot["poses"] = stance_array(runs ? run_poses(r.stances)
+                                           : std::vector(r.stances.begin(), r.stances.end()));
       } else {
-        robot["poses"] = array_of(std::vector<geometry::Cell>(r.cells.begin(), r.cells.end()));
+        robot["poses"] =
+            array_of(runs ? run_poses(r.cells) : std::vector(r.cells.begin(), r.cells.end()));
       }
+      if (runs)
+        robot["from"] =
+            r.kind == planning::RobotKind::soll_e ? run_starts(r.stances) : run_starts(r.cells);
       out.append(robot);
     }
     return out;
   }
+  /// The pose of each run, in order.
+  template <class Pose>
+  static std::vector<Pose> run_poses(const planning::PoseRuns<Pose>& poses) {
+    std::vector<Pose> out;
+    out.reserve(poses.runs().size());
+    for (const auto& run : poses.runs()) out.push_back(run.pose);
+    return out;
+  }
   /// (n, 2, 4): per stance and foot, the foothold cell and the index of its face normal.
-  template <class Stances>
-  static py::array_t<std::int32_t> stance_array(const Stances& stances) {
+  static py::array_t<std::int32_t> stance_array(const std::vector<planning::Stance>& stances) {
     py::array_t<std::int32_t> poses(
         {static_cast<py::ssize_t>(stances.size()), py::ssize_t{2}, py::ssize_t{4}});
-    auto w = poses.template mutable_unchecked<3>();
+    auto w = poses.mutable_unchecked<3>();
     std::size_t t = 0;
     for (const planning::Stance& stance : stances) {
       const geometry::Face* feet[2] = {&stance.a, &stance.b};

@@ -195,11 +195,7 @@ void add_pose(planning::RobotTrajectory& r, const Json& j, const std::string& pa
       throw FormatError(source, path + ".t is not after the run before it");
     if (t == std::numeric_limits<std::int64_t>::max())
       throw FormatError(source, path + ".t is past every makespan");
-    if (r.kind == RobotKind::soll_e) {
-      r.stances.resize(static_cast<std::size_t>(t));
-    } else {
-      r.cells.resize(static_cast<std::size_t>(t));
-    }
+    r.resize(static_cast<std::size_t>(t));
   }
   if (r.kind == RobotKind::soll_e) {
     const Json& feet =
@@ -297,11 +293,7 @@ class PlanReader {
       if (steps > plan_.makespan + 1)
         throw FormatError(
             source_, "robots[" + std::to_string(i) + "].pose_runs has a run after the makespan");
-      if (r.kind == RobotKind::soll_e) {
-        r.stances.resize(static_cast<std::size_t>(plan_.makespan) + 1);
-      } else {
-        r.cells.resize(static_cast<std::size_t>(plan_.makespan) + 1);
-      }
+      r.resize(static_cast<std::size_t>(plan_.makespan) + 1);
     }
     return std::move(plan_);
   }

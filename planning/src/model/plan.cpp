@@ -45,13 +45,7 @@ void finish_plan(Plan& plan) {
   for (const RobotTrajectory& r : plan.robots)
     plan.makespan = std::max<std::int64_t>(plan.makespan, static_cast<std::int64_t>(r.steps()) - 1);
   const auto length = static_cast<std::size_t>(plan.makespan) + 1;
-  for (RobotTrajectory& r : plan.robots) {
-    if (r.kind == RobotKind::soll_e) {
-      r.stances.resize(length, r.stances.back());
-    } else {
-      r.cells.resize(length, r.cells.back());
-    }
-  }
+  for (RobotTrajectory& r : plan.robots) r.resize(length);
   std::stable_sort(plan.events.begin(), plan.events.end(),
                    [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
 }

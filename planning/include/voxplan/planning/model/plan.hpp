@@ -1,5 +1,5 @@
 // A multi-robot plan: every robot's pose at every step (held as runs) and the events
-// JSON").
+// (docs/robot-model.md, "Plan JSON").
 #pragma once
 
 #include <optional>
@@ -35,6 +35,15 @@ struct RobotTrajectory {
   PoseRuns<Stance> stances;        ///< SOLL-E poses, by step
   PoseRuns<geometry::Cell> cells;  ///< MMIC-I poses, by step
   std::size_t steps() const { return kind == RobotKind::soll_e ? stances.size() : cells.size(); }
+  /// Keeps the first n steps of the poses of its kind, or holds the last pose on up to n steps
+  /// (PoseRuns::resize).
+  void resize(std::size_t n) {
+    if (kind == RobotKind::soll_e) {
+      stances.resize(n);
+    } else {
+      cells.resize(n);
+    }
+  }
 };
 
 /// Something that happens at a step: a SOLL-E loads a voxel at the depot (for `load` steps from t),
@@ -42,8 +51,7 @@ struct RobotTrajectory {
 /// With faults (docs/robot-model.md, "Faults"): a team's bolting ends at t without the bolt taking
 /// (`fail`: the crane still holds the voxel; it bolts again or carries it back), or a SOLL-E
 /// unloads a voxel it holds at a depot (`unload`, for `load` steps from t), or a robot stops for
-/// good
-/// (`stop`: from t on it keeps its pose and does nothing, an obstacle to the others).
+/// good (`stop`: from t on it keeps its pose and does nothing, an obstacle to the others).
 struct PlanEvent {
   enum Type : std::uint8_t { load, handoff, place, fail, unload, stop };
   std::int64_t t = 0;
