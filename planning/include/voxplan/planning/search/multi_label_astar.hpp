@@ -128,8 +128,22 @@ struct SearchMemory {
   /// empty) and 24 bits of the state's hash above, so a probe rarely has to look at a node that
   /// is not the state's.
   std::vector<std::uint64_t> slots;
-  /// A min-heap on (f, -g), then the node index.
-  std::vector<std::tuple<std::int64_t, std::int64_t, std::int64_t>> open;
+  /// An entry of the open list: f and g packed into one key, ordered as (f, -g), then the node.
+  struct Open {
+    std::uint64_t key;
+    std::int64_t index;
+    /// f, g >= 0; clamped to the 32 bits each has (f and g count steps from the search's start,
+    /// far below 2^31 in any build that fits in memory).
+    static Open of(std::int64_t f, std::int64_t g, std::int64_t index) {
+      constexpr std::int64_t kMax = (std::int64_t{1} << 31) - 1;
+      const auto high = static_cast<std::uint64_t>(std::clamp<std::int64_t>(f, 0, 2 * kMax + 1));
+      const auto low = static_cast<std::uint64_t>(kMax - std::clamp<std::int64_t>(g, 0, kMax));
+      return {high << 32 | low, index};
+    }
+    bool operator>(const Open& o) const { return key != o.key ? key > o.key : index > o.index; }
+  };
+  /// A min-heap of Open.
+  std::vector<Open> open;
 };
 
 /// Multi-Label A* by safe intervals: one search of one robot's request around a reservation table.
@@ -210,7 +224,7 @@ class MultiLabelAStar {
   Path run(std::size_t max_expansions) {
     Path result;
     while (!memory_.open.empty()) {
-      const auto index = std::get<2>(memory_.open.front());
+      const auto index = memory_.open.front().index;
       const bool current = !memory_.nodes[static_cast<std::size_t>(index)].superseded;
       if (current && expansions_ >= max_expansions) {  // kept on the open list for a resume
         result.status.code = PlannerStatus::expansion_limit;
@@ -412,7 +426,7 @@ class MultiLabelAStar {
         weight_ == 1.0
             ? estimate
             : static_cast<std::int64_t>(std::ceil(weight_ * static_cast<double>(estimate)));
-    memory_.open.emplace_back(g + weighted, -g, index);
+    memory_.open.push_back(SearchMemory<Pose>::Open::of(g + weighted, g, index));
     std::push_heap(memory_.open.begin(), memory_.open.end(), std::greater<>{});
   }
 
