@@ -1473,7 +1473,10 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   // The answer is the one the check after the quick search would give (the same function of the
   // request and the table), so the outcomes are the same; on the 19,534-voxel bunny with 32 teams
   // and four depots the build is too, 10 % faster to plan.
-  const bool checked_first = walled_last && checkable;
+  // A bolter's searches are always checked first: its graph is the structure's cells, where a
+  // "yes" costs the check about what it costs the search (36 expansions a park on the 19,534-voxel
+  // bunny), and a bolter walled in by others parked inside a thin part is found at once.
+  const bool checked_first = (walled_last || std::is_same_v<Space, CrawlerSpace>)&&checkable;
   bool walled_in = checked_first && is_walled_in();
   if (!walled_in) {
     MultiLabelAStar<Space> astar(space, table, robot.id, thread_search_memory<Pose>(), landmark);
