@@ -1444,11 +1444,11 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
 // stopped (MultiLabelAStar::resume: no expansion is made twice). The check is O(poses of the
 // structure), so it is not made before every search (only after a walled-in one, below): most
 // searches succeed within the quick budget, and a walled-in goal whose region is small is found
-// exhausted within it. Nor is it let
-// cost more than the expansions a "no" would save: it visits at most kCheckVisitsPerExpansion times
-// the search's limit of (pose, goals done) pairs, and undecided, the search goes on. That caps
-// the worst case, not the number of checks: on a 10^5-voxel block, where most cargo trips run out
-// of their quick budget, the check is 27-28 % of the time with the cap or without.
+// exhausted within it. Nor is it let cost more than the expansions a "no" would save: it visits
+// at most kCheckVisitsPerExpansion times the search's limit of (pose, goals done) pairs, and
+// undecided, the search goes on. That caps the worst case, not the number of checks: on a
+// 10^5-voxel block, where most cargo trips run out of their quick budget, the check is 27-28 % of
+// the time with the cap or without.
 template <class Space, class Pose>
 Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
                           const Member<Pose>& robot, const MultiLabelRequest<Pose>& request) {
@@ -1471,12 +1471,15 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   // site with a depot, asked for one voxel after another), so its next search is checked before it
   // starts: a small walled-in region costs the visits of the region, not kQuickSearch expansions.
   // The answer is the one the check after the quick search would give (the same function of the
-  // request and the table), so the outcomes are the same; on the 19,534-voxel bunny with 32 teams
-  // and four depots the build is too, 10 % faster to plan.
+  // request and the table), so the builder does what it did: a search the check refuses now
+  // counts as walled in where the quick search alone would have ended it as exhausted, and the
+  // builder treats both alike (Leg::is_blocked). On the 19,534-voxel bunny with 32 teams and four
+  // depots the build is the same, 10 % faster to plan.
   // A bolter's searches are always checked first: its graph is the structure's cells, where a
   // "yes" costs the check about what it costs the search (36 expansions a park on the 19,534-voxel
   // bunny), and a bolter walled in by others parked inside a thin part is found at once.
-  const bool checked_first = (walled_last || std::is_same_v<Space, CrawlerSpace>)&&checkable;
+  constexpr bool always_checked_first = std::is_same_v<Space, CrawlerSpace>;
+  const bool checked_first = (walled_last || always_checked_first) && checkable;
   bool walled_in = checked_first && is_walled_in();
   if (!walled_in) {
     MultiLabelAStar<Space> astar(space, table, robot.id, thread_search_memory<Pose>(), landmark);

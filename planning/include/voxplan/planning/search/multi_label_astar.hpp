@@ -132,8 +132,8 @@ struct SearchMemory {
   struct Open {
     std::uint64_t key;
     std::int64_t index;
-    /// f, g >= 0; clamped to the 32 bits each has (f and g count steps from the search's start,
-    /// far below 2^31 in any build that fits in memory).
+    /// f, g >= 0, clamped to the bits each has (32 for f, 31 for g: both count steps from the
+    /// search's start, far below 2^31 in any build that fits in memory).
     static Open of(std::int64_t f, std::int64_t g, std::int64_t index) {
       constexpr std::int64_t kMax = (std::int64_t{1} << 31) - 1;
       const auto high = static_cast<std::uint64_t>(std::clamp<std::int64_t>(f, 0, 2 * kMax + 1));
