@@ -286,7 +286,8 @@ class PlanReader {
     // to refuse: the trajectories are left as read).
     const bool counts_steps =
         plan_.makespan >= 0 && plan_.makespan < std::numeric_limits<std::int64_t>::max();
-    for (const std::size_t i : counts_steps ? robots_in_runs_ : std::vector<std::size_t>{}) {
+    if (!counts_steps) robots_in_runs_.clear();
+    for (const std::size_t i : robots_in_runs_) {
       planning::RobotTrajectory& r = plan_.robots[i];
       const auto steps = static_cast<std::int64_t>(r.steps());
       if (steps == 0) continue;
