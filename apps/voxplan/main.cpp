@@ -716,7 +716,10 @@ struct BuildOptions {
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
-  std::string way_home = planning::ConstructionOptions{}.separate_way_home ? "separate" : "joint";
+  std::string way_home =
+      planning::ConstructionOptions{}.separate_way_home
+          ? (planning::ConstructionOptions{}.ways_home_yield ? "yield" : "separate")
+          : "joint";
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -787,9 +790,11 @@ struct BuildOptions {
     command
         .add_option("--way-home", way_home,
                     "separate: a cargo robot's way home is planned by a search of its own from "
-                    "the end of the hand-off; joint: in the search of its trip (the planner "
-                    "before 2026-12-22; docs/robot-model.md, \"The way home\")")
-        ->check(CLI::IsMember({"joint", "separate"}))
+                    "the end of the hand-off; yield: so, and ways home that pass a placement's "
+                    "cell or crane stances are planned again around it; joint: in the search of "
+                    "its trip (the planner before 2026-12-22; docs/robot-model.md, \"The way "
+                    "home\")")
+        ->check(CLI::IsMember({"joint", "separate", "yield"}))
         ->capture_default_str();
     command
         .add_option("--search-weight", search_weight,
@@ -821,7 +826,8 @@ struct BuildOptions {
     o.depot_lead = depot_lead;
     o.claim_ahead = claim_ahead;
     o.claim_spacing = claim_spacing;
-    o.separate_way_home = way_home == "separate";
+    o.separate_way_home = way_home != "joint";
+    o.ways_home_yield = way_home == "yield";
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
       o.placement_failure_rate = faults.placement_failure_rate;
@@ -1047,6 +1053,12 @@ struct PlanCommand {
           "faults: %zu boltings failed; %zu voxels carried back to a depot (after a failed bolt "
           "or a stop) and placed again\n",
           result.failed_placements, result.returned_voxels);
+    }
+    if (result.ways_home_yielded > 0 || result.yields_undone > 0) {
+      std::printf(
+          "ways home: %zu planned again to give way to a placement (%zu placements planned "
+          "without, where one could not be)\n",
+          result.ways_home_yielded, result.yields_undone);
     }
     if (result.fresh_looks > 0) {
       std::printf(

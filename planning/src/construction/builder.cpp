@@ -99,6 +99,9 @@ struct Member {
   PoseRuns<Pose>* line = nullptr;  // the plan's trajectory of this robot
   std::int64_t available = 0;      // first step it may be given a new path from
   bool parked = false;             // its last path ends parked away from its endpoint
+  /// From this step on its path is a way home, which may be planned again to give way to a
+  /// crane (ConstructionOptions::ways_home_yield); kNever if it is not.
+  std::int64_t soft_from = kNever;
   const Pose& at(std::int64_t t) const {
     return (*line)[static_cast<std::size_t>(
         std::min<std::int64_t>(t, static_cast<std::int64_t>(line->size()) - 1))];
@@ -115,11 +118,13 @@ struct Saved {
   std::size_t kept = 0;
   PoseRuns<Pose> tail;
   bool parked = false;
+  std::int64_t soft_from = kNever;
   Saved(const Member<Pose>& robot, std::int64_t from)
       : start(from),
         kept(std::min(robot.line->size(), static_cast<std::size_t>(from))),
         tail(robot.line->suffix(kept)),
-        parked(robot.parked) {}
+        parked(robot.parked),
+        soft_from(robot.soft_from) {}
 };
 
 struct Team {
@@ -197,6 +202,20 @@ class Builder {
              std::int64_t handoff_after);
   std::int64_t close_cell(VoxelId voxel);
   Leg<Cell> send_bolter(Team& team, const PlacementSite& site, std::int64_t start);
+  // A robot whose way home gives way (ConstructionOptions::ways_home_yield): released from step
+  // `from` on, planned again from there once the placement is; `before`, its path as it was.
+  struct Yielding {
+    Member<Stance>* robot;
+    std::int64_t from;
+    Saved<Stance> before;
+  };
+  std::vector<Yielding> make_way(const Team& team, VoxelId voxel, const PlacementSite& site,
+                                 std::int64_t now);
+  bool plan_ways_home_again(std::vector<Yielding>& yielding);
+  std::optional<Delivery> plan_placement(Team& team, VoxelId voxel, const PlacementSite& site,
+                                         std::int64_t now, std::int64_t handoff_after,
+                                         const Saved<Cell>& bolter_before,
+                                         const Saved<Stance>& crane_before);
   std::optional<Delivery> send_crane_and_cargo(Team& team, const PlacementSite& site,
                                                std::int64_t bolter_arrival, std::int64_t cell_ready,
                                                std::int64_t now, const Saved<Stance>& crane_before);
@@ -298,6 +317,9 @@ class Builder {
   std::vector<std::int64_t> trip_blocked_at_;
   // By robot: its last search was walled in, so its next one is checked first (see search).
   std::vector<char> walled_last_;
+  // The SOLL-E robots by id (nullptr for bolters), and the ways home planned again to give way.
+  std::vector<Member<Stance>*> solle_by_id_;
+  std::size_t ways_home_yielded_ = 0, yields_undone_ = 0;
   bool trip_blocked_away_ = false;
   // Teams keep this far (Chebyshev) from the voxels claimed and not yet placed (claim_spacing_for).
   std::int64_t claim_spacing_ = 0;
@@ -349,6 +371,7 @@ void Builder::set_up_teams() {
   teams_.resize(options_.teams);
   trip_blocked_at_.assign(options_.teams, -1);
   walled_last_.assign(3 * options_.teams, 0);
+  solle_by_id_.assign(3 * options_.teams, nullptr);
   for (std::size_t k = 0; k < options_.teams; ++k) {
     const Stance cargo_end = endpoints[2 * k], crane_end = endpoints[2 * k + 1];
     const Cell bolter_end = crane_end.a.cell;  // a base cell under the crane's endpoint
@@ -368,6 +391,8 @@ void Builder::set_up_teams() {
     team.cargo = {id, cargo_end, &plan_.robots[3 * k].stances, 0};
     team.crane = {id + 1, crane_end, &plan_.robots[3 * k + 1].stances, 0};
     team.bolter = {id + 2, bolter_end, &plan_.robots[3 * k + 2].cells, 0};
+    solle_by_id_[id] = &team.cargo;
+    solle_by_id_[id + 1] = &team.crane;
     for (const Cell& c : stance_cells(cargo_end)) soll_.reserve_endpoint(c, id);
     for (const Cell& c : stance_cells(crane_end)) soll_.reserve_endpoint(c, id + 1);
     crawl_.reserve_endpoint(bolter_end, id + 2);
@@ -615,6 +640,8 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
   result.fresh_looks = fresh_looks_;
+  result.ways_home_yielded = ways_home_yielded_;
+  result.yields_undone = yields_undone_;
   result.claim_spacing = claim_spacing_;
   result.failed_placements = result.returned_voxels = 0;
   result.build_time = 0;
@@ -898,12 +925,60 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
 bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std::int64_t now,
                     std::int64_t handoff_after) {
   Team& team = teams_[k];
-  const Cell cell = cells_[voxel];
-  const std::int64_t cell_ready = close_cell(voxel);
-  const std::int64_t bolter_start = std::max(now, team.bolter.available);
-  const Saved<Cell> bolter_before(team.bolter, bolter_start);
+  const Saved<Cell> bolter_before(team.bolter, std::max(now, team.bolter.available));
   const Saved<Stance> crane_before(team.crane, std::max(now, team.crane.available));
-  const Leg<Cell> bolter = send_bolter(team, site, bolter_start);
+  std::vector<Yielding> yielding;
+  if (options_.ways_home_yield && options_.separate_way_home)
+    yielding = make_way(team, voxel, site, now);
+  std::optional<Saved<Stance>> cargo_before;  // to undo the cargo robot's trip, if ways home yield
+  if (!yielding.empty()) cargo_before.emplace(team.cargo, now);
+  std::optional<Delivery> delivery =
+      plan_placement(team, voxel, site, now, handoff_after, bolter_before, crane_before);
+  if (!yielding.empty()) {
+    if (delivery && plan_ways_home_again(yielding)) {
+      ways_home_yielded_ += yielding.size();
+    } else {
+      if (delivery) {
+        // Back as it was, every new path released before an old one is reserved again; then
+        // the placement as it would have been planned with the ways home as they were.
+        for (const Yielding& y : yielding) soll_.release_from(y.robot->id, move_after(y.from));
+        soll_.release_from(team.cargo.id, move_after(cargo_before->start));
+        soll_.release_from(team.crane.id, move_after(crane_before.start));
+        restore<SolleSpace>(soll_, team.crane, crane_before);
+        restore<SolleSpace>(soll_, team.cargo, *cargo_before);
+        restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
+        undo_claim(cells_[voxel]);
+        ++yields_undone_;
+      }
+      for (const Yielding& y : yielding) restore<SolleSpace>(soll_, *y.robot, y.before);
+      if (delivery)
+        delivery =
+            plan_placement(team, voxel, site, now, handoff_after, bolter_before, crane_before);
+    }
+  }
+  if (!delivery) return false;
+  record_bolting(k, voxel, *delivery);
+  return true;
+}
+
+// The ways home that gave way, planned again from where they were released, around everything
+// planned since; false at the first that cannot be (those before it stay planned).
+bool Builder::plan_ways_home_again(std::vector<Yielding>& yielding) {
+  for (Yielding& y : yielding) {
+    if (!plan(solle_space_, soll_, *y.robot, y.from, {}, false)) return false;
+    y.robot->soft_from = y.from;
+  }
+  return true;
+}
+
+// Claim, bolter, crane, cargo: the paths of one placement, or nullopt with nothing changed.
+std::optional<Delivery> Builder::plan_placement(Team& team, VoxelId voxel,
+                                                const PlacementSite& site, std::int64_t now,
+                                                std::int64_t handoff_after,
+                                                const Saved<Cell>& bolter_before,
+                                                const Saved<Stance>& crane_before) {
+  const std::int64_t cell_ready = close_cell(voxel);
+  const Leg<Cell> bolter = send_bolter(team, site, bolter_before.start);
   std::optional<Delivery> delivery;
   if (bolter) {
     delivery = send_crane_and_cargo(team, site, bolter.arrival(),
@@ -911,11 +986,9 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
   }
   if (!delivery) {
     if (bolter) restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
-    undo_claim(cell);
-    return false;
+    undo_claim(cells_[voxel]);
   }
-  record_bolting(k, voxel, *delivery);
-  return true;
+  return delivery;
 }
 
 // Claim: the cell is closed to SOLL-E bodies from the first tick nobody holds it any more (so no
@@ -940,6 +1013,39 @@ Leg<Cell> Builder::send_bolter(Team& team, const PlacementSite& site, std::int64
 // the crane tries the site without that stance, a few times, and then the fallback stances (in
 // cells still to be built) the same way. A search that only ran out of expansions ends the claim.
 // On failure the crane's reservations are restored.
+// The robots of other teams whose ways home (Member::soft_from) are in the way of placing
+// `voxel` at `site` — they pass the voxel's cell after `now`, which cannot close before they have,
+// or a preferred crane stance after the crane could first be there, where it can park only once
+// they have — each with its way home from max(soft_from, now) released. A crane waiting for a
+// stance to be free for ever mostly waited for such a way home, which the robot's next trip would
+// mostly replace anyway. O(runs of those cells from then on).
+std::vector<Builder::Yielding> Builder::make_way(const Team& team, VoxelId voxel,
+                                                 const PlacementSite& site, std::int64_t now) {
+  std::vector<std::pair<RobotId, Tick>> holders;
+  soll_.holders_from(cells_[voxel], instant(now), team.crane.id, holders);
+  const std::int64_t crane_from = std::max(now, team.crane.available);
+  const Stance crane_at = team.crane.at(crane_from);
+  for (std::size_t i = 0; i < site.preferred; ++i) {
+    const Stance& s = site.crane_stances[i];
+    const Tick reach = instant(crane_from + fewest_moves(crane_at, s));
+    for (const Cell& c : stance_cells(s)) soll_.holders_from(c, reach, team.crane.id, holders);
+  }
+  std::vector<Yielding> yielding;
+  for (const auto& [id, last] : holders) {
+    Member<Stance>* robot = id < solle_by_id_.size() ? solle_by_id_[id] : nullptr;
+    if (!robot || robot == &team.cargo || robot->soft_from == kNever || stopped_[id]) continue;
+    const std::int64_t from = std::max(robot->soft_from, now);
+    if (last < move_after(from)) continue;  // held before its way home can change
+    if (std::any_of(yielding.begin(), yielding.end(),
+                    [&](const Yielding& y) { return y.robot == robot; }))
+      continue;
+    yielding.push_back({robot, from, Saved<Stance>(*robot, from)});
+    soll_.release_from(robot->id, move_after(from));
+    robot->keep_until(from);
+  }
+  return yielding;
+}
+
 std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const PlacementSite& site,
                                                       std::int64_t bolter_arrival,
                                                       std::int64_t cell_ready, std::int64_t now,
@@ -1041,6 +1147,7 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
     request.ends_at_last_goal = false;
     return noted(plan(solle_space_, soll_, team.cargo, start, request, false));
   }
+  team.cargo.soft_from = trip.arrival();
   trip.path.poses.insert(trip.path.poses.end(), home.path.poses.begin() + 1, home.path.poses.end());
   return trip;
 }
@@ -1348,12 +1455,14 @@ void Builder::undo_claim(const Cell& cell) {
 bool Builder::send_home(std::size_t k, std::int64_t now) {
   Team& team = teams_[k];
   bool moved = false;
-  if (team.cargo.parked)
-    moved |= static_cast<bool>(
-        plan(solle_space_, soll_, team.cargo, std::max(now, team.cargo.available), {}, false));
-  if (team.crane.parked)
-    moved |= static_cast<bool>(
-        plan(solle_space_, soll_, team.crane, std::max(now, team.crane.available), {}, false));
+  for (Member<Stance>* robot : {&team.cargo, &team.crane}) {
+    if (!robot->parked) continue;
+    const std::int64_t from = std::max(now, robot->available);
+    if (plan(solle_space_, soll_, *robot, from, {}, false)) {
+      robot->soft_from = from;
+      moved = true;
+    }
+  }
   if (team.bolter.parked)
     moved |= static_cast<bool>(
         plan(crawler_space_, crawl_, team.bolter, std::max(now, team.bolter.available), {}, false));
@@ -1432,6 +1541,7 @@ Leg<Pose> Builder::plan(const Space& space, ReservationTable& table, Member<Pose
   }
   reserve_path<Space>(table, leg.path.poses, start, robot.id);
   robot.parked = park;
+  robot.soft_from = kNever;
   if (park) park_at(table, robot, leg.path.poses.back(), leg.arrival());
   robot.line->append(leg.path.poses.begin() + 1, leg.path.poses.end());
   return leg;
@@ -1524,6 +1634,7 @@ void Builder::restore(ReservationTable& table, Member<Pose>& robot, const Saved<
   line.resize(saved.kept);
   line.append(saved.tail);
   robot.parked = saved.parked;
+  robot.soft_from = saved.soft_from;
   const auto last = static_cast<std::int64_t>(line.size()) - 1;
   if (last > saved.start) {
     const PoseRuns<Pose> rest = line.suffix(static_cast<std::size_t>(saved.start));

@@ -99,6 +99,14 @@ ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from
   return run;
 }
 
+void ReservationTable::holders_from(const Cell& cell, Tick from, RobotId owner,
+                                    std::vector<std::pair<RobotId, Tick>>& out) const {
+  const Timeline* line = find(cell);
+  if (!line) return;
+  for (auto it = first_ending_at_or_after(line->runs, from); it != line->runs.end(); ++it)
+    if (it->owner != owner) out.emplace_back(it->owner, it->last);
+}
+
 bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) const {
   const Timeline* line = find(cell);
   if (!line) return true;

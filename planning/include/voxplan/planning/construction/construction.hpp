@@ -78,6 +78,14 @@ struct ConstructionOptions {
   /// hand-off first. false: the way home in the one search of the trip, to the depot, the
   /// hand-off and home (the planner before 2026-12-22).
   bool separate_way_home = true;
+  /// With separate_way_home: ways home give way to placements (docs/robot-model.md, "Ways home
+  /// give way"). A voxel's cell closes, and a crane parks, only where no robot passes later, and
+  /// what passed later was mostly a way home planned after a hand-off, which the robot's next trip
+  /// would replace anyway. If true, the ways home of other teams' robots that pass a placement's
+  /// cell or its preferred crane stances (after the crane could be there) are released while the
+  /// placement is planned, then planned again around it; if one cannot be, the placement is
+  /// planned with the ways home as they were.
+  bool ways_home_yield = false;
   /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
   /// distance (the 26 cells around it for 1) of a voxel claimed (by any team, its own included)
   /// and not yet placed, and waits instead. Sites next to each other make each other's searches
@@ -137,6 +145,11 @@ struct ConstructionResult {
   /// Times every team was idle with voxels left and nothing about to change, and all looked again
   /// with larger search budgets once every robot was done (instead of stalling).
   std::size_t fresh_looks = 0;
+  /// With ConstructionOptions::ways_home_yield: ways home planned again to give way to a
+  /// placement, and placements planned with the ways home as they were because one of those
+  /// could not be planned again.
+  std::size_t ways_home_yielded = 0;
+  std::size_t yields_undone = 0;
   /// The claim spacing the build used (claim_spacing_for).
   std::int64_t claim_spacing = 0;
   /// With faults: boltings that failed (`fail` events), and voxels carried back to a depot

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "voxplan/geometry/lattice.hpp"
@@ -61,6 +62,11 @@ class ReservationTable {
   /// The first tick from which an owner other than `owner` holds `cell` for ever: its endpoint
   /// (from the beginning of time), a permanent reservation's start, or kForever. O(1).
   Tick held_for_ever_from(const geometry::Cell& cell, RobotId owner) const;
+  /// Appends to `out`, for each run of `cell` held by an owner other than `owner` that ends at or
+  /// after `from`, the run's owner and last tick (an owner may appear more than once). Permanent
+  /// reservations and endpoints are not runs and are not listed. O(log k + the runs listed).
+  void holders_from(const geometry::Cell& cell, Tick from, RobotId owner,
+                    std::vector<std::pair<RobotId, Tick>>& out) const;
   /// Withdraws `owner`'s permanent reservation of `cell` (a claim given up). O(1).
   void cancel_permanent(const geometry::Cell& cell, RobotId owner);
   /// The first tick from which no one at all holds `cell`: one past its last reservation, 0 if it
