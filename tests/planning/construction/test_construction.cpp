@@ -544,37 +544,53 @@ TEST(Construction, ClaimSpacingKeepsNeighbouringVoxelsOutOfHandTogether) {
   }
 }
 
-// Both ways of planning a cargo robot's way home (ConstructionOptions::separate_way_home; the other
-// tests build with the default, apart): plans pass the verifier, which also checks every robot
-// ends at its endpoint, on a block in both orders with one and four depots and on random targets.
-TEST(Construction, BothWaysHomeBuildValidPlans) {
+// The three ways of planning a cargo robot's way home (ConstructionOptions::separate_way_home and
+// ways_home_yield; the other tests build with the default, apart): plans pass the verifier, which
+// also checks every robot ends at its endpoint, on a block in both orders with one and four depots
+// and on random targets; ways home that give way do give way.
+TEST(Construction, EveryWayHomeBuildsValidPlans) {
   const Scenario block = scenario_of("block", testing::box(0, 0, 1, 6, 6, 3));
   std::mt19937_64 rng(20261223);
   std::vector<Scenario> randoms;
   for (int k = 0; k < 6; ++k)
     randoms.push_back(scenario_of("random" + std::to_string(k),
                                   testing::random_grounded_cells(rng, 20 + rng() % 30, 4)));
-  for (const bool apart : {false, true}) {
-    const std::string way = apart ? "apart" : "joint";
+  struct Way {
+    std::string name;
+    bool apart, yield;
+  };
+  for (const Way& way :
+       {Way{"joint", false, false}, Way{"apart", true, false}, Way{"yielding", true, true}}) {
+    std::size_t yielded = 0;
     for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
       for (const std::size_t depots : {1u, 4u}) {
         ConstructionOptions options;
         options.teams = 6;
         options.order = order;
-        options.separate_way_home = apart;
+        options.separate_way_home = way.apart;
+        options.ways_home_yield = way.yield;
         const Scenario site = depots == 1 ? block : with_default_depots(block, depots);
-        expect_valid(
-            site, plan_construction(site, options),
-            way + ", " + std::string(to_string(order)) + ", " + std::to_string(depots) + " depots");
+        const ConstructionResult r = plan_construction(site, options);
+        expect_valid(site, r,
+                     way.name + ", " + std::string(to_string(order)) + ", " +
+                         std::to_string(depots) + " depots");
+        yielded += r.ways_home_yielded;
       }
     }
     for (std::size_t k = 0; k < randoms.size(); ++k) {
       ConstructionOptions options;
       options.teams = 2 + k % 5;
       options.seed = k;
-      options.separate_way_home = apart;
-      expect_valid(randoms[k], plan_construction(randoms[k], options),
-                   randoms[k].name + ", " + way);
+      options.separate_way_home = way.apart;
+      options.ways_home_yield = way.yield;
+      const ConstructionResult r = plan_construction(randoms[k], options);
+      expect_valid(randoms[k], r, randoms[k].name + ", " + way.name);
+      yielded += r.ways_home_yielded;
+    }
+    if (way.yield) {
+      EXPECT_GT(yielded, 0u);
+    } else {
+      EXPECT_EQ(yielded, 0u) << way.name;
     }
   }
 }

@@ -23,8 +23,10 @@ Scenario paper_block() {
 }
 
 ConstructionResult build(const Scenario& s, std::size_t teams, double rate, std::uint64_t seed,
-                         OrderKind order = OrderKind::paper, std::vector<RobotStop> stops = {}) {
+                         OrderKind order = OrderKind::paper, std::vector<RobotStop> stops = {},
+                         bool ways_home_yield = false) {
   ConstructionOptions options;
+  options.ways_home_yield = ways_home_yield;
   options.teams = teams;
   options.placement_failure_rate = rate;
   options.seed = seed;
@@ -217,6 +219,23 @@ TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) 
     }
     const RobotTrajectory& stopped = r.plan.robots[stop.robot];
     EXPECT_EQ(stopped.steps(), static_cast<std::size_t>(r.plan.makespan) + 1);
+  }
+}
+
+// The same with ways home that give way (ConstructionOptions::ways_home_yield): a stopped robot
+// is never moved to make way (the verifier checks it holds its pose), and the builds are valid.
+TEST(Faults, WaysHomeGiveWayAroundAStoppedRobotAndFailedBolts) {
+  const Scenario s = paper_block();
+  const ConstructionResult free_run = build(s, 4, 0.05, 1, OrderKind::paper, {}, true);
+  testing::expect_valid_build(s, free_run, "yielding, no stop");
+  EXPECT_GT(free_run.ways_home_yielded, 0u);
+  for (RobotStop stop : {RobotStop{0, 200}, RobotStop{3, 350}, RobotStop{6, 500}}) {
+    stop.t = off_the_target(s, free_run.plan, stop.robot, stop.t);
+    const std::string what =
+        "yielding, robot " + std::to_string(stop.robot) + " stops at " + std::to_string(stop.t);
+    const ConstructionResult r = build(s, 4, 0.05, 1, OrderKind::paper, {stop}, true);
+    testing::expect_valid_build(s, r, what);
+    ASSERT_EQ(r.stops.size(), 1u) << what;
   }
 }
 
