@@ -38,6 +38,11 @@ constexpr std::size_t kCheckVisitsPerExpansion = 4;
 /// Crane stances of each group (preferred, fallback) a placement tries before the claim is undone
 /// (see Builder::send_crane_and_cargo).
 constexpr int kCraneAttempts = 3;
+/// The heuristic weight of a way home planned again to give way to a placement
+/// (ConstructionOptions::ways_home_yield): optimal ones, planned again around a site on the open
+/// base of the 10^5-voxel block, slowed its planning several times over (docs/results.md, "Ways
+/// home give way").
+constexpr double kYieldedHomeWeight = 2.0;
 /// Claims a free team tries and sees undone before it waits for a change (see claim_first_ready).
 constexpr int kClaimAttempts = 3;
 /// How many times the usual expansions a search may take when every team has looked again after
@@ -320,6 +325,7 @@ class Builder {
   // The SOLL-E robots by id (nullptr for bolters), and the ways home planned again to give way.
   std::vector<Member<Stance>*> solle_by_id_;
   std::size_t ways_home_yielded_ = 0, yields_undone_ = 0;
+  double home_weight_ = 1;  // a heuristic weight for ways home (plan_ways_home_again)
   bool trip_blocked_away_ = false;
   // Teams keep this far (Chebyshev) from the voxels claimed and not yet placed (claim_spacing_for).
   std::int64_t claim_spacing_ = 0;
@@ -963,12 +969,20 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
 
 // The ways home that gave way, planned again from where they were released, around everything
 // planned since; false at the first that cannot be (those before it stay planned).
+// They are searched by weighted A* (kYieldedHomeWeight): when they were planned first they were
+// the shortest, and the robot's next trip mostly replaces them.
 bool Builder::plan_ways_home_again(std::vector<Yielding>& yielding) {
+  home_weight_ = kYieldedHomeWeight;
+  bool all = true;
   for (Yielding& y : yielding) {
-    if (!plan(solle_space_, soll_, *y.robot, y.from, {}, false)) return false;
+    if (!plan(solle_space_, soll_, *y.robot, y.from, {}, false)) {
+      all = false;
+      break;
+    }
     y.robot->soft_from = y.from;
   }
-  return true;
+  home_weight_ = 1;
+  return all;
 }
 
 // Claim, bolter, crane, cargo: the paths of one placement, or nullopt with nothing changed.
@@ -1566,6 +1580,7 @@ Leg<Pose> Builder::search(const Space& space, const ReservationTable& table,
   ++searches_;
   SearchLimits limits = request.goals.empty() ? options_.limits : options_.trip_limits;
   limits.max_expansions *= budget_scale_;
+  if (home_weight_ > 1) limits.heuristic_weight = std::max(limits.heuristic_weight, home_weight_);
   SearchLimits quick = limits;
   quick.max_expansions = std::min(quick.max_expansions, kQuickSearch);
   const LandmarkDistances<Space>* landmark = nullptr;
