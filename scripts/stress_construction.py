@@ -13,6 +13,7 @@ with `voxplan plan` and checked with `voxplan verify-plan` (exit 1 if one fails 
   scripts/stress_construction.py [--voxplan build/apps/voxplan] [--heightmaps 40]
       [--growths 30] [--teams 10] [--verify-teams 4] [--seed 2026] [--jobs 2]
       [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S] [--claim-spacing R]
+      [--way-home separate|joint|yield]
 """
 import csv
 import argparse
@@ -41,6 +42,7 @@ def main():
     parser.add_argument("--depot-lead", type=int, help="passed to voxplan (default: voxplan's)")
     parser.add_argument("--claim-ahead", type=int, help="passed to voxplan (default: voxplan's)")
     parser.add_argument("--claim-spacing", type=int, help="passed to voxplan (default: voxplan's)")
+    parser.add_argument("--way-home", help="passed to voxplan (default: voxplan's)")
     args = parser.parse_args()
     tuning = []
     if args.depot_lead is not None:
@@ -49,6 +51,8 @@ def main():
         tuning += ["--claim-ahead", str(args.claim_ahead)]
     if args.claim_spacing is not None:
         tuning += ["--claim-spacing", str(args.claim_spacing)]
+    if args.way_home is not None:
+        tuning += ["--way-home", args.way_home]
     depot_counts = args.depots.split(",")
 
     rng = random.Random(args.seed)
