@@ -158,7 +158,7 @@ def test_the_claim_spacing_is_the_clis(tmp_path):
 def test_the_way_home_is_the_clis(tmp_path):
     scenario = open(example("block_6x6x6.json")).read()
     plans = {}
-    for way in ("joint", "separate"):
+    for way in ("joint", "separate", "yield"):
         out = tmp_path / f"plan_{way}.json"
         cli("plan", example("block_6x6x6.json"), "--teams", "4", "--way-home", way,
             "--no-baseline", "--quiet", "--plan", str(out))
@@ -166,8 +166,8 @@ def test_the_way_home_is_the_clis(tmp_path):
                                        way_home=way).to_json()
         assert plans[way] == out.read_text()
         assert voxplan.verify_plan(scenario, plans[way]) == (True, "valid")
-    # The two ways plan differently here, so the equalities above say the option is passed on.
-    assert plans["joint"] != plans["separate"]
+    # The ways plan differently here, so the equalities above say the option is passed on.
+    assert plans["joint"] != plans["separate"] != plans["yield"] != plans["joint"]
     assert voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1).to_json() == \
         plans["separate"]  # the default
     with pytest.raises(ValueError, match="way_home"):
