@@ -105,7 +105,7 @@ struct Member {
   std::int64_t available = 0;      // first step it may be given a new path from
   bool parked = false;             // its last path ends parked away from its endpoint
   /// From this step on its path is a way home, which may be planned again to give way to a
-  /// crane (ConstructionOptions::ways_home_yield); kNever if it is not.
+  /// placement (ConstructionOptions::ways_home_yield); kNever if it is not.
   std::int64_t soft_from = kNever;
   const Pose& at(std::int64_t t) const {
     return (*line)[static_cast<std::size_t>(
@@ -953,7 +953,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
         restore<SolleSpace>(soll_, team.crane, crane_before);
         restore<SolleSpace>(soll_, team.cargo, *cargo_before);
         restore<CrawlerSpace>(crawl_, team.bolter, bolter_before);
-        undo_claim(cells_[voxel]);
+        soll_.cancel_permanent(cells_[voxel], kStructureOwner);  // planned again below
         ++yields_undone_;
       }
       for (const Yielding& y : yielding) restore<SolleSpace>(soll_, *y.robot, y.before);
@@ -965,6 +965,39 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
   if (!delivery) return false;
   record_bolting(k, voxel, *delivery);
   return true;
+}
+
+// The robots of other teams whose ways home (Member::soft_from) are in the way of placing
+// `voxel` at `site` — they pass the voxel's cell after `now`, which cannot close before they have,
+// or a preferred crane stance after the crane could first be there, where it can park only once
+// they have — each with its way home from max(soft_from, now) released. A crane waiting for a
+// stance to be free for ever mostly waited for such a way home, which the robot's next trip would
+// mostly replace anyway. O(runs of those cells from then on).
+std::vector<Builder::Yielding> Builder::make_way(const Team& team, VoxelId voxel,
+                                                 const PlacementSite& site, std::int64_t now) {
+  std::vector<std::pair<RobotId, Tick>> holders;
+  soll_.holders_from(cells_[voxel], instant(now), team.crane.id, holders);
+  const std::int64_t crane_from = std::max(now, team.crane.available);
+  const Stance crane_at = team.crane.at(crane_from);
+  for (std::size_t i = 0; i < site.preferred; ++i) {
+    const Stance& s = site.crane_stances[i];
+    const Tick reach = instant(crane_from + fewest_moves(crane_at, s));
+    for (const Cell& c : stance_cells(s)) soll_.holders_from(c, reach, team.crane.id, holders);
+  }
+  std::vector<Yielding> yielding;
+  for (const auto& [id, last] : holders) {
+    Member<Stance>* robot = id < solle_by_id_.size() ? solle_by_id_[id] : nullptr;
+    if (!robot || robot == &team.cargo || robot->soft_from == kNever || stopped_[id]) continue;
+    const std::int64_t from = std::max(robot->soft_from, now);
+    if (last < move_after(from)) continue;  // held before its way home can change
+    if (std::any_of(yielding.begin(), yielding.end(),
+                    [&](const Yielding& y) { return y.robot == robot; }))
+      continue;
+    yielding.push_back({robot, from, Saved<Stance>(*robot, from)});
+    soll_.release_from(robot->id, move_after(from));
+    robot->keep_until(from);
+  }
+  return yielding;
 }
 
 // The ways home that gave way, planned again from where they were released, around everything
@@ -1027,39 +1060,6 @@ Leg<Cell> Builder::send_bolter(Team& team, const PlacementSite& site, std::int64
 // the crane tries the site without that stance, a few times, and then the fallback stances (in
 // cells still to be built) the same way. A search that only ran out of expansions ends the claim.
 // On failure the crane's reservations are restored.
-// The robots of other teams whose ways home (Member::soft_from) are in the way of placing
-// `voxel` at `site` — they pass the voxel's cell after `now`, which cannot close before they have,
-// or a preferred crane stance after the crane could first be there, where it can park only once
-// they have — each with its way home from max(soft_from, now) released. A crane waiting for a
-// stance to be free for ever mostly waited for such a way home, which the robot's next trip would
-// mostly replace anyway. O(runs of those cells from then on).
-std::vector<Builder::Yielding> Builder::make_way(const Team& team, VoxelId voxel,
-                                                 const PlacementSite& site, std::int64_t now) {
-  std::vector<std::pair<RobotId, Tick>> holders;
-  soll_.holders_from(cells_[voxel], instant(now), team.crane.id, holders);
-  const std::int64_t crane_from = std::max(now, team.crane.available);
-  const Stance crane_at = team.crane.at(crane_from);
-  for (std::size_t i = 0; i < site.preferred; ++i) {
-    const Stance& s = site.crane_stances[i];
-    const Tick reach = instant(crane_from + fewest_moves(crane_at, s));
-    for (const Cell& c : stance_cells(s)) soll_.holders_from(c, reach, team.crane.id, holders);
-  }
-  std::vector<Yielding> yielding;
-  for (const auto& [id, last] : holders) {
-    Member<Stance>* robot = id < solle_by_id_.size() ? solle_by_id_[id] : nullptr;
-    if (!robot || robot == &team.cargo || robot->soft_from == kNever || stopped_[id]) continue;
-    const std::int64_t from = std::max(robot->soft_from, now);
-    if (last < move_after(from)) continue;  // held before its way home can change
-    if (std::any_of(yielding.begin(), yielding.end(),
-                    [&](const Yielding& y) { return y.robot == robot; }))
-      continue;
-    yielding.push_back({robot, from, Saved<Stance>(*robot, from)});
-    soll_.release_from(robot->id, move_after(from));
-    robot->keep_until(from);
-  }
-  return yielding;
-}
-
 std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const PlacementSite& site,
                                                       std::int64_t bolter_arrival,
                                                       std::int64_t cell_ready, std::int64_t now,
