@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "voxplan/planning/search/reservation_table.hpp"
 
@@ -25,6 +27,31 @@ TEST(ReservationTable, OwnersPermanentReservationsAndRelease) {
   EXPECT_FALSE(t.reserve({3, 3, 1}, 12, 2));
   t.release_from(1, 0);
   EXPECT_TRUE(t.is_free({0, 0, 1}, 4, 2));
+}
+
+// holders_from lists the runs of other owners that end at or after the tick asked, each with its
+// owner and last tick; permanent reservations and endpoints are not runs.
+TEST(ReservationTable, HoldersFromListsTheRunsOfOthersFromATickOn) {
+  ReservationTable t;
+  const geometry::Cell c{0, 0, 1};
+  for (const Tick tick : {2, 3, 4}) EXPECT_TRUE(t.reserve(c, tick, 1));
+  for (const Tick tick : {7, 8}) EXPECT_TRUE(t.reserve(c, tick, 2));
+  EXPECT_TRUE(t.reserve(c, 12, 1));
+  EXPECT_TRUE(t.reserve_from(c, 20, kStructureOwner));
+  using Holders = std::vector<std::pair<RobotId, Tick>>;
+  Holders all;
+  t.holders_from(c, 0, 9, all);
+  EXPECT_EQ(all, (Holders{{1, 4}, {2, 8}, {1, 12}}));
+  Holders late;
+  t.holders_from(c, 8, 9, late);  // the run 7..8 ends at 8: listed
+  EXPECT_EQ(late, (Holders{{2, 8}, {1, 12}}));
+  Holders others;
+  t.holders_from(c, 0, 1, others);  // owner 1's own runs are not listed
+  EXPECT_EQ(others, (Holders{{2, 8}}));
+  Holders none;
+  t.holders_from(c, 13, 9, none);
+  t.holders_from({5, 5, 1}, 0, 9, none);  // a cell never reserved
+  EXPECT_TRUE(none.empty());
 }
 
 // The table keeps runs of ticks; a plain map of (cell, tick) -> owner, with permanent reservations
