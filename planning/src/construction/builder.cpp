@@ -40,8 +40,8 @@ constexpr std::size_t kCheckVisitsPerExpansion = 4;
 constexpr int kCraneAttempts = 3;
 /// The heuristic weight of a way home planned again to give way to a placement
 /// (ConstructionOptions::ways_home_yield): optimal ones, planned again around a site on the open
-/// base of the 10^5-voxel block, slowed its planning several times over (docs/results.md, "Ways
-/// home give way").
+/// base of the 10^5-voxel block, slowed its planning several times over (docs/results.md, "What
+/// cranes wait for, and ways home that give way").
 constexpr double kYieldedHomeWeight = 2.0;
 /// Claims a free team tries and sees undone before it waits for a change (see claim_first_ready).
 constexpr int kClaimAttempts = 3;
