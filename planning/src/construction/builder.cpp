@@ -927,7 +927,10 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
 // --- One placement ------------------------------------------------------------------------
 
 // Claim, bolter, crane, cargo, bolting — or, if a robot cannot be served for now, the claim is
-// given up and every reservation it made is undone.
+// given up and every reservation it made is undone. With ways home that give way
+// (ConstructionOptions::ways_home_yield), those in the placement's way are released first
+// (make_way) and planned again once it is; if one cannot be, all goes back and the placement is
+// planned with them as they were.
 bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std::int64_t now,
                     std::int64_t handoff_after) {
   Team& team = teams_[k];
