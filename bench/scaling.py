@@ -217,7 +217,11 @@ def plot(rows, path):
             series.setdefault((r["kind"], int(r["teams"]), int(r["depots"]),
                                int(r.get("claim_spacing") or 0)), []).append(
                 (int(r["voxels"]), float(r["cpu_seconds"])))
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = plt.subplots(figsize=(9.5, 4.8))
+    # A colour per team and depot count, the same for the block and the bunny (line style tells
+    # them apart), so a dozen series stay readable.
+    settings = sorted({(teams, depots) for _, teams, depots, _ in series})
+    colours = plt.get_cmap("tab10")
     for (kind, teams, depots, spacing), points in sorted(series.items()):
         points.sort()
         label = f"{kind}, {teams} teams, {depots} depot{'s' if depots > 1 else ''}"
@@ -226,11 +230,12 @@ def plot(rows, path):
         if len(points) >= 2:
             label += f" (n^{exponent(points):.2f})"
         ax.loglog([v for v, _ in points], [s for _, s in points],
-                  "o-" if kind == "block" else "s--", label=label, markersize=4)
+                  "o-" if kind == "block" else "s--", label=label, markersize=4,
+                  color=colours(settings.index((teams, depots)) % 10))
     ax.set_xlabel("voxels")
     ax.set_ylabel("planning CPU seconds")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
