@@ -971,22 +971,26 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
 }
 
 // The robots of other teams whose ways home (Member::soft_from) are in the way of placing
-// `voxel` at `site` — they pass the voxel's cell after `now`, which cannot close before they have,
-// or a preferred crane stance after the crane could first be there, where it can park only once
-// they have — each with its way home from max(soft_from, now) released. A crane waiting for a
+// `voxel` at `site` — they pass a preferred crane stance after the crane could first be there,
+// where it can park only once they have, or the voxel's cell after the crane could first be at
+// any of them, which cannot close before they have (a robot through the cell before that delays
+// nothing) — each with its way home from max(soft_from, now) released. A crane waiting for a
 // stance to be free for ever mostly waited for such a way home, which the robot's next trip would
 // mostly replace anyway. O(runs of those cells from then on).
 std::vector<Builder::Yielding> Builder::make_way(const Team& team, VoxelId voxel,
                                                  const PlacementSite& site, std::int64_t now) {
   std::vector<std::pair<RobotId, Tick>> holders;
-  soll_.holders_from(cells_[voxel], instant(now), team.crane.id, holders);
   const std::int64_t crane_from = std::max(now, team.crane.available);
   const Stance crane_at = team.crane.at(crane_from);
+  Tick first_reach = kForever;  // the earliest the crane could be at any preferred stance
   for (std::size_t i = 0; i < site.preferred; ++i) {
     const Stance& s = site.crane_stances[i];
     const Tick reach = instant(crane_from + fewest_moves(crane_at, s));
+    first_reach = std::min(first_reach, reach);
     for (const Cell& c : stance_cells(s)) soll_.holders_from(c, reach, team.crane.id, holders);
   }
+  soll_.holders_from(cells_[voxel], first_reach == kForever ? instant(now) : first_reach,
+                     team.crane.id, holders);
   std::vector<Yielding> yielding;
   for (const auto& [id, last] : holders) {
     Member<Stance>* robot = id < solle_by_id_.size() ? solle_by_id_[id] : nullptr;
