@@ -716,10 +716,7 @@ struct BuildOptions {
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
-  std::string way_home =
-      planning::ConstructionOptions{}.separate_way_home
-          ? (planning::ConstructionOptions{}.ways_home_yield ? "yield" : "separate")
-          : "joint";
+  std::string way_home{to_string(planning::ConstructionOptions{}.way_home)};
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -794,7 +791,7 @@ struct BuildOptions {
                     "cell or crane stances are planned again around it; joint: in the search of "
                     "its trip (the planner before 2026-12-22; docs/robot-model.md, \"The way "
                     "home\")")
-        ->check(CLI::IsMember({"joint", "separate", "yield"}))
+        ->check(CLI::IsMember(names_of(planning::kWayHomes)))
         ->capture_default_str();
     command
         .add_option("--search-weight", search_weight,
@@ -826,8 +823,7 @@ struct BuildOptions {
     o.depot_lead = depot_lead;
     o.claim_ahead = claim_ahead;
     o.claim_spacing = claim_spacing;
-    o.separate_way_home = way_home != "joint";
-    o.ways_home_yield = way_home == "yield";
+    o.way_home = *planning::way_home_named(way_home);
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
       o.placement_failure_rate = faults.placement_failure_rate;

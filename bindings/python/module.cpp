@@ -343,9 +343,7 @@ struct PlanResult {
 };
 
 const std::int64_t kDefaultDepotLead = planning::ConstructionOptions{}.depot_lead;
-const char* const kDefaultWayHome = !planning::ConstructionOptions{}.separate_way_home ? "joint"
-                                    : planning::ConstructionOptions{}.ways_home_yield  ? "yield"
-                                                                                       : "separate";
+const std::string kDefaultWayHome{to_string(planning::ConstructionOptions{}.way_home)};
 
 PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
                          std::uint64_t seed, std::size_t depots, bool all_teams,
@@ -353,10 +351,9 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
                          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
                          py::object progress) {
   planning::ConstructionOptions options;
-  if (way_home != "joint" && way_home != "separate" && way_home != "yield")
-    throw py::value_error("way_home must be \"joint\", \"separate\" or \"yield\"");
-  options.separate_way_home = way_home != "joint";
-  options.ways_home_yield = way_home == "yield";
+  const auto way = planning::way_home_named(way_home);
+  if (!way) throw py::value_error("way_home must be \"joint\", \"separate\" or \"yield\"");
+  options.way_home = *way;
   options.teams = teams;
   options.seed = seed;
   for (const auto& [name, steps] :

@@ -39,7 +39,7 @@ constexpr std::size_t kCheckVisitsPerExpansion = 4;
 /// (see Builder::send_crane_and_cargo).
 constexpr int kCraneAttempts = 3;
 /// The heuristic weight of a way home planned again to give way to a placement
-/// (ConstructionOptions::ways_home_yield): optimal ones, planned again around a site on the open
+/// (WayHome::yield): optimal ones, planned again around a site on the open
 /// base of the 10^5-voxel block, slowed its planning several times over (docs/results.md, "What
 /// cranes wait for, and ways home that give way").
 constexpr double kYieldedHomeWeight = 2.0;
@@ -105,7 +105,7 @@ struct Member {
   std::int64_t available = 0;      // first step it may be given a new path from
   bool parked = false;             // its last path ends parked away from its endpoint
   /// From this step on its path is a way home, which may be planned again to give way to a
-  /// placement (ConstructionOptions::ways_home_yield); kNever if it is not.
+  /// placement (WayHome::yield); kNever if it is not.
   std::int64_t soft_from = kNever;
   const Pose& at(std::int64_t t) const {
     return (*line)[static_cast<std::size_t>(
@@ -207,7 +207,7 @@ class Builder {
              std::int64_t handoff_after);
   std::int64_t close_cell(VoxelId voxel);
   Leg<Cell> send_bolter(Team& team, const PlacementSite& site, std::int64_t start);
-  // A robot whose way home gives way (ConstructionOptions::ways_home_yield): released from step
+  // A robot whose way home gives way (WayHome::yield): released from step
   // `from` on, planned again from there once the placement is; `before`, its path as it was.
   struct Yielding {
     Member<Stance>* robot;
@@ -928,7 +928,7 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
 
 // Claim, bolter, crane, cargo, bolting — or, if a robot cannot be served for now, the claim is
 // given up and every reservation it made is undone. With ways home that give way
-// (ConstructionOptions::ways_home_yield), those in the placement's way are released first
+// (WayHome::yield), those in the placement's way are released first
 // (make_way) and planned again once it is; if one cannot be, all goes back and the placement is
 // planned with them as they were.
 bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std::int64_t now,
@@ -937,8 +937,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
   const Saved<Cell> bolter_before(team.bolter, std::max(now, team.bolter.available));
   const Saved<Stance> crane_before(team.crane, std::max(now, team.crane.available));
   std::vector<Yielding> yielding;
-  if (options_.ways_home_yield && options_.separate_way_home)
-    yielding = make_way(team, voxel, site, now);
+  if (options_.way_home == WayHome::yield) yielding = make_way(team, voxel, site, now);
   std::optional<Saved<Stance>> cargo_before;  // to undo the cargo robot's trip, if ways home yield
   if (!yielding.empty()) cargo_before.emplace(team.cargo, now);
   std::optional<Delivery> delivery =
@@ -1148,7 +1147,7 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
       std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
   MultiLabelRequest<Stance> request;
   request.goals = {{loading, time.load}, {std::move(open_handoffs), time.handoff, ready}};
-  if (!options_.separate_way_home)
+  if (options_.way_home == WayHome::joint)
     return plan(solle_space_, soll_, team.cargo, start, request, false);
   const bool away = !(team.cargo.at(start) == team.cargo.endpoint);
   auto noted = [&](Leg<Stance> leg) {

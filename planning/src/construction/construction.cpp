@@ -1,13 +1,26 @@
 #include "voxplan/planning/construction/construction.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
+#include "../detail/names.hpp"
 #include "builder.hpp"
 
 namespace voxplan::planning {
+
+namespace {
+constexpr std::array<std::pair<WayHome, std::string_view>, 3> kWayHomeNames{
+    {{WayHome::joint, "joint"}, {WayHome::separate, "separate"}, {WayHome::yield, "yield"}}};
+}  // namespace
+
+std::string_view to_string(WayHome way) { return detail::name_in(kWayHomeNames, way); }
+std::optional<WayHome> way_home_named(std::string_view name) {
+  return detail::value_in(kWayHomeNames, name);
+}
 
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options) {
   if (options.teams == 0) throw std::invalid_argument("a build needs at least one team");

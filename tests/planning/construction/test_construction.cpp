@@ -544,8 +544,8 @@ TEST(Construction, ClaimSpacingKeepsNeighbouringVoxelsOutOfHandTogether) {
   }
 }
 
-// The three ways of planning a cargo robot's way home (ConstructionOptions::separate_way_home and
-// ways_home_yield; the other tests build with the default, apart): plans pass the verifier, which
+// The three ways of planning a cargo robot's way home (WayHome; the other tests build with the
+// default, separate): plans pass the verifier, which
 // also checks every robot ends at its endpoint, on a block in both orders with one and four depots
 // and on random targets; ways home that give way do give way.
 TEST(Construction, EveryWayHomeBuildsValidPlans) {
@@ -555,25 +555,20 @@ TEST(Construction, EveryWayHomeBuildsValidPlans) {
   for (int k = 0; k < 6; ++k)
     randoms.push_back(scenario_of("random" + std::to_string(k),
                                   testing::random_grounded_cells(rng, 20 + rng() % 30, 4)));
-  struct Way {
-    std::string name;
-    bool apart, yield;
-  };
-  for (const Way& way :
-       {Way{"joint", false, false}, Way{"apart", true, false}, Way{"yielding", true, true}}) {
+  for (const WayHome way : kWayHomes) {
+    const std::string name(to_string(way));
     std::size_t yielded = 0;
     for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
       for (const std::size_t depots : {1u, 4u}) {
         ConstructionOptions options;
         options.teams = 6;
         options.order = order;
-        options.separate_way_home = way.apart;
-        options.ways_home_yield = way.yield;
+        options.way_home = way;
         const Scenario site = depots == 1 ? block : with_default_depots(block, depots);
         const ConstructionResult r = plan_construction(site, options);
         expect_valid(site, r,
-                     way.name + ", " + std::string(to_string(order)) + ", " +
-                         std::to_string(depots) + " depots");
+                     name + ", " + std::string(to_string(order)) + ", " + std::to_string(depots) +
+                         " depots");
         yielded += r.ways_home_yielded;
       }
     }
@@ -581,16 +576,15 @@ TEST(Construction, EveryWayHomeBuildsValidPlans) {
       ConstructionOptions options;
       options.teams = 2 + k % 5;
       options.seed = k;
-      options.separate_way_home = way.apart;
-      options.ways_home_yield = way.yield;
+      options.way_home = way;
       const ConstructionResult r = plan_construction(randoms[k], options);
-      expect_valid(randoms[k], r, randoms[k].name + ", " + way.name);
+      expect_valid(randoms[k], r, randoms[k].name + ", " + name);
       yielded += r.ways_home_yielded;
     }
-    if (way.yield) {
+    if (way == WayHome::yield) {
       EXPECT_GT(yielded, 0u);
     } else {
-      EXPECT_EQ(yielded, 0u) << way.name;
+      EXPECT_EQ(yielded, 0u) << name;
     }
   }
 }

@@ -24,9 +24,9 @@ Scenario paper_block() {
 
 ConstructionResult build(const Scenario& s, std::size_t teams, double rate, std::uint64_t seed,
                          OrderKind order = OrderKind::paper, std::vector<RobotStop> stops = {},
-                         bool ways_home_yield = false) {
+                         WayHome way_home = ConstructionOptions{}.way_home) {
   ConstructionOptions options;
-  options.ways_home_yield = ways_home_yield;
+  options.way_home = way_home;
   options.teams = teams;
   options.placement_failure_rate = rate;
   options.seed = seed;
@@ -222,18 +222,18 @@ TEST(Faults, ThePapersBlockBuildsWithAStoppedRobotAndFivePercentOfBoltsFailing) 
   }
 }
 
-// The same with ways home that give way (ConstructionOptions::ways_home_yield): a stopped robot
+// The same with ways home that give way (WayHome::yield): a stopped robot
 // is never moved to make way (the verifier checks it holds its pose), and the builds are valid.
 TEST(Faults, WaysHomeGiveWayAroundAStoppedRobotAndFailedBolts) {
   const Scenario s = paper_block();
-  const ConstructionResult free_run = build(s, 4, 0.05, 1, OrderKind::paper, {}, true);
+  const ConstructionResult free_run = build(s, 4, 0.05, 1, OrderKind::paper, {}, WayHome::yield);
   testing::expect_valid_build(s, free_run, "yielding, no stop");
   EXPECT_GT(free_run.ways_home_yielded, 0u);
   for (RobotStop stop : {RobotStop{0, 200}, RobotStop{3, 350}, RobotStop{6, 500}}) {
     stop.t = off_the_target(s, free_run.plan, stop.robot, stop.t);
     const std::string what =
         "yielding, robot " + std::to_string(stop.robot) + " stops at " + std::to_string(stop.t);
-    const ConstructionResult r = build(s, 4, 0.05, 1, OrderKind::paper, {stop}, true);
+    const ConstructionResult r = build(s, 4, 0.05, 1, OrderKind::paper, {stop}, WayHome::yield);
     testing::expect_valid_build(s, r, what);
     ASSERT_EQ(r.stops.size(), 1u) << what;
   }

@@ -3,10 +3,12 @@
 // order) or the lexicographic (z, y, x) order, with every path planned by Multi-Label A*.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "voxplan/error.hpp"
@@ -50,6 +52,33 @@ inline constexpr std::int64_t kMaxClaimSpacing = 64;
 /// (measured: docs/results.md, "Claim spacing").
 inline constexpr std::size_t kSpacedTeams = 64;
 
+/// How a cargo robot's way home is planned (docs/robot-model.md, "The way home" and "Ways home
+/// give way").
+enum class WayHome : std::uint8_t {
+  /// In the one search of the trip, to the depot, the hand-off and home (the planner before
+  /// 2026-12-22).
+  joint,
+  /// The trip's search ends where the hand-off does, and a search of its own plans the way home
+  /// from there (the one search again if that finds none): a wait on the way home no longer makes
+  /// the trip's search look at every equally short way to the depot and the hand-off first.
+  separate,
+  /// As separate, and ways home give way to placements. A voxel's cell closes, and a crane parks,
+  /// only where no robot passes later, and what passed later was mostly a way home planned after a
+  /// hand-off, which the robot's next trip would replace anyway. The ways home of other teams'
+  /// robots that pass a placement's preferred crane stances (after the crane could be there) or
+  /// its cell (after the crane could be at one) are released while the placement is planned, then
+  /// planned again around it; if one cannot be, the placement is planned with them as they were.
+  yield
+};
+
+inline constexpr std::array kWayHomes{WayHome::joint, WayHome::separate, WayHome::yield};
+
+/// "joint", "separate" or "yield".
+std::string_view to_string(WayHome way);
+
+/// The way named `name`, or nullopt.
+std::optional<WayHome> way_home_named(std::string_view name);
+
 /// Options of `plan_construction`.
 struct ConstructionOptions {
   std::size_t teams = 1;
@@ -71,21 +100,8 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
-  /// How a cargo robot's way home is planned (docs/robot-model.md, "The way home"). true (the
-  /// default): the trip's search ends where the hand-off does, and a search of its own plans the
-  /// way home from there (the one search again if that finds none). A wait on the way home then
-  /// no longer makes the trip's search look at every equally short way to the depot and the
-  /// hand-off first. false: the way home in the one search of the trip, to the depot, the
-  /// hand-off and home (the planner before 2026-12-22).
-  bool separate_way_home = true;
-  /// With separate_way_home: ways home give way to placements (docs/robot-model.md, "Ways home
-  /// give way"). A voxel's cell closes, and a crane parks, only where no robot passes later, and
-  /// what passed later was mostly a way home planned after a hand-off, which the robot's next trip
-  /// would replace anyway. If true, the ways home of other teams' robots that pass a placement's
-  /// cell or its preferred crane stances (after the crane could be there) are released while the
-  /// placement is planned, then planned again around it; if one cannot be, the placement is
-  /// planned with the ways home as they were.
-  bool ways_home_yield = false;
+  /// How a cargo robot's way home is planned (WayHome; the default: separate).
+  WayHome way_home = WayHome::separate;
   /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
   /// distance (the 26 cells around it for 1) of a voxel claimed (by any team, its own included)
   /// and not yet placed, and waits instead. Sites next to each other make each other's searches
@@ -145,7 +161,7 @@ struct ConstructionResult {
   /// Times every team was idle with voxels left and nothing about to change, and all looked again
   /// with larger search budgets once every robot was done (instead of stalling).
   std::size_t fresh_looks = 0;
-  /// With ConstructionOptions::ways_home_yield: ways home planned again to give way to a
+  /// With WayHome::yield: ways home planned again to give way to a
   /// placement, and placements planned with the ways home as they were because one of those
   /// could not be planned again.
   std::size_t ways_home_yielded = 0;
