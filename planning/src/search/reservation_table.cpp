@@ -45,31 +45,42 @@ ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi
   nx_ = hi.x - lo.x + 1;
   ny_ = hi.y - lo.y + 1;
   dense_.resize(static_cast<std::size_t>(nx_ * ny_ * (hi.z - lo.z + 1)));
+  quiet_from_.assign(dense_.size(), std::numeric_limits<Tick>::min());
+}
+
+[[gnu::always_inline]] inline std::size_t ReservationTable::dense_index(const Cell& c) const {
+  if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+      c.z <= hi_.z) {
+    return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
+  }
+  return kNotDense;
+}
+
+void ReservationTable::requiet(std::size_t index) {
+  const Timeline& line = dense_[index];
+  quiet_from_[index] = line.endpoint_owner != kStructureOwner || line.permanent_from != kForever
+                           ? kForever
+                       : line.runs.empty() ? std::numeric_limits<Tick>::min()
+                                           : line.runs.back().last + 1;
 }
 
 // Inlined into the queries: a search asks free_run for every cell of every move it generates, and
 // the call alone was 5 % of a large build's time.
 [[gnu::always_inline]] inline const ReservationTable::Timeline* ReservationTable::find(
     const Cell& c) const {
-  if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-      c.z <= hi_.z) {
-    return &dense_[static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ +
-                                            (c.x - lo_.x))];
-  }
+  if (const std::size_t i = dense_index(c); i != kNotDense) return &dense_[i];
   const auto it = sparse_.find(geometry::pack(c));
   return it == sparse_.end() ? nullptr : &it->second;
 }
 
 ReservationTable::Timeline& ReservationTable::get(const Cell& c) {
-  if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-      c.z <= hi_.z) {
-    return dense_[static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ +
-                                           (c.x - lo_.x))];
-  }
+  if (const std::size_t i = dense_index(c); i != kNotDense) return dense_[i];
   return sparse_[geometry::pack(c)];
 }
 
 bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const {
+  if (const std::size_t i = dense_index(cell); i != kNotDense && tick >= quiet_from_[i])
+    return true;
   const Timeline* line = find(cell);
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
@@ -80,6 +91,8 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
 
 ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from,
                                                      RobotId owner) const {
+  if (const std::size_t i = dense_index(cell); i != kNotDense && from >= quiet_from_[i])
+    return {from, kForever};
   const Timeline* line = find(cell);
   if (!line) return {from, kForever};
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return {};
@@ -108,6 +121,8 @@ void ReservationTable::holders_from(const Cell& cell, Tick from, RobotId owner,
 }
 
 bool ReservationTable::is_free_from(const Cell& cell, Tick from, RobotId owner) const {
+  if (const std::size_t i = dense_index(cell); i != kNotDense && from >= quiet_from_[i])
+    return true;
   const Timeline* line = find(cell);
   if (!line) return true;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return false;
@@ -141,6 +156,8 @@ bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
       runs.insert(it, {tick, tick, owner});
     }
   }
+  if (const std::size_t i = dense_index(cell); i != kNotDense)
+    quiet_from_[i] = std::max(quiet_from_[i], tick == kForever ? kForever : tick + 1);
   // A robot standing still reserves the same one or two cells tick after tick: list them once.
   std::vector<Cell>& active = cells_of_[owner].active;
   const std::size_t n = active.size();
@@ -155,6 +172,7 @@ bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) 
   if (line.permanent_from != kForever && line.permanent_owner != owner) return false;
   line.permanent_from = std::min(line.permanent_from, from);
   line.permanent_owner = owner;
+  if (const std::size_t i = dense_index(cell); i != kNotDense) quiet_from_[i] = kForever;
   cells_of_[owner].active.push_back(cell);
   return true;
 }
@@ -162,10 +180,13 @@ bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) 
 bool ReservationTable::reserve_endpoint(const Cell& cell, RobotId owner) {
   if (!is_free_from(cell, std::numeric_limits<Tick>::min(), owner)) return false;
   get(cell).endpoint_owner = owner;
+  if (const std::size_t i = dense_index(cell); i != kNotDense) quiet_from_[i] = kForever;
   return true;
 }
 
 Tick ReservationTable::held_for_ever_from(const Cell& cell, RobotId owner) const {
+  if (const std::size_t i = dense_index(cell); i != kNotDense && quiet_from_[i] != kForever)
+    return kForever;  // neither an endpoint nor a permanent reservation
   const Timeline* line = find(cell);
   if (!line) return kForever;
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner)
@@ -180,6 +201,7 @@ void ReservationTable::cancel_permanent(const Cell& cell, RobotId owner) {
   if (line.permanent_owner == owner) {
     line.permanent_from = kForever;
     line.permanent_owner = kStructureOwner;
+    if (const std::size_t i = dense_index(cell); i != kNotDense) requiet(i);
   }
 }
 
@@ -223,6 +245,7 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
     }
     runs.erase(std::remove_if(tail, runs.end(), [&](const Run& r) { return r.owner == owner; }),
                runs.end());
+    if (const std::size_t i = dense_index(c); i != kNotDense) requiet(i);
     // It may still hold the owner's ticks before `from` (settled may list more cells than that:
     // they are only looked at again by a release further back).
     mine.settled.push_back(c);

@@ -56,13 +56,18 @@ TEST(ReservationTable, HoldersFromListsTheRunsOfOthersFromATickOn) {
 
 // The table keeps runs of ticks; a plain map of (cell, tick) -> owner, with permanent reservations
 // beside it, is the reference. Random reservations, parks and releases by three owners on two cells
-// (seeded), every query compared with the reference after each change.
+// (seeded), every query compared with the reference after each change, with the cells inside the
+// table's box and outside it.
 TEST(ReservationTable, RunsAnswerAsTicksWouldRandomized) {
   const std::array<geometry::Cell, 2> cells{geometry::Cell{0, 0, 1}, geometry::Cell{1, 0, 1}};
   constexpr Tick kHorizon = 60;
   std::mt19937 rng(7);
-  for (int round = 0; round < 200; ++round) {
-    ReservationTable table;
+  for (int round = 0; round < 400; ++round) {
+    // Odd rounds put the cells inside the table's box (indexed, with the quiet-from fast path),
+    // even rounds outside it (hashed).
+    ReservationTable table =
+        round % 2 == 1 ? ReservationTable(geometry::Cell{0, 0, 0}, geometry::Cell{1, 0, 1})
+                       : ReservationTable();
     std::map<std::pair<int, Tick>, RobotId> ticks;   // (cell index, tick) -> owner
     std::map<int, std::pair<Tick, RobotId>> parked;  // cell index -> (from, owner)
     auto holder = [&](int c, Tick t) -> std::optional<RobotId> {
@@ -103,6 +108,13 @@ TEST(ReservationTable, RunsAnswerAsTicksWouldRandomized) {
           for (Tick u = 0; u <= kHorizon; ++u) {
             const std::optional<RobotId> h = holder(k, u);
             ASSERT_EQ(table.is_free(cells[k], u, who), !h || *h == who) << "round " << round;
+            bool free_on = true;
+            for (Tick v = u; v <= kHorizon + 1; ++v)
+              free_on = free_on && (!holder(k, v) || holder(k, v) == who);
+            ASSERT_EQ(table.is_free_from(cells[k], u, who), free_on) << "round " << round;
+            const auto p = parked.find(k);
+            ASSERT_EQ(table.held_for_ever_from(cells[k], who),
+                      p != parked.end() && p->second.second != who ? p->second.first : kForever);
             // The free run from u: its first free tick and the next tick held by another.
             Tick first = u;
             while (first <= kHorizon && holder(k, first) && holder(k, first) != who) ++first;
@@ -131,7 +143,11 @@ TEST(ReservationTable, ForgettingThePastChangesNoAnswerAboutTheFutureRandomized)
   std::mt19937 rng(11);
   std::size_t forgotten = 0;
   for (int round = 0; round < 100; ++round) {
-    ReservationTable keeping, forgetting;
+    // The forgetting table is indexed on odd rounds (the cells inside its box), hashed on even.
+    ReservationTable keeping;
+    ReservationTable forgetting =
+        round % 2 == 1 ? ReservationTable(geometry::Cell{0, 0, 0}, geometry::Cell{1, 0, 1})
+                       : ReservationTable();
     Tick past = 0;  // every operation and query is at or after it
     for (int op = 0; op < 120; ++op) {
       const int c = static_cast<int>(rng() % 2);

@@ -98,12 +98,22 @@ class ReservationTable {
     RobotId endpoint_owner = kStructureOwner;  ///< kStructureOwner: no robot's endpoint
     Tick forgotten_end = 0;  ///< one past the last tick of the runs forget_before dropped
   };
+  static constexpr std::size_t kNotDense = std::numeric_limits<std::size_t>::max();
+  /// The index of `c` in dense_ and quiet_from_, or kNotDense outside the box.
+  std::size_t dense_index(const geometry::Cell& c) const;
   const Timeline* find(const geometry::Cell& c) const;
   Timeline& get(const geometry::Cell& c);
+  /// Sets quiet_from_ of `c` (a dense cell) from its timeline, after the timeline lost ticks.
+  void requiet(std::size_t index);
 
   geometry::Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<Timeline> dense_;
+  /// By dense cell, a tick from which no one holds it (kForever: an endpoint or a permanent
+  /// reservation; never below the truth, and exact after a release): the queries' first look. A
+  /// search asks about cells mostly free for the rest of the build, and this array of 8 bytes a
+  /// cell stays in the cache where the timelines (48 bytes, and their runs elsewhere) did not.
+  std::vector<Tick> quiet_from_;
   std::unordered_map<std::uint64_t, Timeline> sparse_;
   // Per owner: cells reserved since its last release (`active`), and cells that only hold its
   // reservations from before that release's tick (`settled`, looked at again only if a later
