@@ -48,14 +48,6 @@ ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi
   quiet_from_.assign(dense_.size(), std::numeric_limits<Tick>::min());
 }
 
-[[gnu::always_inline]] inline std::size_t ReservationTable::dense_index(const Cell& c) const {
-  if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-      c.z <= hi_.z) {
-    return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
-  }
-  return kNotDense;
-}
-
 void ReservationTable::requiet(std::size_t index) {
   const Timeline& line = dense_[index];
   quiet_from_[index] = line.endpoint_owner != kStructureOwner || line.permanent_from != kForever
@@ -89,10 +81,8 @@ bool ReservationTable::is_free(const Cell& cell, Tick tick, RobotId owner) const
   return it == line->runs.end() || it->first > tick || it->owner == owner;
 }
 
-ReservationTable::FreeRun ReservationTable::free_run(const Cell& cell, Tick from,
-                                                     RobotId owner) const {
-  if (const std::size_t i = dense_index(cell); i != kNotDense && from >= quiet_from_[i])
-    return {from, kForever};
+ReservationTable::FreeRun ReservationTable::free_run_in_timeline(const Cell& cell, Tick from,
+                                                                 RobotId owner) const {
   const Timeline* line = find(cell);
   if (!line) return {from, kForever};
   if (line->endpoint_owner != kStructureOwner && line->endpoint_owner != owner) return {};

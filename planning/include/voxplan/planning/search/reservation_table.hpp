@@ -56,7 +56,12 @@ class ReservationTable {
     Tick first = kForever;
     Tick end = kForever;
   };
-  FreeRun free_run(const geometry::Cell& cell, Tick from, RobotId owner) const;
+  FreeRun free_run(const geometry::Cell& cell, Tick from, RobotId owner) const {
+    // Inline, the common case first: a search asks this for every cell of every move it generates.
+    if (const std::size_t i = dense_index(cell); i != kNotDense && from >= quiet_from_[i])
+      return {from, kForever};
+    return free_run_in_timeline(cell, from, owner);
+  }
   /// True if no owner other than `owner` holds `cell` at any tick >= from. O(k).
   bool is_free_from(const geometry::Cell& cell, Tick from, RobotId owner) const;
   /// The first tick from which an owner other than `owner` holds `cell` for ever: its endpoint
@@ -100,7 +105,14 @@ class ReservationTable {
   };
   static constexpr std::size_t kNotDense = std::numeric_limits<std::size_t>::max();
   /// The index of `c` in dense_ and quiet_from_, or kNotDense outside the box.
-  std::size_t dense_index(const geometry::Cell& c) const;
+  std::size_t dense_index(const geometry::Cell& c) const {
+    if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+        c.z <= hi_.z) {
+      return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
+    }
+    return kNotDense;
+  }
+  FreeRun free_run_in_timeline(const geometry::Cell& cell, Tick from, RobotId owner) const;
   const Timeline* find(const geometry::Cell& c) const;
   Timeline& get(const geometry::Cell& c);
   /// Sets quiet_from_ of `c` (a dense cell) from its timeline, after the timeline lost ticks.
