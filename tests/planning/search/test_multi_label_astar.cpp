@@ -483,5 +483,25 @@ TEST(MultiLabelAStar, WithALandmarkSafeIntervalsStillArriveAsEarlyAsAStepByStepS
   check_against_step_by_step(space, stances, 23, &landmark);
 }
 
+// SolleSpace numbers its stances (NumberedPoses, the landmark table's keys): every stance of the
+// structure, with every stance kind allowed, gets its own key, and a pose off the structure's box
+// none.
+TEST(SolleSpace, NumbersEveryStanceApart) {
+  BlockSite site;
+  const SolleSpace space{site.structure, {}};
+  const auto keys = space.pose_keys();
+  std::unordered_map<std::uint64_t, Stance> seen;
+  const std::vector<Stance> stances = all_stances(site.structure, {});
+  for (const Stance& s : stances) {
+    const std::uint64_t key = keys(s);
+    ASSERT_NE(key, kNoPoseKey);
+    const auto [it, fresh] = seen.emplace(key, s);
+    ASSERT_TRUE(fresh || it->second == s) << "two stances share key " << key;
+  }
+  EXPECT_EQ(seen.size(), stances.size());
+  EXPECT_GT(stances.size(), 100u);
+  EXPECT_EQ(keys(Stance::of({{100, 100, 0}, kUp}, {{101, 100, 0}, kUp})), kNoPoseKey);
+}
+
 }  // namespace
 }  // namespace voxplan::planning

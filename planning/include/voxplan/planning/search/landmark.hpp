@@ -5,11 +5,25 @@
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "voxplan/planning/search/pose_space.hpp"
 
 namespace voxplan::planning {
+
+namespace detail {
+/// The space's pose numbering (NumberedPoses), or an empty type.
+template <class Space>
+struct PoseKeysOf {
+  struct type {};
+};
+template <NumberedPoses Space>
+struct PoseKeysOf<Space> {
+  using type = decltype(std::declval<const Space&>().pose_keys());
+};
+}  // namespace detail
 
 /// d(L, p): the fewest moves from the nearest pose of a landmark set L to pose p in a pose graph
 /// without other robots. Moves are reversible, so for every two poses p, q,
@@ -31,6 +45,7 @@ class LandmarkDistances {
   LandmarkDistances() = default;
   /// Breadth-first search of `space` from `landmarks`. O(poses reached · moves per pose).
   LandmarkDistances(const Space& space, std::span<const Pose> landmarks) {
+    if constexpr (NumberedPoses<Space>) keys_ = space.pose_keys();
     slots_.assign(std::size_t{1} << 12, Slot{});
     std::vector<Pose> frontier, next, around;
     for (const Pose& p : landmarks)
@@ -51,10 +66,11 @@ class LandmarkDistances {
   /// O(1).
   int to(const Pose& p) const {
     if (slots_.empty()) return -1;
-    for (std::size_t i = slot_index(p);; i = (i + 1) & (slots_.size() - 1)) {
+    const Key key = key_of(p);
+    for (std::size_t i = slot_index(key);; i = (i + 1) & (slots_.size() - 1)) {
       const Slot& s = slots_[i];
       if (s.distance < 0) return -1;
-      if (s.pose == p) return s.distance;
+      if (s.key == key) return s.distance;
     }
   }
   /// Poses reached.
@@ -62,28 +78,48 @@ class LandmarkDistances {
 
  private:
   // Open addressing, load <= 1/2: the look-up is on every search state's heuristic, where
-  // std::unordered_map cost 18 % of the planning time of a 10,000-voxel build.
+  // std::unordered_map cost 18 % of the planning time of a 10,000-voxel build. In spaces that
+  // number their poses a slot holds the key (16 bytes, not a SOLL-E stance's 36): the look-up
+  // mostly misses the cache, and a smaller table misses it less.
+  using Keys = typename detail::PoseKeysOf<Space>::type;
+  using Key = std::conditional_t<NumberedPoses<Space>, std::uint64_t, Pose>;
+  Key key_of(const Pose& p) const {
+    if constexpr (NumberedPoses<Space>) {
+      return keys_(p);
+    } else {
+      return p;
+    }
+  }
   struct Slot {
-    Pose pose{};
+    Key key{};
     int distance = -1;  // -1: empty
   };
-  std::size_t slot_index(const Pose& p) const {
-    auto h = static_cast<std::uint64_t>(typename Space::PoseHash{}(p));
+  std::size_t slot_index(const Key& key) const {
+    std::uint64_t h;
+    if constexpr (NumberedPoses<Space>) {
+      h = key;
+    } else {
+      h = static_cast<std::uint64_t>(typename Space::PoseHash{}(key));
+    }
     h ^= h >> 33;
     h *= 0xFF51AFD7ED558CCDULL;
     h ^= h >> 33;
     return static_cast<std::size_t>(h) & (slots_.size() - 1);
   }
-  bool insert(const Pose& p, int distance) {
+  bool insert(const Pose& p, int distance) { return insert_key(key_of(p), distance); }
+  bool insert_key(const Key& key, int distance) {
+    if constexpr (NumberedPoses<Space>) {
+      if (key == kNoPoseKey) return false;  // not a pose of the graph (never one the search meets)
+    }
     if (2 * (size_ + 1) > slots_.size()) grow();
-    for (std::size_t i = slot_index(p);; i = (i + 1) & (slots_.size() - 1)) {
+    for (std::size_t i = slot_index(key);; i = (i + 1) & (slots_.size() - 1)) {
       Slot& s = slots_[i];
       if (s.distance < 0) {
-        s = {p, distance};
+        s = {key, distance};
         ++size_;
         return true;
       }
-      if (s.pose == p) return false;
+      if (s.key == key) return false;
     }
   }
   void grow() {
@@ -91,9 +127,10 @@ class LandmarkDistances {
     old.swap(slots_);
     size_ = 0;
     for (const Slot& s : old)
-      if (s.distance >= 0) insert(s.pose, s.distance);
+      if (s.distance >= 0) insert_key(s.key, s.distance);
   }
 
+  [[no_unique_address]] Keys keys_{};
   std::vector<Slot> slots_;
   std::size_t size_ = 0;
 };

@@ -4,6 +4,7 @@
 
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "voxplan/geometry/lattice.hpp"
@@ -35,6 +36,16 @@ concept KeyedHeuristic = PoseSpace<S> && requires(const typename S::Pose& pose) 
   typename S::HeuristicKey;
   { S::heuristic_key(pose) } -> std::convertible_to<typename S::HeuristicKey>;
   { S::heuristic(S::heuristic_key(pose), S::heuristic_key(pose)) } -> std::convertible_to<int>;
+};
+
+/// A pose space that can number its poses on the current structure: `pose_keys()` returns a
+/// function object that maps each pose of the pose graph to a distinct 64-bit key, and any other
+/// pose to kNoPoseKey or to a key no pose of the graph has. Tables of poses (LandmarkDistances)
+/// then hold 8-byte keys rather than poses.
+inline constexpr std::uint64_t kNoPoseKey = ~std::uint64_t{0};
+template <class S>
+concept NumberedPoses = PoseSpace<S> && requires(const S& space, const typename S::Pose& pose) {
+  { space.pose_keys()(pose) } -> std::convertible_to<std::uint64_t>;
 };
 
 }  // namespace voxplan::planning
