@@ -789,8 +789,8 @@ struct BuildOptions {
                     "separate: a cargo robot's way home is planned by a search of its own from "
                     "the end of the hand-off; yield: so, and ways home that pass a placement's "
                     "cell or crane stances are planned again around it; joint: in the search of "
-                    "its trip (the planner before 2026-12-22; docs/robot-model.md, \"The way "
-                    "home\")")
+                    "its trip (the planner before 2026-12-22); auto: yield for targets of 1000 "
+                    "voxels or more, else separate (docs/robot-model.md, \"The way home\")")
         ->check(CLI::IsMember(names_of(planning::kWayHomes)))
         ->capture_default_str();
     command
@@ -1050,11 +1050,16 @@ struct PlanCommand {
           "or a stop) and placed again\n",
           result.failed_placements, result.returned_voxels);
     }
-    if (result.ways_home_yielded > 0 || result.yields_undone > 0) {
+    if (result.way_home == planning::WayHome::yield) {
+      const std::string why = options.way_home == planning::WayHome::automatic
+                                  ? " (automatic from " +
+                                        std::to_string(planning::kYieldingVoxels) +
+                                        " voxels on; --way-home separate turns it off)"
+                                  : "";
       std::printf(
-          "ways home: %zu planned again to give way to a placement (%zu placements planned "
-          "without, where one could not be)\n",
-          result.ways_home_yielded, result.yields_undone);
+          "ways home: yield%s, %zu planned again to give way to a placement (%zu placements "
+          "planned without, where one could not be)\n",
+          why.c_str(), result.ways_home_yielded, result.yields_undone);
     }
     if (result.fresh_looks > 0) {
       std::printf(

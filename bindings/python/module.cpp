@@ -352,7 +352,8 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
                          py::object progress) {
   planning::ConstructionOptions options;
   const auto way = planning::way_home_named(way_home);
-  if (!way) throw py::value_error("way_home must be \"joint\", \"separate\" or \"yield\"");
+  if (!way)
+    throw py::value_error("way_home must be \"auto\", \"joint\", \"separate\" or \"yield\"");
   options.way_home = *way;
   options.teams = teams;
   options.seed = seed;

@@ -108,7 +108,7 @@ class Plan:
 
 def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int = 0, depots: int = 0,
          all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
-         claim_spacing: Optional[int] = None, way_home: str = "separate",
+         claim_spacing: Optional[int] = None, way_home: str = "auto",
          progress: Optional[Progress] = None, name: str = "voxels") -> Plan:
     """Builds the voxels with `teams` teams as `voxplan plan` does (on the default site; `name`
     is the plan's scenario name). `depot_lead`, `claim_ahead`, `claim_spacing` and `way_home` are
@@ -117,7 +117,7 @@ def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int =
 
 def plan_file(path: str, *, teams: int, order: str = "paper", seed: int = 0, depots: int = 0,
               all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
-              claim_spacing: Optional[int] = None, way_home: str = "separate",
+              claim_spacing: Optional[int] = None, way_home: str = "auto",
               progress: Optional[Progress] = None) -> Plan:
     """plan() for a scenario JSON or a voxel file."""
 

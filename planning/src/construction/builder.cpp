@@ -175,7 +175,8 @@ class Builder {
         crawler_space_{structure_},
         depot_(),
         faults_(options.seed ^ 0x6661756c74730aULL),
-        claim_spacing_(claim_spacing_for(options)) {}
+        claim_spacing_(claim_spacing_for(options)),
+        way_home_(way_home_for(options, scenario.target.size())) {}
 
   ConstructionResult run();
 
@@ -329,6 +330,8 @@ class Builder {
   bool trip_blocked_away_ = false;
   // Teams keep this far (Chebyshev) from the voxels claimed and not yet placed (claim_spacing_for).
   std::int64_t claim_spacing_ = 0;
+  // How cargo robots' ways home are planned (way_home_for: never automatic).
+  WayHome way_home_ = WayHome::separate;
   // What changes the structure or the claims next: a voxel placed at t, or, with faults, a voxel
   // claimable again from t (its bolt failed then).
   struct Pending {
@@ -649,6 +652,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.ways_home_yielded = ways_home_yielded_;
   result.yields_undone = yields_undone_;
   result.claim_spacing = claim_spacing_;
+  result.way_home = way_home_;
   result.failed_placements = result.returned_voxels = 0;
   result.build_time = 0;
   for (const PlanEvent& e : result.plan.events) {  // from the plan: stops undo what was planned
@@ -937,7 +941,7 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
   const Saved<Cell> bolter_before(team.bolter, std::max(now, team.bolter.available));
   const Saved<Stance> crane_before(team.crane, std::max(now, team.crane.available));
   std::vector<Yielding> yielding;
-  if (options_.way_home == WayHome::yield) yielding = make_way(team, voxel, site, now);
+  if (way_home_ == WayHome::yield) yielding = make_way(team, voxel, site, now);
   std::optional<Saved<Stance>> cargo_before;  // to undo the cargo robot's trip, if ways home yield
   if (!yielding.empty()) cargo_before.emplace(team.cargo, now);
   std::optional<Delivery> delivery =
@@ -1147,7 +1151,7 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
       std::max(now, ready - (to_depot + time.load + to_handoff) - options_.depot_lead);
   MultiLabelRequest<Stance> request;
   request.goals = {{loading, time.load}, {std::move(open_handoffs), time.handoff, ready}};
-  if (options_.way_home == WayHome::joint)
+  if (way_home_ == WayHome::joint)
     return plan(solle_space_, soll_, team.cargo, start, request, false);
   const bool away = !(team.cargo.at(start) == team.cargo.endpoint);
   auto noted = [&](Leg<Stance> leg) {

@@ -13,8 +13,11 @@
 namespace voxplan::planning {
 
 namespace {
-constexpr std::array<std::pair<WayHome, std::string_view>, 3> kWayHomeNames{
-    {{WayHome::joint, "joint"}, {WayHome::separate, "separate"}, {WayHome::yield, "yield"}}};
+constexpr std::array<std::pair<WayHome, std::string_view>, 4> kWayHomeNames{
+    {{WayHome::joint, "joint"},
+     {WayHome::separate, "separate"},
+     {WayHome::yield, "yield"},
+     {WayHome::automatic, "auto"}}};
 }  // namespace
 
 std::string_view to_string(WayHome way) { return detail::name_in(kWayHomeNames, way); }
@@ -40,6 +43,11 @@ ConstructionResult plan_construction(const Scenario& scenario, const Constructio
       stalled.push_back(attempt.teams);
     }
   }
+}
+
+WayHome way_home_for(const ConstructionOptions& options, std::size_t voxels) {
+  if (options.way_home != WayHome::automatic) return options.way_home;
+  return voxels >= kYieldingVoxels ? WayHome::yield : WayHome::separate;
 }
 
 std::int64_t claim_spacing_for(const ConstructionOptions& options) {

@@ -742,5 +742,25 @@ TEST(Construction, DepotUsageCountsEveryLoadAndTheStepsARobotHoldsEachDepot) {
   }
 }
 
+// The way home left automatic is yield from kYieldingVoxels voxels on and separate below; one
+// asked for is kept whatever the size; a build reports the way it used.
+TEST(Construction, TheWayHomeLeftAutomaticFollowsTheTargetsSize) {
+  ConstructionOptions options;
+  EXPECT_EQ(options.way_home, WayHome::automatic);
+  EXPECT_EQ(way_home_for(options, kYieldingVoxels - 1), WayHome::separate);
+  EXPECT_EQ(way_home_for(options, kYieldingVoxels), WayHome::yield);
+  for (const WayHome way : {WayHome::joint, WayHome::separate, WayHome::yield}) {
+    options.way_home = way;
+    EXPECT_EQ(way_home_for(options, 1), way);
+    EXPECT_EQ(way_home_for(options, 10 * kYieldingVoxels), way);
+  }
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 4, 4, 2));
+  options.teams = 2;
+  options.way_home = WayHome::automatic;
+  EXPECT_EQ(plan_construction(block, options).way_home, WayHome::separate);
+  options.way_home = WayHome::yield;
+  EXPECT_EQ(plan_construction(block, options).way_home, WayHome::yield);
+}
+
 }  // namespace
 }  // namespace voxplan::planning

@@ -68,12 +68,20 @@ enum class WayHome : std::uint8_t {
   /// robots that pass a placement's preferred crane stances (after the crane could be there) or
   /// its cell (after the crane could be at one) are released while the placement is planned, then
   /// planned again around it; if one cannot be, the placement is planned with them as they were.
-  yield
+  yield,
+  /// yield for targets of kYieldingVoxels voxels or more, separate for smaller ones (way_home_for).
+  automatic
 };
 
-inline constexpr std::array kWayHomes{WayHome::joint, WayHome::separate, WayHome::yield};
+inline constexpr std::array kWayHomes{WayHome::joint, WayHome::separate, WayHome::yield,
+                                      WayHome::automatic};
+/// The target size from which WayHome::automatic means yield: from there on ways home that give
+/// way were measured to shorten the builds (by a fifth on a 4,000-voxel block, by half on the
+/// 10^5-voxel block) and to plan no slower; below, the builds stay those of the paper's
+/// configurations as docs/results.md measures them (docs/robot-model.md, "Ways home give way").
+inline constexpr std::size_t kYieldingVoxels = 1000;
 
-/// "joint", "separate" or "yield".
+/// "joint", "separate", "yield" or "auto".
 std::string_view to_string(WayHome way);
 
 /// The way named `name`, or nullopt.
@@ -100,8 +108,8 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
-  /// How a cargo robot's way home is planned (WayHome; the default: separate).
-  WayHome way_home = WayHome::separate;
+  /// How a cargo robot's way home is planned (WayHome; the default: automatic, way_home_for).
+  WayHome way_home = WayHome::automatic;
   /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
   /// distance (the 26 cells around it for 1) of a voxel claimed (by any team, its own included)
   /// and not yet placed, and waits instead. Sites next to each other make each other's searches
@@ -137,6 +145,10 @@ struct ConstructionOptions {
 /// kSpacedTeams teams on and 0 below. O(1).
 std::int64_t claim_spacing_for(const ConstructionOptions& options);
 
+/// The way home a build of a target of `voxels` voxels with `options` uses: `options.way_home`
+/// unless it is automatic, then yield from kYieldingVoxels voxels on and separate below. O(1).
+WayHome way_home_for(const ConstructionOptions& options, std::size_t voxels);
+
 /// The outcome of a build.
 struct ConstructionResult {
   Plan plan;
@@ -168,6 +180,8 @@ struct ConstructionResult {
   std::size_t yields_undone = 0;
   /// The claim spacing the build used (claim_spacing_for).
   std::int64_t claim_spacing = 0;
+  /// The way home the build used (way_home_for: never automatic).
+  WayHome way_home = WayHome::separate;
   /// With faults: boltings that failed (`fail` events), and voxels carried back to a depot
   /// (`unload` events: after a failed bolt, or held by a running robot when another stopped).
   std::size_t failed_placements = 0;
