@@ -158,7 +158,7 @@ def test_the_claim_spacing_is_the_clis(tmp_path):
 def test_the_way_home_is_the_clis(tmp_path):
     scenario = open(example("block_6x6x6.json")).read()
     plans = {}
-    for way in ("joint", "separate", "yield"):
+    for way in ("joint", "separate", "yield", "auto"):
         out = tmp_path / f"plan_{way}.json"
         cli("plan", example("block_6x6x6.json"), "--teams", "4", "--way-home", way,
             "--no-baseline", "--quiet", "--plan", str(out))
@@ -168,8 +168,10 @@ def test_the_way_home_is_the_clis(tmp_path):
         assert voxplan.verify_plan(scenario, plans[way]) == (True, "valid")
     # The ways plan differently here, so the equalities above say the option is passed on.
     assert plans["joint"] != plans["separate"] != plans["yield"] != plans["joint"]
+    # auto, the default, is separate under 1,000 voxels (this block has 216).
+    assert plans["auto"] == plans["separate"]
     assert voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1).to_json() == \
-        plans["separate"]  # the default
+        plans["auto"]
     with pytest.raises(ValueError, match="way_home"):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, way_home="teleport")
 
