@@ -13,7 +13,7 @@ with `voxplan plan` and checked with `voxplan verify-plan` (exit 1 if one fails 
   scripts/stress_construction.py [--voxplan build/apps/voxplan] [--heightmaps 40]
       [--growths 30] [--teams 10] [--verify-teams 4] [--seed 2026] [--jobs 2]
       [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S] [--claim-spacing R]
-      [--way-home separate|joint|yield]
+      [--way-home auto|separate|joint|yield]
 """
 import csv
 import argparse

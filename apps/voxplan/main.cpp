@@ -789,8 +789,9 @@ struct BuildOptions {
                     "separate: a cargo robot's way home is planned by a search of its own from "
                     "the end of the hand-off; yield: so, and ways home that pass a placement's "
                     "cell or crane stances are planned again around it; joint: in the search of "
-                    "its trip (the planner before 2026-12-22); auto: yield for targets of 1000 "
-                    "voxels or more, else separate (docs/robot-model.md, \"The way home\")")
+                    "its trip (the planner before 2026-12-22); auto (the default): yield for "
+                    "targets of 1000 voxels or more, else separate (docs/robot-model.md, \"The way "
+                    "home\")")
         ->check(CLI::IsMember(names_of(planning::kWayHomes)))
         ->capture_default_str();
     command
