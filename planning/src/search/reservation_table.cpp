@@ -48,12 +48,13 @@ ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi
   quiet_from_.assign(dense_.size(), std::numeric_limits<Tick>::min());
 }
 
+Tick ReservationTable::quiet_tick(const Timeline& line) {
+  if (line.endpoint_owner != kStructureOwner || line.permanent_from != kForever) return kForever;
+  return line.runs.empty() ? line.forgotten_end : line.runs.back().last + 1;
+}
+
 void ReservationTable::requiet(std::size_t index) {
-  const Timeline& line = dense_[index];
-  quiet_from_[index] = line.endpoint_owner != kStructureOwner || line.permanent_from != kForever
-                           ? kForever
-                       : line.runs.empty() ? std::numeric_limits<Tick>::min()
-                                           : line.runs.back().last + 1;
+  quiet_from_[index] = quiet_tick(dense_[index]);
 }
 
 // Inlined into the queries: a search asks free_run for every cell of every move it generates, and
@@ -197,9 +198,7 @@ void ReservationTable::cancel_permanent(const Cell& cell, RobotId owner) {
 
 Tick ReservationTable::free_for_ever_from(const Cell& cell) const {
   const Timeline* line = find(cell);
-  if (!line) return 0;
-  if (line->endpoint_owner != kStructureOwner || line->permanent_from != kForever) return kForever;
-  return line->runs.empty() ? line->forgotten_end : line->runs.back().last + 1;
+  return line ? quiet_tick(*line) : 0;
 }
 
 void ReservationTable::release_from(RobotId owner, Tick from) {

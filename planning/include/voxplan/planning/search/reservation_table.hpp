@@ -115,6 +115,8 @@ class ReservationTable {
   FreeRun free_run_in_timeline(const geometry::Cell& cell, Tick from, RobotId owner) const;
   const Timeline* find(const geometry::Cell& c) const;
   Timeline& get(const geometry::Cell& c);
+  /// The first tick from which no one holds the timeline's cell (free_for_ever_from).
+  static Tick quiet_tick(const Timeline& line);
   /// Sets quiet_from_ of `c` (a dense cell) from its timeline, after the timeline lost ticks.
   void requiet(std::size_t index);
 
