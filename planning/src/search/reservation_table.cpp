@@ -53,8 +53,9 @@ Tick ReservationTable::quiet_tick(const Timeline& line) {
   return line.runs.empty() ? line.forgotten_end : line.runs.back().last + 1;
 }
 
-void ReservationTable::requiet(std::size_t index) {
-  quiet_from_[index] = quiet_tick(dense_[index]);
+void ReservationTable::requiet(const Cell& cell) {
+  if (const std::size_t i = dense_index(cell); i != kNotDense)
+    quiet_from_[i] = quiet_tick(dense_[i]);
 }
 
 // Inlined into the queries: a search asks free_run for every cell of every move it generates, and
@@ -147,8 +148,7 @@ bool ReservationTable::reserve(const Cell& cell, Tick tick, RobotId owner) {
       runs.insert(it, {tick, tick, owner});
     }
   }
-  if (const std::size_t i = dense_index(cell); i != kNotDense)
-    quiet_from_[i] = std::max(quiet_from_[i], tick == kForever ? kForever : tick + 1);
+  requiet(cell);
   // A robot standing still reserves the same one or two cells tick after tick: list them once.
   std::vector<Cell>& active = cells_of_[owner].active;
   const std::size_t n = active.size();
@@ -163,7 +163,7 @@ bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) 
   if (line.permanent_from != kForever && line.permanent_owner != owner) return false;
   line.permanent_from = std::min(line.permanent_from, from);
   line.permanent_owner = owner;
-  if (const std::size_t i = dense_index(cell); i != kNotDense) quiet_from_[i] = kForever;
+  requiet(cell);
   cells_of_[owner].active.push_back(cell);
   return true;
 }
@@ -171,7 +171,7 @@ bool ReservationTable::reserve_from(const Cell& cell, Tick from, RobotId owner) 
 bool ReservationTable::reserve_endpoint(const Cell& cell, RobotId owner) {
   if (!is_free_from(cell, std::numeric_limits<Tick>::min(), owner)) return false;
   get(cell).endpoint_owner = owner;
-  if (const std::size_t i = dense_index(cell); i != kNotDense) quiet_from_[i] = kForever;
+  requiet(cell);
   return true;
 }
 
@@ -192,7 +192,7 @@ void ReservationTable::cancel_permanent(const Cell& cell, RobotId owner) {
   if (line.permanent_owner == owner) {
     line.permanent_from = kForever;
     line.permanent_owner = kStructureOwner;
-    if (const std::size_t i = dense_index(cell); i != kNotDense) requiet(i);
+    requiet(cell);
   }
 }
 
@@ -234,7 +234,7 @@ void ReservationTable::release_from(RobotId owner, Tick from) {
     }
     runs.erase(std::remove_if(tail, runs.end(), [&](const Run& r) { return r.owner == owner; }),
                runs.end());
-    if (const std::size_t i = dense_index(c); i != kNotDense) requiet(i);
+    requiet(c);
     // It may still hold the owner's ticks before `from` (settled may list more cells than that:
     // they are only looked at again by a release further back).
     mine.settled.push_back(c);

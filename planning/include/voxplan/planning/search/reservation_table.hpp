@@ -117,14 +117,14 @@ class ReservationTable {
   Timeline& get(const geometry::Cell& c);
   /// The first tick from which no one holds the timeline's cell (free_for_ever_from).
   static Tick quiet_tick(const Timeline& line);
-  /// Sets quiet_from_ of `c` (a dense cell) from its timeline, after the timeline lost ticks.
-  void requiet(std::size_t index);
+  /// Sets quiet_from_ of `cell` (if it is a dense cell) from its timeline, after any change to it.
+  void requiet(const geometry::Cell& cell);
 
   geometry::Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<Timeline> dense_;
-  /// By dense cell, a tick from which no one holds it (kForever: an endpoint or a permanent
-  /// reservation; never below the truth, and exact after a release): the queries' first look. A
+  /// By dense cell, the tick from which no one holds it (quiet_tick, kept by every change: kForever
+  /// for an endpoint or a permanent reservation): the queries' first look. A
   /// search asks about cells mostly free for the rest of the build, and this array of 8 bytes a
   /// cell stays in the cache where the timelines (48 bytes, and their runs elsewhere) did not.
   std::vector<Tick> quiet_from_;
