@@ -7,6 +7,7 @@
 namespace voxplan::graphs {
 
 using geometry::Cell;
+using geometry::CellBox;
 
 using geometry::Axis;
 using geometry::Direction;
@@ -23,19 +24,13 @@ class CellTable {
 
   explicit CellTable(std::span<const Cell> cells) {
     if (cells.empty()) return;
-    lo_ = hi_ = cells.front();
+    Cell lo = cells.front(), hi = cells.front();
     for (const Cell& c : cells) {
-      lo_ = {std::min(lo_.x, c.x), std::min(lo_.y, c.y), std::min(lo_.z, c.z)};
-      hi_ = {std::max(hi_.x, c.x), std::max(hi_.y, c.y), std::max(hi_.z, c.z)};
+      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
     }
-    lo_ = lo_ - Cell{1, 1, 1};
-    hi_ = hi_ + Cell{1, 1, 1};
-    const auto side = [](std::int32_t a, std::int32_t b) {
-      return static_cast<std::uint64_t>(b - a) + 1;
-    };
-    nx_ = side(lo_.x, hi_.x);
-    ny_ = side(lo_.y, hi_.y);
-    const std::uint64_t volume = nx_ * ny_ * side(lo_.z, hi_.z);
+    box_ = CellBox(lo - Cell{1, 1, 1}, hi + Cell{1, 1, 1});
+    const std::size_t volume = box_.size();
     if (volume <= 8 * cells.size() + 4096) {
       dense_.assign(volume, kAbsent);
     } else {
@@ -44,29 +39,19 @@ class CellTable {
   }
 
   std::uint32_t get(const Cell& c) const {
-    if (!dense_.empty()) return inside(c) ? dense_[offset(c)] : kAbsent;
+    if (!dense_.empty()) return box_.contains(c) ? dense_[box_.index(c)] : kAbsent;
     const auto it = sparse_.find(key(c));
     return it == sparse_.end() ? kAbsent : it->second;
   }
   void set(const Cell& c, std::uint32_t value) {
     if (!dense_.empty()) {
-      dense_[offset(c)] = value;  // callers only set cells of the target, which lie inside
+      dense_[box_.index(c)] = value;  // callers only set cells of the target, which lie inside
     } else {
       sparse_[key(c)] = value;
     }
   }
 
  private:
-  bool inside(const Cell& c) const {
-    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-           c.z <= hi_.z;
-  }
-  std::size_t offset(const Cell& c) const {
-    return static_cast<std::size_t>(
-        (static_cast<std::uint64_t>(c.z - lo_.z) * ny_ + static_cast<std::uint64_t>(c.y - lo_.y)) *
-            nx_ +
-        static_cast<std::uint64_t>(c.x - lo_.x));
-  }
   static std::uint64_t key(const Cell& c) {
     // Coordinates are within +/-2^20 (the Configuration's limit), neighbours within one more.
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x) & 0x3FFFFF) << 44) ^
@@ -74,8 +59,7 @@ class CellTable {
            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.z) & 0x3FFFFF));
   }
 
-  Cell lo_, hi_;
-  std::uint64_t nx_ = 0, ny_ = 0;
+  CellBox box_;
   std::vector<std::uint32_t> dense_;
   std::unordered_map<std::uint64_t, std::uint32_t> sparse_;
 };

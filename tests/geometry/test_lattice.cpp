@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 
 #include "voxplan/geometry/lattice.hpp"
 
@@ -46,6 +47,32 @@ TEST(Lattice, FacesKnowTheCellOutside) {
   EXPECT_EQ(f.outside(), (Cell{1, 1, 3}));
   EXPECT_EQ(to_string(Direction::minus_y), "-y");
   EXPECT_EQ(to_string(Cell{-1, 2, 3}), "(-1, 2, 3)");
+}
+
+// A box numbers its cells 0 .. size() - 1, each once, x fastest, and contains exactly the cells
+// between its corners; the default box and one with its corners crossed contain none.
+TEST(CellBox, NumbersItsCellsOnceEachAndContainsNothingElse) {
+  const CellBox box({-2, 1, 0}, {1, 3, 4});
+  ASSERT_EQ(box.size(), 4u * 3u * 5u);
+  std::vector<int> seen(box.size(), 0);
+  for (int z = -1; z <= 5; ++z)
+    for (int y = 0; y <= 4; ++y)
+      for (int x = -3; x <= 2; ++x) {
+        const Cell c{x, y, z};
+        const bool inside = x >= -2 && x <= 1 && y >= 1 && y <= 3 && z >= 0 && z <= 4;
+        ASSERT_EQ(box.contains(c), inside) << to_string(c);
+        if (inside) ++seen.at(box.index(c));
+      }
+  for (const int n : seen) EXPECT_EQ(n, 1);
+  EXPECT_EQ(box.index({-2, 1, 0}), 0u);
+  EXPECT_EQ(box.index({-1, 1, 0}), 1u);  // x fastest
+  EXPECT_EQ(box.index({-2, 2, 0}), 4u);
+  EXPECT_EQ(box.index({1, 3, 4}), box.size() - 1);
+  EXPECT_EQ(CellBox().size(), 0u);
+  EXPECT_FALSE(CellBox().contains({0, 0, 0}));
+  const CellBox crossed({0, 0, 0}, {-1, 5, 5});
+  EXPECT_EQ(crossed.size(), 0u);
+  EXPECT_FALSE(crossed.contains({0, 0, 0}));
 }
 
 }  // namespace

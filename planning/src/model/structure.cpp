@@ -10,17 +10,14 @@ using geometry::Direction;
 using geometry::Face;
 
 Structure::Structure(const Scenario& scenario) {
-  lo_ = {scenario.base.min.x, scenario.base.min.y, 0};
-  hi_ = {scenario.base.max.x, scenario.base.max.y, 1};
+  Cell lo{scenario.base.min.x, scenario.base.min.y, 0};
+  Cell hi{scenario.base.max.x, scenario.base.max.y, 1};
   for (const Cell& c : scenario.target.cells()) {
-    lo_ = {std::min(lo_.x, c.x), std::min(lo_.y, c.y), 0};
-    hi_ = {std::max(hi_.x, c.x), std::max(hi_.y, c.y), std::max(hi_.z, c.z)};
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), 0};
+    hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
   }
-  lo_ = lo_ - Cell{1, 1, 0};
-  hi_ = hi_ + Cell{1, 1, 1};
-  nx_ = hi_.x - lo_.x + 1;
-  ny_ = hi_.y - lo_.y + 1;
-  occupied_.assign(static_cast<std::size_t>(nx_ * ny_ * (hi_.z - lo_.z + 1)), 0);
+  box_ = geometry::CellBox(lo - Cell{1, 1, 0}, hi + Cell{1, 1, 1});
+  occupied_.assign(box_.size(), 0);
   for (std::int32_t y = scenario.base.min.y; y <= scenario.base.max.y; ++y)
     for (std::int32_t x = scenario.base.min.x; x <= scenario.base.max.x; ++x)
       occupied_[offset({x, y, 0})] = 1;
@@ -58,9 +55,10 @@ void Structure::place(const Cell& c) {
 
 std::unordered_set<Face, FaceHash> Structure::footholds_from_scratch() const {
   std::unordered_set<Face, FaceHash> result;
-  for (std::int32_t z = lo_.z; z <= hi_.z; ++z)
-    for (std::int32_t y = lo_.y; y <= hi_.y; ++y)
-      for (std::int32_t x = lo_.x; x <= hi_.x; ++x)
+  const auto [lo, hi] = bounds();
+  for (std::int32_t z = lo.z; z <= hi.z; ++z)
+    for (std::int32_t y = lo.y; y <= hi.y; ++y)
+      for (std::int32_t x = lo.x; x <= hi.x; ++x)
         for (const Direction d : geometry::kDirections) {
           const Face f{{x, y, z}, d};
           if (foothold_from_occupancy(f)) result.insert(f);

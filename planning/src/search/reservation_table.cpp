@@ -41,10 +41,8 @@ inline void append_run(Runs& runs, Tick first, Tick last, RobotId owner) {
 
 }  // namespace
 
-ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : lo_(lo), hi_(hi) {
-  nx_ = hi.x - lo.x + 1;
-  ny_ = hi.y - lo.y + 1;
-  dense_.resize(static_cast<std::size_t>(nx_ * ny_ * (hi.z - lo.z + 1)));
+ReservationTable::ReservationTable(const Cell& lo, const Cell& hi) : box_(lo, hi) {
+  dense_.resize(box_.size());
   quiet_from_.assign(dense_.size(), std::numeric_limits<Tick>::min());
 }
 

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <compare>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -135,6 +136,39 @@ struct CellHash {
   std::size_t operator()(const Cell& c) const noexcept {
     return static_cast<std::size_t>(pack(c) * 0x9E3779B97F4A7C15ULL);
   }
+};
+
+/// An axis-aligned box of cells, `lo` to `hi` inclusive, and the numbering of its cells (x
+/// fastest, then y, then z) that dense per-cell arrays are indexed by: the structure's occupancy,
+/// the reservation table's timelines, SOLL-E stance keys, the order verifier's cell table. The
+/// default box is empty. Every member is O(1).
+class CellBox {
+ public:
+  constexpr CellBox() = default;
+  /// The box from `lo` to `hi`; empty if hi < lo on some axis.
+  constexpr CellBox(const Cell& lo, const Cell& hi)
+      : lo_(lo), hi_(hi), nx_(side(lo.x, hi.x)), ny_(side(lo.y, hi.y)), nz_(side(lo.z, hi.z)) {}
+
+  constexpr const Cell& lo() const { return lo_; }
+  constexpr const Cell& hi() const { return hi_; }
+  /// True if `c` lies in the box.
+  constexpr bool contains(const Cell& c) const {
+    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
+           c.z <= hi_.z;
+  }
+  /// The cells of the box.
+  constexpr std::size_t size() const { return static_cast<std::size_t>(nx_ * ny_ * nz_); }
+  /// The number of `c` among the box's cells, in [0, size()). @pre contains(c).
+  constexpr std::size_t index(const Cell& c) const {
+    return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
+  }
+
+ private:
+  static constexpr std::int64_t side(std::int32_t lo, std::int32_t hi) {
+    return hi < lo ? 0 : std::int64_t{hi} - lo + 1;
+  }
+  Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
+  std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;
 };
 
 /// "(x, y, z)", for messages.

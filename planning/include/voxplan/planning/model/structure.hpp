@@ -47,20 +47,17 @@ class Structure {
   void place(const geometry::Cell& c);
 
   /// The box of cells the structure covers (base, target and a margin of one), inclusive.
-  std::pair<geometry::Cell, geometry::Cell> bounds() const { return {lo_, hi_}; }
+  std::pair<geometry::Cell, geometry::Cell> bounds() const { return {box_.lo(), box_.hi()}; }
+  /// The same box, with the numbering of its cells the structure's arrays use.
+  const geometry::CellBox& box() const { return box_; }
 
   /// Recomputes every foothold from the occupancy (what `place` keeps current); for tests. O(box).
   std::unordered_set<geometry::Face, FaceHash> footholds_from_scratch() const;
 
  private:
   // Inline: the robot searches ask these for every neighbour they generate.
-  std::size_t offset(const geometry::Cell& c) const {
-    return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
-  }
-  bool inside(const geometry::Cell& c) const {
-    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-           c.z <= hi_.z;
-  }
+  std::size_t offset(const geometry::Cell& c) const { return box_.index(c); }
+  bool inside(const geometry::Cell& c) const { return box_.contains(c); }
   void refresh(const geometry::Face& f);
   /// Whether f is a foothold, from the occupancy.
   bool foothold_from_occupancy(const geometry::Face& f) const {
@@ -68,8 +65,7 @@ class Structure {
     return out.z >= 1 && is_occupied(f.cell) && !is_occupied(out);
   }
 
-  geometry::Cell lo_, hi_;
-  std::int64_t nx_ = 0, ny_ = 0;
+  geometry::CellBox box_;
   std::vector<std::uint8_t> occupied_;
   std::vector<std::uint8_t> foothold_bits_;  // by cell: bit d set if face (cell, d) is a foothold
   std::unordered_set<geometry::Face, FaceHash> footholds_;

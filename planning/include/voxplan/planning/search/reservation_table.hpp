@@ -106,11 +106,7 @@ class ReservationTable {
   static constexpr std::size_t kNotDense = std::numeric_limits<std::size_t>::max();
   /// The index of `c` in dense_ and quiet_from_, or kNotDense outside the box.
   std::size_t dense_index(const geometry::Cell& c) const {
-    if (c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-        c.z <= hi_.z) {
-      return static_cast<std::size_t>(((c.z - lo_.z) * ny_ + (c.y - lo_.y)) * nx_ + (c.x - lo_.x));
-    }
-    return kNotDense;
+    return box_.contains(c) ? box_.index(c) : kNotDense;
   }
   FreeRun free_run_in_timeline(const geometry::Cell& cell, Tick from, RobotId owner) const;
   const Timeline* find(const geometry::Cell& c) const;
@@ -120,8 +116,7 @@ class ReservationTable {
   /// Sets quiet_from_ of `cell` (if it is a dense cell) from its timeline, after any change to it.
   void requiet(const geometry::Cell& cell);
 
-  geometry::Cell lo_{0, 0, 0}, hi_{-1, -1, -1};
-  std::int64_t nx_ = 0, ny_ = 0;
+  geometry::CellBox box_;
   std::vector<Timeline> dense_;
   /// By dense cell, the tick from which no one holds it (quiet_tick, kept by every change: kForever
   /// for an endpoint or a permanent reservation): the queries' first look. A

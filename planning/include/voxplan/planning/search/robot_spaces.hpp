@@ -27,27 +27,21 @@ struct SolleSpace {
   /// lies from it (its cell one step or none along each axis, its normal): distinct for every
   /// stance, O(1) (NumberedPoses).
   struct StanceKeys {
-    geometry::Cell lo{0, 0, 0}, hi{-1, -1, -1};
-    std::int64_t nx = 0, ny = 0;
+    geometry::CellBox box;  // the structure's
     std::uint64_t operator()(const Stance& s) const {
       const geometry::Cell& c = s.a.cell;
-      if (c.x < lo.x || c.y < lo.y || c.z < lo.z || c.x > hi.x || c.y > hi.y || c.z > hi.z)
-        return kNoPoseKey;
+      if (!box.contains(c)) return kNoPoseKey;
       const geometry::Cell d = s.b.cell - c;
       if (d.x < -1 || d.x > 1 || d.y < -1 || d.y > 1 || d.z < -1 || d.z > 1) return kNoPoseKey;
-      const auto face =
-          static_cast<std::uint64_t>(((c.z - lo.z) * ny + (c.y - lo.y)) * nx + (c.x - lo.x)) * 6 +
-          static_cast<std::uint64_t>(geometry::index(s.a.normal));
+      const auto face = static_cast<std::uint64_t>(box.index(c)) * 6 +
+                        static_cast<std::uint64_t>(geometry::index(s.a.normal));
       const auto other =
           static_cast<std::uint64_t>(((d.z + 1) * 3 + (d.y + 1)) * 3 + (d.x + 1)) * 6 +
           static_cast<std::uint64_t>(geometry::index(s.b.normal));
       return face * 162 + other;
     }
   };
-  StanceKeys pose_keys() const {
-    const auto [lo, hi] = structure.bounds();
-    return {lo, hi, hi.x - lo.x + 1, hi.y - lo.y + 1};
-  }
+  StanceKeys pose_keys() const { return {structure.box()}; }
   static void cells(const Stance& s, std::vector<geometry::Cell>& out) {
     const geometry::Cell a = s.a.outside(), b = s.b.outside();
     out.push_back(a);
