@@ -715,6 +715,7 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
+  std::int64_t yield_hold = planning::kDefaultYieldHold;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
   std::string way_home{to_string(planning::ConstructionOptions{}.way_home)};
   double search_weight = 1.0;
@@ -790,10 +791,18 @@ struct BuildOptions {
                     "the end of the hand-off; yield: so, and ways home that pass a placement's "
                     "cell or crane stances are planned again around it; joint: in the search of "
                     "its trip (the planner before 2026-12-22); auto (the default): yield for "
-                    "targets of 1000 voxels or more, else separate (docs/robot-model.md, \"The way "
-                    "home\")")
+                    "targets of " +
+                        std::to_string(planning::kYieldingVoxels) +
+                        " voxels or more, else separate (docs/robot-model.md, \"The way home\")")
         ->check(CLI::IsMember(names_of(planning::kWayHomes)))
         ->capture_default_str();
+    command
+        .add_option("--yield-hold", yield_hold,
+                    "with ways home that yield: a robot whose way home gives way stands where it "
+                    "is this many steps, so the placement's paths do not walk into it before it "
+                    "can step aside (docs/robot-model.md, \"Ways home give way\")")
+        ->capture_default_str()
+        ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     command
         .add_option("--search-weight", search_weight,
                     "weighted A*: paths at most W times the shortest, found with fewer expansions "
@@ -825,6 +834,7 @@ struct BuildOptions {
     o.claim_ahead = claim_ahead;
     o.claim_spacing = claim_spacing;
     o.way_home = *planning::way_home_named(way_home);
+    o.yield_hold = yield_hold;
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
       o.placement_failure_rate = faults.placement_failure_rate;

@@ -962,6 +962,9 @@ bool Builder::place(std::size_t k, VoxelId voxel, const PlacementSite& site, std
         soll_.cancel_permanent(cells_[voxel], kStructureOwner);  // planned again below
         ++yields_undone_;
       }
+      // Every way home that gave way released before any is restored: one's old path may
+      // pass where another now holds still (make_way).
+      for (const Yielding& y : yielding) soll_.release_from(y.robot->id, move_after(y.from));
       for (const Yielding& y : yielding) restore<SolleSpace>(soll_, *y.robot, y.before);
       if (delivery)
         delivery =
@@ -1006,6 +1009,12 @@ std::vector<Builder::Yielding> Builder::make_way(const Team& team, VoxelId voxel
     yielding.push_back({robot, from, Saved<Stance>(*robot, from)});
     soll_.release_from(robot->id, move_after(from));
     robot->keep_until(from);
+    // It stands where it is for the first yield_hold steps, as far as no one else holds its
+    // cells then (ConstructionOptions::yield_hold): the placement is planned around that, and its
+    // way home, planned again after it, starts from there.
+    for (const Cell& c : stance_cells(robot->at(from)))
+      for (Tick t = move_after(from); t <= instant(from + options_.yield_hold); ++t)
+        soll_.reserve(c, t, robot->id);
   }
   return yielding;
 }

@@ -27,6 +27,9 @@ std::optional<WayHome> way_home_named(std::string_view name) {
 
 ConstructionResult plan_construction(const Scenario& scenario, const ConstructionOptions& options) {
   if (options.teams == 0) throw std::invalid_argument("a build needs at least one team");
+  if (options.yield_hold < 0 || options.yield_hold > kMaxPacingSteps)
+    throw std::invalid_argument("yield_hold must be in [0, " + std::to_string(kMaxPacingSteps) +
+                                "], not " + std::to_string(options.yield_hold));
   if (options.order == OrderKind::sorted) sorted_build_order(scenario.target);  // refuse early
   std::vector<std::size_t> stalled;
   for (ConstructionOptions attempt = options;;

@@ -589,6 +589,36 @@ TEST(Construction, EveryWayHomeBuildsValidPlans) {
   }
 }
 
+// A robot whose way home gives way stands where it is for yield_hold steps, so the placement's
+// paths do not walk into it: its way home can then be planned again far more often (without the
+// hold, most that could not be found the robot boxed in at once), and every plan stays valid. A
+// hold outside [0, kMaxPacingSteps] is refused.
+TEST(Construction, AWayHomeThatGivesWayStandsStillFirst) {
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 12, 12, 3));
+  std::size_t undone_without = 0, undone_with = 0;
+  for (const std::int64_t hold : {0, 2, 4, 8}) {
+    for (const std::size_t depots : {1u, 4u}) {
+      ConstructionOptions options;
+      options.teams = 8;
+      options.way_home = WayHome::yield;
+      options.yield_hold = hold;
+      const Scenario site = depots == 1 ? block : with_default_depots(block, depots);
+      const ConstructionResult r = plan_construction(site, options);
+      expect_valid(site, r, "hold " + std::to_string(hold) + ", " + std::to_string(depots));
+      EXPECT_GT(r.ways_home_yielded, 0u);
+      if (hold == 0) undone_without += r.yields_undone;
+      if (hold == kDefaultYieldHold) undone_with += r.yields_undone;
+    }
+  }
+  EXPECT_GT(undone_without, 0u);
+  EXPECT_LT(undone_with * 2, undone_without) << undone_with << " against " << undone_without;
+  ConstructionOptions options;
+  options.yield_hold = -1;
+  EXPECT_THROW(plan_construction(block, options), std::invalid_argument);
+  options.yield_hold = kMaxPacingSteps + 1;
+  EXPECT_THROW(plan_construction(block, options), std::invalid_argument);
+}
+
 // Left automatic, the spacing is 1 from kSpacedTeams teams on and 0 below; a spacing outside
 // [0, kMaxClaimSpacing] is refused.
 TEST(Construction, ClaimSpacingIsAutomaticFromManyTeamsAndChecked) {

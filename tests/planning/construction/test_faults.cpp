@@ -179,16 +179,27 @@ TEST(Faults, ABoltTriedAgainInPlaceTakesAnotherBolting) {
 // The test: the paper's block with a robot that stops for good and 5 % of the bolts
 // failing. Its team places nothing it had not in hand; the other teams build the rest; the verifier
 // checks that the stopped robot never moves again and every other robot gets home.
-// The first step from `from` on at which SOLL-E `robot` of `plan` stands in no cell of the target:
-// a robot that stops there walls no voxel off (a stopped robot is not removed). An MMIC-I stands
-// inside placed voxels: `from` itself.
+// The first step from `from` on at which SOLL-E `robot` of `plan` stands in no cell of the target
+// and with no foot on a depot: a robot that stops there walls no voxel off (a stopped robot is not
+// removed) and blocks no depot (on the paper's block, with its one depot, no voxel could be loaded
+// again: the build stalls, rightly). An MMIC-I stands inside placed voxels: `from` itself.
 std::int64_t off_the_target(const Scenario& s, const Plan& plan, RobotId robot, std::int64_t from) {
   const RobotTrajectory& r = plan.robots[robot];
   if (r.kind != RobotKind::soll_e) return from;
+  auto on_a_depot = [&](const Stance& stance) {
+    return std::any_of(s.depots.begin(), s.depots.end(), [&](const BaseCell& d) {
+      const auto on = [&](const geometry::Face& f) {
+        return f.cell.x == d.x && f.cell.y == d.y && f.cell.z == 0;
+      };
+      return on(stance.a) || on(stance.b);
+    });
+  };
   for (std::int64_t t = from; t < static_cast<std::int64_t>(r.steps()); ++t) {
-    const auto cells = stance_cells(r.stances[static_cast<std::size_t>(t)]);
+    const Stance& stance = r.stances[static_cast<std::size_t>(t)];
+    const auto cells = stance_cells(stance);
     if (std::none_of(cells.begin(), cells.end(),
-                     [&](const Cell& c) { return s.target.find(c) != geometry::kNoVoxel; }))
+                     [&](const Cell& c) { return s.target.find(c) != geometry::kNoVoxel; }) &&
+        !on_a_depot(stance))
       return t;
   }
   return from;

@@ -81,6 +81,12 @@ inline constexpr std::array kWayHomes{WayHome::joint, WayHome::separate, WayHome
 /// configurations as docs/results.md measures them (docs/robot-model.md, "Ways home give way").
 inline constexpr std::size_t kYieldingVoxels = 1000;
 
+/// ConstructionOptions::yield_hold's default: of 0, 2, 4, 6 and 8 steps on the 10,240-voxel block
+/// with 32 teams and four depots, 4 built shortest with fewest expansions; against 0 it was then
+/// measured on blocks and the bunny of 3,148 to 20,250 voxels with 8 and 32 teams (docs/results.md,
+/// "A way home that gives way stands still first").
+inline constexpr std::int64_t kDefaultYieldHold = 4;
+
 /// "joint", "separate", "yield" or "auto".
 std::string_view to_string(WayHome way);
 
@@ -110,6 +116,14 @@ struct ConstructionOptions {
   std::int64_t claim_ahead = 0;
   /// How a cargo robot's way home is planned (WayHome; the default: automatic, way_home_for).
   WayHome way_home = WayHome::automatic;
+  /// With WayHome::yield: a robot whose way home gives way to a placement stands where it is for
+  /// this many steps from its release (where no one else holds its cells then), so the placement's
+  /// paths, planned meanwhile, do not walk into it before it can step aside; then its way home is
+  /// planned again from there. 0: it may be walked into at once, and its way home then mostly
+  /// finds no way out, which plans the placement a second time with the ways home as they were
+  /// (42 % of the placements of a 10,240-voxel block with 8 teams and one depot). In [0,
+  /// kMaxPacingSteps] (docs/robot-model.md, "Ways home give way").
+  std::int64_t yield_hold = kDefaultYieldHold;
   /// With ClaimRule::ready: teams keep apart. A team claims no voxel within this Chebyshev
   /// distance (the 26 cells around it for 1) of a voxel claimed (by any team, its own included)
   /// and not yet placed, and waits instead. Sites next to each other make each other's searches
