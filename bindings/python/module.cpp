@@ -344,12 +344,13 @@ struct PlanResult {
 
 const std::int64_t kDefaultDepotLead = planning::ConstructionOptions{}.depot_lead;
 const std::string kDefaultWayHome{to_string(planning::ConstructionOptions{}.way_home)};
+const std::int64_t kDefaultYieldHold = planning::ConstructionOptions{}.yield_hold;
 
 PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
                          std::uint64_t seed, std::size_t depots, bool all_teams,
                          std::int64_t depot_lead, std::int64_t claim_ahead,
                          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-                         py::object progress) {
+                         std::int64_t yield_hold, py::object progress) {
   planning::ConstructionOptions options;
   const auto way = planning::way_home_named(way_home);
   if (!way)
@@ -357,13 +358,15 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
   options.way_home = *way;
   options.teams = teams;
   options.seed = seed;
-  for (const auto& [name, steps] :
-       {std::pair{"depot_lead", depot_lead}, {"claim_ahead", claim_ahead}})
+  for (const auto& [name, steps] : {std::pair{"depot_lead", depot_lead},
+                                    {"claim_ahead", claim_ahead},
+                                    {"yield_hold", yield_hold}})
     if (steps < 0 || steps > planning::kMaxPacingSteps)
       throw py::value_error(std::string(name) + " must be in [0, " +
                             std::to_string(planning::kMaxPacingSteps) + "]");
   options.depot_lead = depot_lead;
   options.claim_ahead = claim_ahead;
+  options.yield_hold = yield_hold;
   if (claim_spacing && (*claim_spacing < 0 || *claim_spacing > planning::kMaxClaimSpacing))
     throw py::value_error("claim_spacing must be in [0, " +
                           std::to_string(planning::kMaxClaimSpacing) + "] or None (automatic)");
@@ -549,17 +552,18 @@ PYBIND11_MODULE(voxplan, m) {
       [](py::handle voxels, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-         py::object progress, const std::string& name) {
+         std::int64_t yield_hold, py::object progress, const std::string& name) {
         return plan_scenario(
             planning::make_scenario(name, geometry::Configuration(cells_from(voxels))), teams,
             order, seed, depots, all_teams, depot_lead, claim_ahead, claim_spacing, way_home,
-            std::move(progress));
+            yield_hold, std::move(progress));
       },
       py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
-      py::arg("progress") = py::none(), py::arg("name") = "voxels",
+      py::arg("yield_hold") = kDefaultYieldHold, py::arg("progress") = py::none(),
+      py::arg("name") = "voxels",
       "Builds the voxels with `teams` teams as `voxplan plan` does (same plan for the same input "
       "and seed).");
   m.def(
@@ -567,15 +571,17 @@ PYBIND11_MODULE(voxplan, m) {
       [](const std::string& path, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-         py::object progress) {
+         std::int64_t yield_hold, py::object progress) {
         return plan_scenario(io::read_target(path), teams, order, seed, depots, all_teams,
-                             depot_lead, claim_ahead, claim_spacing, way_home, std::move(progress));
+                             depot_lead, claim_ahead, claim_spacing, way_home, yield_hold,
+                             std::move(progress));
       },
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
-      py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
+      py::arg("yield_hold") = kDefaultYieldHold, py::arg("progress") = py::none(),
+      "plan() for a scenario JSON or a voxel file.");
   m.def(
       "sweep",
       [](const std::vector<std::string>& paths, std::pair<std::size_t, std::size_t> teams,

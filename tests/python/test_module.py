@@ -138,6 +138,19 @@ def test_the_depot_lead_and_claims_ahead_are_the_clis(tmp_path):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, claim_ahead=-1)
 
 
+def test_the_yield_hold_is_the_clis(tmp_path):
+    out = tmp_path / "plan.json"
+    cli("plan", example("block_6x6x6.json"), "--teams", "6", "--way-home", "yield",
+        "--yield-hold", "0", "--no-baseline", "--quiet", "--plan", str(out))
+    p = voxplan.plan_file(example("block_6x6x6.json"), teams=6, seed=1, way_home="yield",
+                          yield_hold=0)
+    assert p.to_json() == out.read_text()
+    scenario = open(example("block_6x6x6.json")).read()
+    assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+    with pytest.raises(ValueError, match="yield_hold"):
+        voxplan.plan_file(example("block_6x6x6.json"), teams=1, yield_hold=-1)
+
+
 def test_the_claim_spacing_is_the_clis(tmp_path):
     out = tmp_path / "plan.json"
     cli("plan", example("block_6x6x6.json"), "--teams", "8", "--claim-spacing", "1",
