@@ -239,6 +239,7 @@ class Builder {
     return next_stop_ < stops_.size() && stops_[next_stop_].t <= now;
   }
   void stop_robot(const RobotStop& stop);
+  std::string stopped_on_every_depot() const;
   void carry_held_voxels(std::int64_t now);
   bool holds_a_voxel(std::size_t team) const;
   std::int64_t horizon() const;
@@ -516,6 +517,13 @@ void Builder::claim_every_voxel(std::int64_t from) {
         claimed_by(*k);
         continue;
       }
+    }
+    if (free_at.empty()) {
+      if (std::string on = stopped_on_every_depot(); !on.empty())
+        throw BuildStalled(on + ": no voxel can be loaded again, " +
+                               std::to_string(cells_.size() - claimed_count_) +
+                               " voxels are left unbuilt (a stopped robot is not removed)",
+                           cells_.size() - claimed_count_);
     }
     if (free_at.empty() && !holding_.empty()) {
       throw BuildStalled("robot " + std::to_string(holding_.front().first) +
@@ -1280,6 +1288,31 @@ std::int64_t Builder::horizon() const {
 // depot, one the stopped robot holds is lost with it. Every running robot is parked where its
 // kept plan ends, to be planned again; the stopped one stands where it is for ever; its team
 // takes no more work. O(attempts + events + robots · their reservations after t).
+// The robots that stopped for good with a foot on a depot, if they block every depot ("robot R
+// stopped for good at step T on the depot at [x, y], ..."), else "". Every loading stance has a
+// foot on its depot's top face (depot_stances), so a robot standing there blocks every load from
+// it. O(stops · depots).
+std::string Builder::stopped_on_every_depot() const {
+  std::vector<BaseCell> blocked;
+  std::string named;
+  for (const RobotStop& stop : stops_done_) {
+    const RobotTrajectory& r = plan_.robots[stop.robot];
+    if (r.kind != RobotKind::soll_e) continue;
+    for (const Cell& c : stance_cells(r.stances.back())) {
+      const BaseCell below{c.x, c.y};
+      if (c.z != 1 ||
+          std::find(site_.depots.begin(), site_.depots.end(), below) == site_.depots.end() ||
+          std::find(blocked.begin(), blocked.end(), below) != blocked.end())
+        continue;
+      blocked.push_back(below);
+      named += std::string(named.empty() ? "" : ", ") + "robot " + std::to_string(stop.robot) +
+               " stopped for good at step " + std::to_string(stop.t) + " on the depot at [" +
+               std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
+    }
+  }
+  return !site_.depots.empty() && blocked.size() == site_.depots.size() ? named : "";
+}
+
 void Builder::stop_robot(const RobotStop& stop) {
   const std::int64_t t = stop.t;
   const Timings& time = timings();

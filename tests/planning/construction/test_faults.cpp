@@ -334,6 +334,35 @@ TEST(Faults, ARobotStoppedInCellsStillToBeBuiltIsNamedAsWhatStopsTheBuild) {
   }
 }
 
+// A cargo robot that stops for good on the paper block's only depot blocks every load after it:
+// the build cannot finish, and says which robot and depot, not only that it stalled.
+TEST(Faults, ARobotStoppedOnTheOnlyDepotIsNamedAsWhatStopsTheBuild) {
+  const Scenario s = paper_block();
+  ASSERT_EQ(s.depots.size(), 1u);
+  const ConstructionResult r = build(s, 4, 0, 1);
+  const RobotTrajectory& cargo = r.plan.robots[3];
+  ASSERT_EQ(cargo.role, Role::cargo);
+  const Cell above{s.depots[0].x, s.depots[0].y, 1};
+  std::int64_t at = -1;  // a step at which it stands on the depot, voxels still to be claimed
+  for (std::size_t t = 100; t < cargo.stances.size() / 2 && at < 0; ++t) {
+    const auto cells = stance_cells(cargo.stances[t]);
+    if (std::find(cells.begin(), cells.end(), above) != cells.end())
+      at = static_cast<std::int64_t>(t);
+  }
+  ASSERT_GE(at, 0);
+  try {
+    build(s, 4, 0, 1, OrderKind::paper, {{3, at}});
+    FAIL() << "robot 3 stopped on the only depot at " << at << ": the block cannot be finished";
+  } catch (const BuildStalled& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("robot 3 stopped for good at step " + std::to_string(at) +
+                        " on the depot at [" + std::to_string(above.x) + ", " +
+                        std::to_string(above.y) + "]: no voxel can be loaded again"),
+              std::string::npos)
+        << what;
+  }
+}
+
 TEST(Faults, TheVerifierRefusesAStoppedRobotThatMovesOn) {
   const Scenario s = paper_block();
   const ConstructionResult r = build(s, 2, 0, 1, OrderKind::paper, {{0, 150}});
