@@ -1280,14 +1280,6 @@ std::int64_t Builder::horizon() const {
   return last;
 }
 
-// Robot `stop.robot` stops for good at step t = stop.t (docs/robot-model.md, "Faults"). What every
-// robot does up to t stands; so does what it has in hand at t and can finish without moving —
-// a load, a hand-off between two running robots, a bolting with a running bolter, an unload —
-// and everything else planned after t is given up: claims whose hand-off has not happened are
-// undone (their voxels claimable again), a voxel a running robot then holds is carried back to a
-// depot, one the stopped robot holds is lost with it. Every running robot is parked where its
-// kept plan ends, to be planned again; the stopped one stands where it is for ever; its team
-// takes no more work. O(attempts + events + robots · their reservations after t).
 // The robots that stopped for good with a foot on a depot, if they block every depot ("robot R
 // stopped for good at step T on the depot at [x, y], ..."), else "". Every loading stance has a
 // foot on its depot's top face (depot_stances), so a robot standing there blocks every load from
@@ -1313,6 +1305,14 @@ std::string Builder::stopped_on_every_depot() const {
   return !site_.depots.empty() && blocked.size() == site_.depots.size() ? named : "";
 }
 
+// Robot `stop.robot` stops for good at step t = stop.t (docs/robot-model.md, "Faults"). What every
+// robot does up to t stands; so does what it has in hand at t and can finish without moving —
+// a load, a hand-off between two running robots, a bolting with a running bolter, an unload —
+// and everything else planned after t is given up: claims whose hand-off has not happened are
+// undone (their voxels claimable again), a voxel a running robot then holds is carried back to a
+// depot, one the stopped robot holds is lost with it. Every running robot is parked where its
+// kept plan ends, to be planned again; the stopped one stands where it is for ever; its team
+// takes no more work. O(attempts + events + robots · their reservations after t).
 void Builder::stop_robot(const RobotStop& stop) {
   const std::int64_t t = stop.t;
   const Timings& time = timings();
