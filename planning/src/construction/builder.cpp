@@ -240,6 +240,7 @@ class Builder {
   }
   void stop_robot(const RobotStop& stop);
   std::string stopped_on_every_depot() const;
+  bool on_a_depot(const Cell& c) const;
   void carry_held_voxels(std::int64_t now);
   bool holds_a_voxel(std::size_t team) const;
   std::int64_t horizon() const;
@@ -823,10 +824,6 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
   }
   if (site.bolter_cells.empty()) return std::nullopt;
   // Robots park at these stances: never on the voxel's cell, the partner's cells or a depot.
-  auto on_a_depot = [&](const Cell& c) {
-    return c.z == 1 && std::find(site_.depots.begin(), site_.depots.end(), BaseCell{c.x, c.y}) !=
-                           site_.depots.end();
-  };
   auto usable = [&](const Stance& s, RobotId owner, const std::vector<Cell>& avoid) {
     for (const Cell& c : stance_cells(s)) {
       if (c == cell || on_a_depot(c) || std::find(avoid.begin(), avoid.end(), c) != avoid.end())
@@ -1280,6 +1277,12 @@ std::int64_t Builder::horizon() const {
   return last;
 }
 
+// True if `c` is the cell above a depot: a SOLL-E with a cell there has a foot on it.
+bool Builder::on_a_depot(const Cell& c) const {
+  return c.z == 1 && std::find(site_.depots.begin(), site_.depots.end(), BaseCell{c.x, c.y}) !=
+                         site_.depots.end();
+}
+
 // The robots that stopped for good with a foot on a depot, if they block every depot ("robot R
 // stopped for good at step T on the depot at [x, y], ..."), else "". Every loading stance has a
 // foot on its depot's top face (depot_stances), so a robot standing there blocks every load from
@@ -1292,9 +1295,7 @@ std::string Builder::stopped_on_every_depot() const {
     if (r.kind != RobotKind::soll_e) continue;
     for (const Cell& c : stance_cells(r.stances.back())) {
       const BaseCell below{c.x, c.y};
-      if (c.z != 1 ||
-          std::find(site_.depots.begin(), site_.depots.end(), below) == site_.depots.end() ||
-          std::find(blocked.begin(), blocked.end(), below) != blocked.end())
+      if (!on_a_depot(c) || std::find(blocked.begin(), blocked.end(), below) != blocked.end())
         continue;
       blocked.push_back(below);
       named += std::string(named.empty() ? "" : ", ") + "robot " + std::to_string(stop.robot) +
