@@ -186,21 +186,15 @@ TEST(Faults, ABoltTriedAgainInPlaceTakesAnotherBolting) {
 std::int64_t off_the_target(const Scenario& s, const Plan& plan, RobotId robot, std::int64_t from) {
   const RobotTrajectory& r = plan.robots[robot];
   if (r.kind != RobotKind::soll_e) return from;
-  auto on_a_depot = [&](const Stance& stance) {
-    return std::any_of(s.depots.begin(), s.depots.end(), [&](const BaseCell& d) {
-      const auto on = [&](const geometry::Face& f) {
-        return f.cell.x == d.x && f.cell.y == d.y && f.cell.z == 0;
-      };
-      return on(stance.a) || on(stance.b);
-    });
+  // A cell of the target, or the cell above a depot (a foot on the depot).
+  auto in_the_way = [&](const Cell& c) {
+    return s.target.find(c) != geometry::kNoVoxel ||
+           (c.z == 1 &&
+            std::find(s.depots.begin(), s.depots.end(), BaseCell{c.x, c.y}) != s.depots.end());
   };
   for (std::int64_t t = from; t < static_cast<std::int64_t>(r.steps()); ++t) {
-    const Stance& stance = r.stances[static_cast<std::size_t>(t)];
-    const auto cells = stance_cells(stance);
-    if (std::none_of(cells.begin(), cells.end(),
-                     [&](const Cell& c) { return s.target.find(c) != geometry::kNoVoxel; }) &&
-        !on_a_depot(stance))
-      return t;
+    const auto cells = stance_cells(r.stances[static_cast<std::size_t>(t)]);
+    if (std::none_of(cells.begin(), cells.end(), in_the_way)) return t;
   }
   return from;
 }
