@@ -264,36 +264,35 @@ class MultiLabelAStar {
   }
 
   /// The heuristic tables of the request, goal pose by goal pose (the end's poses are label
-  /// goal_count()): `goal_keys_[l]` (keyed spaces) and `goal_landmarks_[l]` (d(L, q), -1 without a
-  /// landmark) of each pose q of goal l; `via_[l][i]`, a lower bound on the steps from the dwell
-  /// start at pose i of goal l to the end, through the goals after l (0 for the end's poses);
-  /// `rest_[l]`, the least of via_[l]; `ready_[l]`, the earliest arrival at the end the not_before
-  /// of goals l, l + 1, ... imply. O(sum over l of |goal l| · |goal l + 1|) heuristic calls.
+  /// goal_count()): `goal_poses_[l]`, `goal_keys_[l]` (keyed spaces) and `goal_landmarks_[l]`
+  /// (d(L, q), -1 without a landmark) of each pose q of goal l that h needs (drop_dominated);
+  /// `via_[l][i]`, a lower bound on the steps from the dwell start at pose i of goal l to the end,
+  /// through the goals after l (0 for the end's poses); `rest_[l]`, the least of via_[l];
+  /// `ready_[l]`, the earliest arrival at the end the not_before of goals l, l + 1, ... imply.
+  /// O(sum over l of |goal l| · (|goal l| + |goal l + 1|)) heuristic calls.
   void prepare_heuristic() {
     const Request& request = *request_;
     const std::size_t goals = goal_count();
     single_end_.clear();
     if (request.park.empty()) single_end_.push_back(request.endpoint);
+    goal_poses_.resize(goals + 1);
     goal_keys_.resize(goals + 1);
     goal_landmarks_.resize(goals + 1);
     via_.resize(goals + 1);
-    for (std::size_t l = 0; l <= goals; ++l) {
+    rest_.assign(goals + 1, 0);
+    for (std::size_t l = goals + 1; l-- > 0;) {
       const std::vector<Pose>& set = poses_of(l);
+      goal_poses_[l] = set;
       goal_keys_[l].clear();
       goal_landmarks_[l].clear();
+      via_[l].clear();
       for (const Pose& q : set) {
         if constexpr (KeyedHeuristic<Space>) goal_keys_[l].push_back(Space::heuristic_key(q));
         goal_landmarks_[l].push_back(landmark_ ? landmark_->to(q) : -1);
+        via_[l].push_back(l == goals ? 0 : request.goals[l].dwell + h(q, l + 1));
       }
-    }
-    via_[goals].assign(poses_of(goals).size(), 0);
-    rest_.assign(goals + 1, 0);
-    for (std::size_t l = goals; l-- > 0;) {
-      const std::vector<Pose>& here = request.goals[l].poses;
-      via_[l].resize(here.size());
-      for (std::size_t i = 0; i < here.size(); ++i)
-        via_[l][i] = request.goals[l].dwell + h(here[i], l + 1);
       rest_[l] = *std::min_element(via_[l].begin(), via_[l].end());
+      drop_dominated(l);
     }
     ready_.assign(goals + 1, kNoTime);
     for (std::size_t l = goals; l-- > 0;) {
@@ -301,6 +300,49 @@ class MultiLabelAStar {
       ready_[l] = ready_[l + 1];
       if (goal.not_before != kNoTime) ready_[l] = std::max(ready_[l], goal.not_before + rest_[l]);
     }
+  }
+  /// The bound h takes on the moves between poses i and j of label l's tables: the space's
+  /// heuristic, or the landmark bound if both have a landmark distance and it is larger.
+  int moves_between(std::size_t l, std::size_t i, std::size_t j) const {
+    int moves;
+    if constexpr (KeyedHeuristic<Space>) {
+      moves = Space::heuristic(goal_keys_[l][i], goal_keys_[l][j]);
+    } else {
+      moves = space_.heuristic(goal_poses_[l][i], goal_poses_[l][j]);
+    }
+    const int a = goal_landmarks_[l][i], b = goal_landmarks_[l][j];
+    if (a >= 0 && b >= 0) moves = std::max(moves, std::abs(a - b));
+    return moves;
+  }
+  /// Drops from label l's tables each pose i that another pose j kept dominates: via_j plus the
+  /// bound on the moves between them is at most via_i, and j has a landmark distance only if i
+  /// has one. The bounds obey the triangle inequality (Manhattan distances, the face-centre
+  /// matching of fewest_moves, landmark differences, their maxima, rounded up), so for every pose
+  /// p the term of j in h is at most that of i: h is the same, in fewer terms. On a cargo trip most
+  /// of the depots' loading stances are dominated by a depot nearer the hand-off.
+  /// O(|goal l|^2) heuristic calls.
+  void drop_dominated(std::size_t l) {
+    const std::size_t n = via_[l].size();
+    std::vector<char>& dropped = dropped_;
+    dropped.assign(n, 0);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n && !dropped[i]; ++j) {
+        if (j == i || dropped[j]) continue;
+        if (goal_landmarks_[l][j] >= 0 && goal_landmarks_[l][i] < 0) continue;
+        if (via_[l][j] + moves_between(l, i, j) <= via_[l][i]) dropped[i] = 1;
+      }
+      if (dropped[i]) continue;
+      goal_poses_[l][kept] = goal_poses_[l][i];
+      if constexpr (KeyedHeuristic<Space>) goal_keys_[l][kept] = goal_keys_[l][i];
+      goal_landmarks_[l][kept] = goal_landmarks_[l][i];
+      via_[l][kept] = via_[l][i];
+      ++kept;
+    }
+    goal_poses_[l].resize(kept);
+    if constexpr (KeyedHeuristic<Space>) goal_keys_[l].resize(kept);
+    goal_landmarks_[l].resize(kept);
+    via_[l].resize(kept);
   }
   const std::vector<Pose>& poses_of(std::size_t label) const {
     return label == goal_count() ? ends() : request_->goals[label].poses;
@@ -324,7 +366,7 @@ class MultiLabelAStar {
       if constexpr (KeyedHeuristic<Space>) {
         moves = Space::heuristic(key, goal_keys_[label][i]);
       } else {
-        moves = space_.heuristic(p, poses_of(label)[i]);
+        moves = space_.heuristic(p, goal_poses_[label][i]);
       }
       if (from >= 0 && marks[i] >= 0) moves = std::max(moves, std::abs(from - marks[i]));
       best = std::min(best, moves + via[i]);
@@ -479,8 +521,10 @@ class MultiLabelAStar {
   RobotId robot_;
   SearchMemory<Pose>& memory_;
   const LandmarkDistances<Space>* landmark_;
-  // By label, pose by pose (prepare_heuristic): heuristic keys (KeyedHeuristic spaces), landmark
+  // By label, pose by pose (prepare_heuristic): the poses h looks at, their heuristic keys
+  // (KeyedHeuristic spaces), landmark
   // distances, and the bound on the rest of the way.
+  std::vector<std::vector<Pose>> goal_poses_;
   std::vector<std::vector<typename detail::HeuristicKeyOf<Space>::type>> goal_keys_;
   std::vector<std::vector<int>> goal_landmarks_;
   std::vector<std::vector<std::int64_t>> via_;
@@ -489,6 +533,7 @@ class MultiLabelAStar {
   std::vector<std::int64_t> rest_, ready_;
   std::vector<geometry::Cell> cells_;
   std::vector<Pose> next_;
+  std::vector<char> dropped_;
   std::size_t mask_ = 0;
   std::size_t states_ = 0;
   std::size_t expansions_ = 0;
