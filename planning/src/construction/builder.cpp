@@ -824,24 +824,23 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
   }
   if (site.bolter_cells.empty()) return std::nullopt;
   // Robots park at these stances: never on the voxel's cell, the partner's cells or a depot.
-  auto usable = [&](const Stance& s, RobotId owner, const std::vector<Cell>& avoid) {
-    for (const Cell& c : stance_cells(s)) {
-      if (c == cell || on_a_depot(c) || std::find(avoid.begin(), avoid.end(), c) != avoid.end())
-        return false;
+  auto usable = [&](const Stance& s, RobotId owner, const StanceCells& avoid) {
+    for (const Cell& c : cells_of(s)) {
+      if (c == cell || on_a_depot(c) || avoid.contains(c)) return false;
       if (!eventually_free(soll_, c, owner)) return false;
     }
     return true;
   };
   // Robots parked in cells still to be built hold the build up: prefer stances outside them.
   auto in_the_way = [&](const Stance& s) {
-    for (const Cell& c : stance_cells(s)) {
+    for (const Cell& c : cells_of(s)) {
       const VoxelId u = site_.target.find(c);
       if (u != geometry::kNoVoxel && !placed_[u]) return true;
     }
     return false;
   };
   auto in_a_cavity = [&](const Stance& s) {
-    const std::vector<Cell> cells = stance_cells(s);
+    const StanceCells cells = cells_of(s);
     return std::any_of(cells.begin(), cells.end(),
                        [&](const Cell& c) { return enclosed_.contains(c); });
   };
@@ -855,14 +854,13 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
   // built if any is; `any_on_the_structure` becomes true if the structure itself has such a stance,
   // whether or not a robot is parked there now.
   auto handoffs_to = [&](const Stance& crane, bool& any_on_the_structure) {
-    const std::vector<Cell> crane_cells = stance_cells(crane);
+    const StanceCells crane_cells = cells_of(crane);
     std::vector<Stance> handoffs;
     for (const Cell& k : crane_cells) {
       for (const Stance& s : handoff_stances(structure_, k, options_.model.soll_e)) {
         bool clear = true;
-        for (const Cell& c : stance_cells(s))
-          clear = clear && c != cell && !on_a_depot(c) &&
-                  std::find(crane_cells.begin(), crane_cells.end(), c) == crane_cells.end();
+        for (const Cell& c : cells_of(s))
+          clear = clear && c != cell && !on_a_depot(c) && !crane_cells.contains(c);
         any_on_the_structure = any_on_the_structure || clear;
         if (usable(s, team.cargo.id, crane_cells) &&
             std::find(handoffs.begin(), handoffs.end(), s) == handoffs.end())
@@ -907,8 +905,7 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
         solle_space_.neighbours(p, around);
         for (const Stance& q : around) {
           if (std::find(seen.begin(), seen.end(), q) != seen.end()) continue;
-          const std::vector<Cell> cells = stance_cells(q);
-          if (std::find(cells.begin(), cells.end(), cell) != cells.end()) continue;
+          if (cells_of(q).contains(cell)) continue;
           seen.push_back(q);
           next.push_back(q);
           if (site.crane_stances.size() == kRelayStances || in_a_cavity(q) ||

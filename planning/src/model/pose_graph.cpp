@@ -8,19 +8,6 @@ using geometry::Cell;
 using geometry::Direction;
 using geometry::Face;
 
-namespace {
-
-bool face_less(const Face& f, const Face& g) {
-  if (f.cell != g.cell) return f.cell < g.cell;
-  return geometry::index(f.normal) < geometry::index(g.normal);
-}
-
-}  // namespace
-
-Stance Stance::of(const Face& f, const Face& g) {
-  return face_less(f, g) ? Stance{f, g} : Stance{g, f};
-}
-
 std::vector<std::pair<Face, Adjacency>> adjacent_footholds(const Structure& s, const Face& f,
                                                            const SolleModel& model) {
   std::vector<std::pair<Face, Adjacency>> result;
@@ -38,9 +25,8 @@ bool is_stance(const Structure& s, const Face& f, const Face& g, const SolleMode
 }
 
 std::vector<Cell> stance_cells(const Stance& stance) {
-  const Cell a = stance.a.outside(), b = stance.b.outside();
-  if (a == b) return {a};
-  return {a, b};
+  const StanceCells cells = cells_of(stance);
+  return {cells.begin(), cells.end()};
 }
 
 std::vector<Stance> stance_moves(const Structure& s, const Stance& stance,
@@ -59,7 +45,7 @@ std::vector<Stance> all_stances(const Structure& s, const SolleModel& model) {
   std::vector<Stance> result;
   for (const Face& f : s.footholds()) {
     for (const auto& [g, kind] : adjacent_footholds(s, f, model)) {
-      if (face_less(f, g)) result.push_back({f, g});
+      if (Stance::of(f, g).a == f) result.push_back({f, g});  // each stance once
     }
   }
   return result;

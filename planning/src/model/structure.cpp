@@ -1,6 +1,7 @@
 #include "voxplan/planning/model/structure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace voxplan::planning {
@@ -26,19 +27,43 @@ Structure::Structure(const Scenario& scenario) {
   for (const Face& f : footholds_)
     foothold_bits_[offset(f.cell)] |=
         static_cast<std::uint8_t>(1U << static_cast<unsigned>(f.normal));
+  adjacency_.assign(box_.size() * 6, 0);
+  for (const Face& g : footholds_) mark_in_candidates(g, true);
+}
+
+// g is the candidate of the same kind of each of its candidates f: in direction -d (flat), along
+// g's normal (convex) or against it (concave).
+void Structure::mark_in_candidates(const Face& g, bool foothold) {
+  for (const Direction d : geometry::kDirections) {
+    if (geometry::axis_of(d) == geometry::axis_of(g.normal)) continue;
+    const std::array<Direction, 3> back{geometry::opposite(d), g.normal,
+                                        geometry::opposite(g.normal)};
+    for (unsigned kind = 0; kind < 3; ++kind) {
+      const Face f = adjacent_candidate(g, d, kind);
+      if (!inside(f.cell)) continue;
+      const std::uint32_t bit = std::uint32_t{1}
+                                << (3 * static_cast<unsigned>(geometry::index(back[kind])) + kind);
+      std::uint32_t& mask =
+          adjacency_[offset(f.cell) * 6 + static_cast<std::size_t>(geometry::index(f.normal))];
+      mask = foothold ? mask | bit : mask & ~bit;
+    }
+  }
 }
 
 void Structure::refresh(const Face& f) {
   if (!inside(f.cell)) return;  // not a foothold, nor ever was: its cell is never occupied
   const auto bit = static_cast<std::uint8_t>(1U << static_cast<unsigned>(f.normal));
   std::uint8_t& bits = foothold_bits_[offset(f.cell)];
-  if (foothold_from_occupancy(f)) {
+  const bool was = (bits & bit) != 0, is = foothold_from_occupancy(f);
+  if (is == was) return;
+  if (is) {
     footholds_.insert(f);
     bits |= bit;
   } else {
     footholds_.erase(f);
     bits &= static_cast<std::uint8_t>(~bit);
   }
+  mark_in_candidates(f, is);
 }
 
 void Structure::place(const Cell& c) {

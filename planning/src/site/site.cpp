@@ -181,12 +181,11 @@ std::vector<Stance> handoff_stances(const Structure& structure, const Cell& cell
       const Face f{geometry::neighbour(beside, geometry::opposite(d)),
                    d};  // a foot whose outside is `beside`
       if (!structure.is_foothold(f)) continue;
-      for (const auto& [g, kind] : adjacent_footholds(structure, f, model)) {
+      for_each_adjacent_foothold(structure, f, model, [&](const Face& g, Adjacency) {
         const Stance s = Stance::of(f, g);
-        const auto occupied = stance_cells(s);
-        if (std::find(occupied.begin(), occupied.end(), cell) != occupied.end()) continue;
+        if (cells_of(s).contains(cell)) return;
         if (std::find(result.begin(), result.end(), s) == result.end()) result.push_back(s);
-      }
+      });
     }
   }
   return result;

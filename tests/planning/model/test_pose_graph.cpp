@@ -133,6 +133,52 @@ TEST(PoseGraph, IncrementalUpdateEqualsRebuild) {
   }
 }
 
+// The footholds edge-adjacent to f as the robot model defines them (docs/robot-model.md): for each
+// d perpendicular to f's normal n, (c + d, n) flat, (c, d) convex, (c + n + d, -d) concave.
+std::vector<std::pair<Face, Adjacency>> adjacent_by_definition(const Structure& s, const Face& f) {
+  std::vector<std::pair<Face, Adjacency>> out;
+  for (const Direction d : geometry::kDirections) {
+    if (geometry::axis_of(d) == geometry::axis_of(f.normal)) continue;
+    const Face flat{f.cell + geometry::offset(d), f.normal};
+    const Face convex{f.cell, d};
+    const Face concave{f.cell + geometry::offset(f.normal) + geometry::offset(d),
+                       geometry::opposite(d)};
+    if (s.is_foothold(flat)) out.emplace_back(flat, Adjacency::flat);
+    if (s.is_foothold(convex)) out.emplace_back(convex, Adjacency::convex);
+    if (s.is_foothold(concave)) out.emplace_back(concave, Adjacency::concave);
+  }
+  return out;
+}
+
+// The adjacency masks place keeps (and the constructor builds from the footholds) give the
+// footholds the definition gives, in its order, on every face of the box and around it, after
+// every placement.
+TEST(PoseGraph, AdjacentFootholdsFollowThePlacements) {
+  std::mt19937_64 rng(43);
+  for (int trial = 0; trial < 8; ++trial) {
+    const auto cells = testing::random_grounded_cells(rng, 40, 5);
+    Structure s(site(cells));
+    std::vector<Cell> order = cells;
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t placed = 0; placed <= order.size(); ++placed) {
+      if (placed > 0) s.place(order[placed - 1]);
+      const auto [lo, hi] = s.bounds();
+      for (std::int32_t z = lo.z - 1; z <= hi.z + 1; ++z)
+        for (std::int32_t y = lo.y - 1; y <= hi.y + 1; ++y)
+          for (std::int32_t x = lo.x - 1; x <= hi.x + 1; ++x)
+            for (const Direction d : geometry::kDirections) {
+              const Face f{{x, y, z}, d};
+              std::vector<std::pair<Face, Adjacency>> seen;
+              for_each_adjacent_foothold(
+                  s, f, kModel, [&](const Face& g, Adjacency k) { seen.emplace_back(g, k); });
+              ASSERT_EQ(seen, adjacent_by_definition(s, f))
+                  << "trial " << trial << " after " << placed << " placements, face "
+                  << geometry::to_string(f.cell) << " " << static_cast<int>(d);
+            }
+    }
+  }
+}
+
 TEST(PoseGraph, CrawlersMoveThroughOccupiedCells) {
   Structure s(site({{0, 0, 1}, {0, 0, 2}}));
   s.place({0, 0, 1});

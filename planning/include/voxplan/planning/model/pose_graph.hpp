@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <limits>
 #include <span>
 #include <vector>
@@ -19,8 +20,13 @@ struct Stance {
   geometry::Face a;
   geometry::Face b;
   friend bool operator==(const Stance&, const Stance&) = default;
-  /// The stance of two feet in canonical order (the smaller face first).
-  static Stance of(const geometry::Face& f, const geometry::Face& g);
+  /// The stance of two feet in canonical order (the smaller face first: by cell, then normal).
+  /// O(1); inline, as the searches make one for every move they generate.
+  static Stance of(const geometry::Face& f, const geometry::Face& g) {
+    const bool f_first =
+        f.cell != g.cell ? f.cell < g.cell : geometry::index(f.normal) < geometry::index(g.normal);
+    return f_first ? Stance{f, g} : Stance{g, f};
+  }
 };
 
 /// Hash of a stance.
@@ -35,25 +41,30 @@ struct StanceHash {
 enum class Adjacency : std::uint8_t { flat, convex, concave };
 
 /// Calls visit(face, adjacency) for every foothold edge-adjacent to foothold `f` (see
-/// adjacent_footholds), without allocating. O(1).
+/// adjacent_footholds), in the order of the directions and then flat, convex, concave, without
+/// allocating: from the structure's adjacency masks, or the foothold bits outside its box. O(1).
 template <class Visit>
 void for_each_adjacent_foothold(const Structure& s, const geometry::Face& f,
                                 const SolleModel& model, Visit&& visit) {
-  const geometry::Axis normal_axis = geometry::axis_of(f.normal);
-  for (const geometry::Direction d : geometry::kDirections) {
-    if (geometry::axis_of(d) == normal_axis) continue;
-    if (model.flat) {
-      const geometry::Face flat{geometry::neighbour(f.cell, d), f.normal};
-      if (s.is_foothold(flat)) visit(flat, Adjacency::flat);
+  constexpr std::uint32_t kFlat = 0b001'001'001'001'001'001, kConvex = kFlat << 1,
+                          kConcave = kFlat << 2;
+  const std::uint32_t kinds =
+      (model.flat ? kFlat : 0) | (model.convex ? kConvex : 0) | (model.concave ? kConcave : 0);
+  std::uint32_t mask = s.adjacent_foothold_mask(f);
+  if (mask == Structure::kNoMask) {  // outside the box: from the foothold bits
+    mask = 0;
+    const geometry::Axis normal_axis = geometry::axis_of(f.normal);
+    for (const geometry::Direction d : geometry::kDirections) {
+      if (geometry::axis_of(d) == normal_axis) continue;
+      for (unsigned kind = 0; kind < 3; ++kind)
+        if (s.is_foothold(Structure::adjacent_candidate(f, d, kind)))
+          mask |= std::uint32_t{1} << (3 * static_cast<unsigned>(geometry::index(d)) + kind);
     }
-    if (model.convex) {
-      const geometry::Face convex{f.cell, d};
-      if (s.is_foothold(convex)) visit(convex, Adjacency::convex);
-    }
-    if (model.concave) {
-      const geometry::Face concave{geometry::neighbour(f.outside(), d), geometry::opposite(d)};
-      if (s.is_foothold(concave)) visit(concave, Adjacency::concave);
-    }
+  }
+  for (mask &= kinds; mask != 0; mask &= mask - 1) {
+    const auto bit = static_cast<unsigned>(std::countr_zero(mask));
+    const auto d = static_cast<geometry::Direction>(bit / 3);
+    visit(Structure::adjacent_candidate(f, d, bit % 3), static_cast<Adjacency>(bit % 3));
   }
 }
 
@@ -68,6 +79,22 @@ std::vector<std::pair<geometry::Face, Adjacency>> adjacent_footholds(const Struc
 bool is_stance(const Structure& s, const geometry::Face& f, const geometry::Face& g,
                const SolleModel& model);
 
+/// The cells a stance occupies, without allocating: the outside cell of its first foot, then that
+/// of the second if it is another.
+struct StanceCells {
+  std::array<geometry::Cell, 2> cells{};
+  std::size_t count = 0;  ///< 0 (no stance), 1 or 2
+  const geometry::Cell* begin() const { return cells.data(); }
+  const geometry::Cell* end() const { return cells.data() + count; }
+  bool contains(const geometry::Cell& c) const {
+    return (count > 0 && cells[0] == c) || (count == 2 && cells[1] == c);
+  }
+};
+/// The cells of `stance` as a StanceCells. O(1).
+inline StanceCells cells_of(const Stance& stance) {
+  const geometry::Cell a = stance.a.outside(), b = stance.b.outside();
+  return {{a, b}, a == b ? std::size_t{1} : std::size_t{2}};
+}
 /// The cells a stance occupies: the outside cells of its two feet (one or two cells).
 std::vector<geometry::Cell> stance_cells(const Stance& stance);
 

@@ -39,6 +39,31 @@ class Structure {
     return inside(f.cell) &&
            (foothold_bits_[offset(f.cell)] >> static_cast<unsigned>(f.normal) & 1U) != 0;
   }
+  /// Which of the 18 candidates of face `f` are footholds: bit 3 · index(d) + k for direction d
+  /// and kind k (0 flat, 1 convex, 2 concave; see for_each_adjacent_foothold), kept by `place`
+  /// for every face of the box; kNoMask for a face outside it. The searches ask for a stance's
+  /// moves at every expansion: from the foothold bits, 24 look-ups per stance were a quarter of
+  /// a build's instructions. O(1).
+  static constexpr std::uint32_t kNoMask = ~std::uint32_t{0};
+  std::uint32_t adjacent_foothold_mask(const geometry::Face& f) const {
+    return inside(f.cell) ? adjacency_[offset(f.cell) * 6 +
+                                       static_cast<std::size_t>(geometry::index(f.normal))]
+                          : kNoMask;
+  }
+  /// The candidate of kind `kind` (0 flat, 1 convex, 2 concave) in direction d of face f: (c + d,
+  /// n), (c, d) or (c + n + d, -d) for f = (c, n), d perpendicular to n. A face is a candidate of
+  /// each of its own candidates. O(1).
+  static geometry::Face adjacent_candidate(const geometry::Face& f, geometry::Direction d,
+                                           unsigned kind) {
+    switch (kind) {
+      case 0:
+        return {geometry::neighbour(f.cell, d), f.normal};
+      case 1:
+        return {f.cell, d};
+      default:
+        return {geometry::neighbour(f.outside(), d), geometry::opposite(d)};
+    }
+  }
   /// The current footholds.
   const std::unordered_set<geometry::Face, FaceHash>& footholds() const { return footholds_; }
 
@@ -59,6 +84,8 @@ class Structure {
   std::size_t offset(const geometry::Cell& c) const { return box_.index(c); }
   bool inside(const geometry::Cell& c) const { return box_.contains(c); }
   void refresh(const geometry::Face& f);
+  /// Sets (or clears) foothold g's bit in the masks of its candidates.
+  void mark_in_candidates(const geometry::Face& g, bool foothold);
   /// Whether f is a foothold, from the occupancy.
   bool foothold_from_occupancy(const geometry::Face& f) const {
     const geometry::Cell out = f.outside();
@@ -68,6 +95,7 @@ class Structure {
   geometry::CellBox box_;
   std::vector<std::uint8_t> occupied_;
   std::vector<std::uint8_t> foothold_bits_;  // by cell: bit d set if face (cell, d) is a foothold
+  std::vector<std::uint32_t> adjacency_;     // by face (cell · 6 + normal): adjacent_foothold_mask
   std::unordered_set<geometry::Face, FaceHash> footholds_;
 };
 
