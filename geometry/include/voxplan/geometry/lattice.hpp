@@ -83,17 +83,12 @@ constexpr Direction direction(Axis axis, bool positive) {
   return static_cast<Direction>(2 * index(axis) + (positive ? 1 : 0));
 }
 
-/// The unit offset of a direction.
+/// The unit offset of a direction: a table look-up (the searches take one for every foot of every
+/// pose they generate).
 constexpr Cell offset(Direction d) {
-  const int s = is_positive(d) ? 1 : -1;
-  switch (axis_of(d)) {
-    case Axis::x:
-      return {s, 0, 0};
-    case Axis::y:
-      return {0, s, 0};
-    default:
-      return {0, 0, s};
-  }
+  constexpr std::array<Cell, 6> kOffsets{
+      {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
+  return kOffsets[static_cast<std::size_t>(index(d))];
 }
 
 /// The face-adjacent cell of `c` in direction `d`.
@@ -151,10 +146,14 @@ class CellBox {
 
   constexpr const Cell& lo() const { return lo_; }
   constexpr const Cell& hi() const { return hi_; }
-  /// True if `c` lies in the box.
+  /// True if `c` lies in the box: each coordinate's offset from lo, taken unsigned, is below the
+  /// side (one comparison per axis; a coordinate below lo wraps around to a large offset).
   constexpr bool contains(const Cell& c) const {
-    return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y &&
-           c.z <= hi_.z;
+    return static_cast<std::uint64_t>(std::int64_t{c.x} - lo_.x) <
+               static_cast<std::uint64_t>(nx_) &&
+           static_cast<std::uint64_t>(std::int64_t{c.y} - lo_.y) <
+               static_cast<std::uint64_t>(ny_) &&
+           static_cast<std::uint64_t>(std::int64_t{c.z} - lo_.z) < static_cast<std::uint64_t>(nz_);
   }
   /// The cells of the box.
   constexpr std::size_t size() const { return static_cast<std::size_t>(nx_ * ny_ * nz_); }

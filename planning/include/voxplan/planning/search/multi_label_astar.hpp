@@ -237,7 +237,8 @@ class MultiLabelAStar {
       const Node node = memory_.nodes[static_cast<std::size_t>(index)];
       ++expansions_;
       if (node.label == goal_count() &&
-          (ends_at_last_goal() || (node.end == kForever && is_end_pose(node.pose)))) {
+          (ends_at_last_goal() ||
+           (node.end == kForever && node.h == 0 && is_end_pose(node.pose)))) {
         rebuild_path(index, result);
         result.status.code = PlannerStatus::solved;
         result.expansions = expansions_;
@@ -267,7 +268,8 @@ class MultiLabelAStar {
   /// goal_count()): `goal_poses_[l]`, `goal_keys_[l]` (keyed spaces) and `goal_landmarks_[l]`
   /// (d(L, q), -1 without a landmark) of each pose q of goal l that h needs (drop_dominated);
   /// `via_[l][i]`, a lower bound on the steps from the dwell start at pose i of goal l to the end,
-  /// through the goals after l (0 for the end's poses); `rest_[l]`, the least of via_[l];
+  /// through the goals after l (0 for the end's poses); `rest_[l]` and `farthest_via_[l]`, the
+  /// least and the largest of via_[l] before any pose is dropped;
   /// `ready_[l]`, the earliest arrival at the end the not_before of goals l, l + 1, ... imply.
   /// O(sum over l of |goal l| · (|goal l| + |goal l + 1|)) heuristic calls.
   void prepare_heuristic() {
@@ -280,6 +282,7 @@ class MultiLabelAStar {
     goal_landmarks_.resize(goals + 1);
     via_.resize(goals + 1);
     rest_.assign(goals + 1, 0);
+    farthest_via_.assign(goals + 1, 0);
     for (std::size_t l = goals + 1; l-- > 0;) {
       const std::vector<Pose>& set = poses_of(l);
       goal_poses_[l] = set;
@@ -292,6 +295,7 @@ class MultiLabelAStar {
         via_[l].push_back(l == goals ? 0 : request.goals[l].dwell + h(q, l + 1));
       }
       rest_[l] = *std::min_element(via_[l].begin(), via_[l].end());
+      farthest_via_[l] = *std::max_element(via_[l].begin(), via_[l].end());
       drop_dominated(l);
     }
     ready_.assign(goals + 1, kNoTime);
@@ -475,7 +479,10 @@ class MultiLabelAStar {
   /// At the current goal: dwell — from its not_before on, inside this interval — then the label
   /// advances.
   void dwell(const Node& node, std::int64_t index) {
-    if (node.label >= goal_count() || !is_goal_pose(node.pose, node.label)) return;
+    // At a pose of the goal h is at most that pose's via: most states are too far to look.
+    if (node.label >= goal_count() || node.h > farthest_via_[node.label] ||
+        !is_goal_pose(node.pose, node.label))
+      return;
     const auto& goal = request_->goals[node.label];
     const std::int64_t done = std::max(node.t, goal.not_before) + goal.dwell;
     if (instant(done) <= node.end) push(node.pose, done, node.end, node.label + 1, index);
@@ -531,6 +538,7 @@ class MultiLabelAStar {
   const Request* request_ = nullptr;
   std::vector<Pose> single_end_;
   std::vector<std::int64_t> rest_, ready_;
+  std::vector<std::int64_t> farthest_via_;  // by label: the largest via of its poses, all kept
   std::vector<geometry::Cell> cells_;
   std::vector<Pose> next_;
   std::vector<char> dropped_;
