@@ -329,13 +329,18 @@ class MultiLabelAStar {
     const std::size_t n = via_[l].size();
     std::vector<char>& dropped = dropped_;
     dropped.assign(n, 0);
-    std::size_t kept = 0;
+    // Domination is transitive (the triangle inequality again), so a pose dropped for another
+    // that is dropped later is still dominated by one that stays; of two with the same term, the
+    // first is dropped and the second stays.
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < n && !dropped[i]; ++j) {
         if (j == i || dropped[j]) continue;
         if (goal_landmarks_[l][j] >= 0 && goal_landmarks_[l][i] < 0) continue;
         if (via_[l][j] + moves_between(l, i, j) <= via_[l][i]) dropped[i] = 1;
       }
+    }
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
       if (dropped[i]) continue;
       goal_poses_[l][kept] = goal_poses_[l][i];
       if constexpr (KeyedHeuristic<Space>) goal_keys_[l][kept] = goal_keys_[l][i];
