@@ -101,29 +101,45 @@ TEST(PoseGraph, ASolleClimbsASixHighBlock) {
   EXPECT_FALSE(reached);
 }
 
+// Random grounded cells, and the same cells in a random order to place them in.
+struct RandomTarget {
+  std::vector<Cell> cells;
+  std::vector<Cell> order;
+};
+RandomTarget random_target(std::mt19937_64& rng, std::size_t count, int height) {
+  RandomTarget target{testing::random_grounded_cells(rng, count, height), {}};
+  target.order = target.cells;
+  std::shuffle(target.order.begin(), target.order.end(), rng);
+  return target;
+}
+
+// Every face of the structure's box and of the cells around it.
+std::vector<Face> faces_around(const Structure& s) {
+  std::vector<Face> faces;
+  const auto [lo, hi] = s.bounds();
+  for (std::int32_t z = lo.z - 1; z <= hi.z + 1; ++z)
+    for (std::int32_t y = lo.y - 1; y <= hi.y + 1; ++y)
+      for (std::int32_t x = lo.x - 1; x <= hi.x + 1; ++x)
+        for (const Direction d : geometry::kDirections) faces.push_back({{x, y, z}, d});
+  return faces;
+}
+
 TEST(PoseGraph, IncrementalUpdateEqualsRebuild) {
   std::mt19937_64 rng(41);
   for (int trial = 0; trial < 20; ++trial) {
-    const auto cells = testing::random_grounded_cells(rng, 60, 6);
+    // Any order: footholds depend on occupancy only.
+    const auto [cells, order] = random_target(rng, 60, 6);
     Structure s(site(cells));
-    std::vector<Cell> order = cells;
-    std::shuffle(order.begin(), order.end(), rng);  // any order: footholds depend on occupancy only
     for (const Cell& c : order) {
       s.place(c);
       ASSERT_EQ(s.footholds(), s.footholds_from_scratch()) << "trial " << trial;
     }
     // is_foothold (a bit per face, kept by place) says what the foothold set says, on every face
     // of the box and around it.
-    const auto [lo, hi] = s.bounds();
-    for (std::int32_t z = lo.z - 1; z <= hi.z + 1; ++z)
-      for (std::int32_t y = lo.y - 1; y <= hi.y + 1; ++y)
-        for (std::int32_t x = lo.x - 1; x <= hi.x + 1; ++x)
-          for (const geometry::Direction d : geometry::kDirections) {
-            const geometry::Face f{{x, y, z}, d};
-            ASSERT_EQ(s.is_foothold(f), s.footholds().count(f) == 1)
-                << "trial " << trial << ", face " << geometry::to_string(f.cell) << " "
-                << static_cast<int>(d);
-          }
+    for (const Face& f : faces_around(s))
+      ASSERT_EQ(s.is_foothold(f), s.footholds().count(f) == 1)
+          << "trial " << trial << ", face " << geometry::to_string(f.cell) << " "
+          << static_cast<int>(f.normal);
     // Every stance's feet are footholds, and every move leads to a stance.
     for (const Stance& v : all_stances(s, kModel)) {
       ASSERT_TRUE(is_stance(s, v.a, v.b, kModel));
@@ -156,25 +172,18 @@ std::vector<std::pair<Face, Adjacency>> adjacent_by_definition(const Structure& 
 TEST(PoseGraph, AdjacentFootholdsFollowThePlacements) {
   std::mt19937_64 rng(43);
   for (int trial = 0; trial < 8; ++trial) {
-    const auto cells = testing::random_grounded_cells(rng, 40, 5);
+    const auto [cells, order] = random_target(rng, 40, 5);
     Structure s(site(cells));
-    std::vector<Cell> order = cells;
-    std::shuffle(order.begin(), order.end(), rng);
     for (std::size_t placed = 0; placed <= order.size(); ++placed) {
       if (placed > 0) s.place(order[placed - 1]);
-      const auto [lo, hi] = s.bounds();
-      for (std::int32_t z = lo.z - 1; z <= hi.z + 1; ++z)
-        for (std::int32_t y = lo.y - 1; y <= hi.y + 1; ++y)
-          for (std::int32_t x = lo.x - 1; x <= hi.x + 1; ++x)
-            for (const Direction d : geometry::kDirections) {
-              const Face f{{x, y, z}, d};
-              std::vector<std::pair<Face, Adjacency>> seen;
-              for_each_adjacent_foothold(
-                  s, f, kModel, [&](const Face& g, Adjacency k) { seen.emplace_back(g, k); });
-              ASSERT_EQ(seen, adjacent_by_definition(s, f))
-                  << "trial " << trial << " after " << placed << " placements, face "
-                  << geometry::to_string(f.cell) << " " << static_cast<int>(d);
-            }
+      for (const Face& f : faces_around(s)) {
+        std::vector<std::pair<Face, Adjacency>> seen;
+        for_each_adjacent_foothold(s, f, kModel,
+                                   [&](const Face& g, Adjacency k) { seen.emplace_back(g, k); });
+        ASSERT_EQ(seen, adjacent_by_definition(s, f))
+            << "trial " << trial << " after " << placed << " placements, face "
+            << geometry::to_string(f.cell) << " " << static_cast<int>(f.normal);
+      }
     }
   }
 }
