@@ -318,8 +318,8 @@ class MultiLabelAStar {
     if (a >= 0 && b >= 0) moves = std::max(moves, std::abs(a - b));
     return moves;
   }
-  /// Drops from label l's tables each pose i that another pose j kept dominates: via_j plus the
-  /// bound on the moves between them is at most via_i, and j has a landmark distance only if i
+  /// Drops from label l's tables each pose i that another pose j not dropped dominates: via_j plus
+  /// the bound on the moves between them is at most via_i, and j has a landmark distance only if i
   /// has one. The bounds obey the triangle inequality (Manhattan distances, the face-centre
   /// matching of fewest_moves, landmark differences, their maxima, rounded up), so for every pose
   /// p the term of j in h is at most that of i: h is the same, in fewer terms. On a cargo trip most
@@ -534,8 +534,7 @@ class MultiLabelAStar {
   SearchMemory<Pose>& memory_;
   const LandmarkDistances<Space>* landmark_;
   // By label, pose by pose (prepare_heuristic): the poses h looks at, their heuristic keys
-  // (KeyedHeuristic spaces), landmark
-  // distances, and the bound on the rest of the way.
+  // (KeyedHeuristic spaces), landmark distances, and the bound on the rest of the way.
   std::vector<std::vector<Pose>> goal_poses_;
   std::vector<std::vector<typename detail::HeuristicKeyOf<Space>::type>> goal_keys_;
   std::vector<std::vector<int>> goal_landmarks_;
@@ -543,7 +542,7 @@ class MultiLabelAStar {
   const Request* request_ = nullptr;
   std::vector<Pose> single_end_;
   std::vector<std::int64_t> rest_, ready_;
-  std::vector<std::int64_t> farthest_via_;  // by label: the largest via of its poses, all kept
+  std::vector<std::int64_t> farthest_via_;  // by label: the largest via, before any pose is dropped
   std::vector<geometry::Cell> cells_;
   std::vector<Pose> next_;
   std::vector<char> dropped_;
