@@ -31,6 +31,17 @@ Structure::Structure(const Scenario& scenario) {
   for (const Face& g : footholds_) mark_in_candidates(g, true);
 }
 
+std::uint32_t Structure::mask_from_footholds(const Face& f) const {
+  std::uint32_t mask = 0;
+  for (const Direction d : geometry::kDirections) {
+    if (geometry::axis_of(d) == geometry::axis_of(f.normal)) continue;
+    for (unsigned kind = 0; kind < 3; ++kind)
+      if (is_foothold(adjacent_candidate(f, d, kind)))
+        mask |= std::uint32_t{1} << (3 * static_cast<unsigned>(geometry::index(d)) + kind);
+  }
+  return mask;
+}
+
 // g is the candidate of the same kind of each of its candidates f: in direction -d (flat), along
 // g's normal (convex) or against it (concave).
 void Structure::mark_in_candidates(const Face& g, bool foothold) {

@@ -42,7 +42,7 @@ enum class Adjacency : std::uint8_t { flat, convex, concave };
 
 /// Calls visit(face, adjacency) for every foothold edge-adjacent to foothold `f` (see
 /// adjacent_footholds), in the order of the directions and then flat, convex, concave, without
-/// allocating: from the structure's adjacency masks, or the foothold bits outside its box. O(1).
+/// allocating, from the structure's adjacency masks (Structure::adjacent_foothold_mask). O(1).
 template <class Visit>
 void for_each_adjacent_foothold(const Structure& s, const geometry::Face& f,
                                 const SolleModel& model, Visit&& visit) {
@@ -51,16 +51,6 @@ void for_each_adjacent_foothold(const Structure& s, const geometry::Face& f,
   const std::uint32_t kinds =
       (model.flat ? kFlat : 0) | (model.convex ? kConvex : 0) | (model.concave ? kConcave : 0);
   std::uint32_t mask = s.adjacent_foothold_mask(f);
-  if (mask == Structure::kNoMask) {  // outside the box: from the foothold bits
-    mask = 0;
-    const geometry::Axis normal_axis = geometry::axis_of(f.normal);
-    for (const geometry::Direction d : geometry::kDirections) {
-      if (geometry::axis_of(d) == normal_axis) continue;
-      for (unsigned kind = 0; kind < 3; ++kind)
-        if (s.is_foothold(Structure::adjacent_candidate(f, d, kind)))
-          mask |= std::uint32_t{1} << (3 * static_cast<unsigned>(geometry::index(d)) + kind);
-    }
-  }
   for (mask &= kinds; mask != 0; mask &= mask - 1) {
     const auto bit = static_cast<unsigned>(std::countr_zero(mask));
     const auto d = static_cast<geometry::Direction>(bit / 3);

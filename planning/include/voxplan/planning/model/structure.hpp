@@ -40,15 +40,14 @@ class Structure {
            (foothold_bits_[offset(f.cell)] >> static_cast<unsigned>(f.normal) & 1U) != 0;
   }
   /// Which of the 18 candidates of face `f` are footholds: bit 3 · index(d) + k for direction d
-  /// and kind k (0 flat, 1 convex, 2 concave; see for_each_adjacent_foothold), kept by `place`
-  /// for every face of the box; kNoMask for a face outside it. The searches ask for a stance's
-  /// moves at every expansion: from the foothold bits, 24 look-ups per stance were a quarter of
-  /// a build's instructions. O(1).
-  static constexpr std::uint32_t kNoMask = ~std::uint32_t{0};
+  /// and kind k (0 flat, 1 convex, 2 concave; see for_each_adjacent_foothold). Kept by `place` for
+  /// every face of the box, computed from the foothold bits for a face outside it. The searches
+  /// ask for a stance's moves at every expansion: from the foothold bits, 24 look-ups per stance
+  /// were a quarter of a build's instructions. O(1).
   std::uint32_t adjacent_foothold_mask(const geometry::Face& f) const {
     return inside(f.cell) ? adjacency_[offset(f.cell) * 6 +
                                        static_cast<std::size_t>(geometry::index(f.normal))]
-                          : kNoMask;
+                          : mask_from_footholds(f);
   }
   /// The candidate of kind `kind` (0 flat, 1 convex, 2 concave) in direction d of face f: (c + d,
   /// n), (c, d) or (c + n + d, -d) for f = (c, n), d perpendicular to n. A face is a candidate of
@@ -84,6 +83,8 @@ class Structure {
   std::size_t offset(const geometry::Cell& c) const { return box_.index(c); }
   bool inside(const geometry::Cell& c) const { return box_.contains(c); }
   void refresh(const geometry::Face& f);
+  /// adjacent_foothold_mask of f from the foothold bits (a face outside the box). O(1).
+  std::uint32_t mask_from_footholds(const geometry::Face& f) const;
   /// Sets (or clears) foothold g's bit in the masks of its candidates.
   void mark_in_candidates(const geometry::Face& g, bool foothold);
   /// Whether f is a foothold, from the occupancy.

@@ -265,11 +265,11 @@ class MultiLabelAStar {
   }
 
   /// The heuristic tables of the request, goal pose by goal pose (the end's poses are label
-  /// goal_count()): `goal_poses_[l]`, `goal_keys_[l]` (keyed spaces) and `goal_landmarks_[l]`
-  /// (d(L, q), -1 without a landmark) of each pose q of goal l that h needs (drop_dominated);
-  /// `via_[l][i]`, a lower bound on the steps from the dwell start at pose i of goal l to the end,
-  /// through the goals after l (0 for the end's poses); `rest_[l]` and `farthest_via_[l]`, the
-  /// least and the largest of via_[l] before any pose is dropped;
+  /// goal_count()): `goal_keys_[l]` (keyed spaces) or `goal_poses_[l]` (others), and
+  /// `goal_landmarks_[l]` (d(L, q), -1 without a landmark) of each pose q of goal l that h needs
+  /// (drop_dominated); `via_[l][i]`, a lower bound on the steps from the dwell start at pose i of
+  /// goal l to the end, through the goals after l (0 for the end's poses); `rest_[l]` and
+  /// `farthest_via_[l]`, the least and the largest of via_[l] before any pose is dropped;
   /// `ready_[l]`, the earliest arrival at the end the not_before of goals l, l + 1, ... imply.
   /// O(sum over l of |goal l| · (|goal l| + |goal l + 1|)) heuristic calls.
   void prepare_heuristic() {
@@ -285,7 +285,7 @@ class MultiLabelAStar {
     farthest_via_.assign(goals + 1, 0);
     for (std::size_t l = goals + 1; l-- > 0;) {
       const std::vector<Pose>& set = poses_of(l);
-      goal_poses_[l] = set;
+      if constexpr (!KeyedHeuristic<Space>) goal_poses_[l] = set;  // h reads keys otherwise
       goal_keys_[l].clear();
       goal_landmarks_[l].clear();
       via_[l].clear();
@@ -342,14 +342,20 @@ class MultiLabelAStar {
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (dropped[i]) continue;
-      goal_poses_[l][kept] = goal_poses_[l][i];
-      if constexpr (KeyedHeuristic<Space>) goal_keys_[l][kept] = goal_keys_[l][i];
+      if constexpr (KeyedHeuristic<Space>) {
+        goal_keys_[l][kept] = goal_keys_[l][i];
+      } else {
+        goal_poses_[l][kept] = goal_poses_[l][i];
+      }
       goal_landmarks_[l][kept] = goal_landmarks_[l][i];
       via_[l][kept] = via_[l][i];
       ++kept;
     }
-    goal_poses_[l].resize(kept);
-    if constexpr (KeyedHeuristic<Space>) goal_keys_[l].resize(kept);
+    if constexpr (KeyedHeuristic<Space>) {
+      goal_keys_[l].resize(kept);
+    } else {
+      goal_poses_[l].resize(kept);
+    }
     goal_landmarks_[l].resize(kept);
     via_[l].resize(kept);
   }
