@@ -432,8 +432,22 @@ constexpr const char* kScenarioHelp =
 
 // --- Commands -------------------------------------------------------------------------------
 
+/// `--slice-seed`: where the paper order's BFS starts in each slice.
+void add_slice_seed_option(CLI::App& command, std::string& slice_seed) {
+  command
+      .add_option("--slice-seed", slice_seed,
+                  "where the paper order's BFS starts in each slice: first (the lowest in (y, x), "
+                  "a corner), central (its centre, longer fronts for more teams) or auto: central "
+                  "for slices of " +
+                      std::to_string(graphs::kCentralSeedVoxels) +
+                      " voxels or more (docs/algorithms.md, \"Where a slice's BFS starts\")")
+      ->check(CLI::IsMember(names_of(graphs::kSliceSeeds)))
+      ->capture_default_str();
+}
+
 struct OrderCommand {
   std::string scenario, json, dot, slice_dot;
+  std::string slice_seed{to_string(graphs::SliceSeed::automatic)};
   MeshOptions mesh;
 
   void add_to(CLI::App& app, std::function<int()>& run) {
@@ -443,6 +457,7 @@ struct OrderCommand {
     c->add_option("--json", json, "write the order JSON (docs/formats.md)");
     c->add_option("--dot", dot, "write G_C as GraphViz DOT");
     c->add_option("--slice-dot", slice_dot, "write the slice graph (before flips) as DOT");
+    add_slice_seed_option(*c, slice_seed);
     mesh.add_to(*c);
     c->final_callback([this, &run] { run = [this] { return this->run(); }; });
   }
@@ -456,7 +471,8 @@ struct OrderCommand {
     const double read_seconds = seconds_since(start);
 
     const auto plan_start = Clock::now();
-    const graphs::BuildOrder build = graphs::compute_build_order(target.target);
+    const graphs::BuildOrder build =
+        graphs::compute_build_order(target.target, {.seed = *graphs::slice_seed_named(slice_seed)});
     const double order_seconds = seconds_since(plan_start);
     const auto shape_start = Clock::now();
     const geometry::ShapeAnalysis shape = geometry::analyse_shape(target.target);
@@ -718,6 +734,7 @@ struct BuildOptions {
   std::int64_t yield_hold = planning::kDefaultYieldHold;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
   std::string way_home{to_string(planning::ConstructionOptions{}.way_home)};
+  std::string slice_seed{to_string(planning::ConstructionOptions{}.slice_seed)};
   double search_weight = 1.0;
   double fault_rate = 0;
   std::vector<std::string> stops;  // "ROBOT@STEP"
@@ -765,6 +782,7 @@ struct BuildOptions {
             return parse_stop(text) ? "" : "expected ROBOT@STEP, two integers";
           });
     }
+    add_slice_seed_option(command, slice_seed);
     command
         .add_option("--depot-lead", depot_lead,
                     "steps ahead of the depot freeing up that a cargo robot may set out")
@@ -834,6 +852,7 @@ struct BuildOptions {
     o.claim_ahead = claim_ahead;
     o.claim_spacing = claim_spacing;
     o.way_home = *planning::way_home_named(way_home);
+    o.slice_seed = *graphs::slice_seed_named(slice_seed);
     o.yield_hold = yield_hold;
     if (!faults_file.empty()) {
       const io::FaultModel faults = io::read_fault_model(faults_file);
@@ -1071,6 +1090,20 @@ struct PlanCommand {
           "ways home: yield%s, %zu planned again to give way to a placement (%zu placements "
           "planned without, where one could not be)\n",
           why.c_str(), result.ways_home_yielded, result.yields_undone);
+    }
+    if (options.order == planning::OrderKind::paper &&
+        result.slice_seed != graphs::SliceSeed::first &&
+        result.site.target.size() >= graphs::kCentralSeedVoxels) {
+      const std::string which = result.slice_seed == graphs::SliceSeed::central
+                                    ? "central"
+                                    : "central in slices of " +
+                                          std::to_string(graphs::kCentralSeedVoxels) +
+                                          " voxels or more";
+      const std::string why = options.slice_seed == graphs::SliceSeed::automatic
+                                  ? " (automatic with 2 depots or more; --slice-seed first turns "
+                                    "it off)"
+                                  : "";
+      std::printf("slice seeds: %s%s\n", which.c_str(), why.c_str());
     }
     if (result.fresh_looks > 0) {
       std::printf(

@@ -344,18 +344,23 @@ struct PlanResult {
 
 const std::int64_t kDefaultDepotLead = planning::ConstructionOptions{}.depot_lead;
 const std::string kDefaultWayHome{to_string(planning::ConstructionOptions{}.way_home)};
+const std::string kDefaultSliceSeed{to_string(planning::ConstructionOptions{}.slice_seed)};
 const std::int64_t kDefaultYieldHold = planning::ConstructionOptions{}.yield_hold;
 
 PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
                          std::uint64_t seed, std::size_t depots, bool all_teams,
                          std::int64_t depot_lead, std::int64_t claim_ahead,
                          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-                         std::int64_t yield_hold, py::object progress) {
+                         std::int64_t yield_hold, const std::string& slice_seed,
+                         py::object progress) {
   planning::ConstructionOptions options;
   const auto way = planning::way_home_named(way_home);
   if (!way)
     throw py::value_error("way_home must be \"auto\", \"joint\", \"separate\" or \"yield\"");
   options.way_home = *way;
+  const auto slice = graphs::slice_seed_named(slice_seed);
+  if (!slice) throw py::value_error("slice_seed must be \"auto\", \"first\" or \"central\"");
+  options.slice_seed = *slice;
   options.teams = teams;
   options.seed = seed;
   for (const auto& [name, steps] : {std::pair{"depot_lead", depot_lead},
@@ -552,18 +557,19 @@ PYBIND11_MODULE(voxplan, m) {
       [](py::handle voxels, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-         std::int64_t yield_hold, py::object progress, const std::string& name) {
+         std::int64_t yield_hold, const std::string& slice_seed, py::object progress,
+         const std::string& name) {
         return plan_scenario(
             planning::make_scenario(name, geometry::Configuration(cells_from(voxels))), teams,
             order, seed, depots, all_teams, depot_lead, claim_ahead, claim_spacing, way_home,
-            yield_hold, std::move(progress));
+            yield_hold, slice_seed, std::move(progress));
       },
       py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
-      py::arg("yield_hold") = kDefaultYieldHold, py::arg("progress") = py::none(),
-      py::arg("name") = "voxels",
+      py::arg("yield_hold") = kDefaultYieldHold, py::arg("slice_seed") = kDefaultSliceSeed,
+      py::arg("progress") = py::none(), py::arg("name") = "voxels",
       "Builds the voxels with `teams` teams as `voxplan plan` does (same plan for the same input "
       "and seed).");
   m.def(
@@ -571,17 +577,17 @@ PYBIND11_MODULE(voxplan, m) {
       [](const std::string& path, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
          std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-         std::int64_t yield_hold, py::object progress) {
+         std::int64_t yield_hold, const std::string& slice_seed, py::object progress) {
         return plan_scenario(io::read_target(path), teams, order, seed, depots, all_teams,
                              depot_lead, claim_ahead, claim_spacing, way_home, yield_hold,
-                             std::move(progress));
+                             slice_seed, std::move(progress));
       },
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
-      py::arg("yield_hold") = kDefaultYieldHold, py::arg("progress") = py::none(),
-      "plan() for a scenario JSON or a voxel file.");
+      py::arg("yield_hold") = kDefaultYieldHold, py::arg("slice_seed") = kDefaultSliceSeed,
+      py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
   m.def(
       "sweep",
       [](const std::vector<std::string>& paths, std::pair<std::size_t, std::size_t> teams,

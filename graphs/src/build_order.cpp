@@ -35,7 +35,7 @@ BuildOrder compute_build_order(const Configuration& configuration,
         "compute_build_order: a slice of a grounded configuration stayed unreachable");
   }
   result.graph = contract_pillars(result.slices, result.node_of_slice);
-  order_node_voxels(configuration, result.slices, result.graph);
+  order_node_voxels(configuration, result.slices, result.graph, options.seed);
   compute_workloads(result.graph);
   compute_levels(result.graph);
   result.order = total_voxel_order(result.graph);

@@ -1,6 +1,7 @@
 #include "voxplan/graphs/node_order.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "voxplan/graphs/unbuildable.hpp"
 
@@ -22,10 +23,14 @@ constexpr std::uint32_t kUnvisited = 0xFFFFFFFFu;
 // precede slice s. Scratch arrays are indexed by voxel id and reset for the slice's voxels on exit.
 class SliceOrderer {
  public:
-  SliceOrderer(const Configuration& configuration, const SliceGraph& slices)
+  SliceOrderer(const Configuration& configuration, const SliceGraph& slices, SliceSeed seed)
       : configuration_(configuration),
         slices_(slices),
+        seed_rule_(seed),
         distance_(configuration.size(), kUnvisited),
+        nearest_extreme_(configuration.size()),
+        farthest_extreme_(configuration.size()),
+        extreme_sum_(configuration.size()),
         outward_(configuration.size(), 0),
         pending_in_(configuration.size(), 0),
         built_before_(boost::num_vertices(slices.graph), kUnvisited) {}
@@ -66,40 +71,75 @@ class SliceOrderer {
     return false;
   }
 
-  // The seed: the first voxel in (y, x) held by a built cell that is braced (is_braced), else the
-  // first held at all.
-  VoxelId choose_seed(SliceId s, const std::vector<VoxelId>& voxels) const {
+  // The seed: among the voxels held by a built cell, those that are braced (is_braced) if there
+  // are any, else all; of them the first in (y, x) or the most central (SliceSeed).
+  VoxelId choose_seed(SliceId s, const std::vector<VoxelId>& voxels) {
     std::vector<Cell> sandwiched;
-    VoxelId seed = kNoVoxel, braced = kNoVoxel;
+    std::vector<VoxelId> held, braced;
     for (const VoxelId v : voxels) {
       const bool below = is_built_beside(v, s, Direction::minus_z);
       const bool above = is_built_beside(v, s, Direction::plus_z);
       if (below && above) sandwiched.push_back(configuration_.cell(v));
-      if ((below || above) && seed == kNoVoxel) seed = v;
-      if (braced == kNoVoxel && (below || above) &&
-          is_braced(v, below ? Direction::minus_z : Direction::plus_z))
-        braced = v;
+      if (!below && !above) continue;
+      held.push_back(v);
+      if (is_braced(v, below ? Direction::minus_z : Direction::plus_z)) braced.push_back(v);
     }
-    if (braced != kNoVoxel) seed = braced;
     if (!sandwiched.empty()) {
       throw UnbuildableConfiguration(
           "no valid order: voxels would have to go between two built cells along z", sandwiched);
     }
-    if (seed == kNoVoxel) {
+    if (held.empty()) {
       throw UnbuildableConfiguration("no valid order: a layer is not attached to anything built",
                                      {configuration_.cell(voxels.front())});
     }
-    return seed;
+    const std::vector<VoxelId>& candidates = braced.empty() ? held : braced;
+    const bool central = seed_rule_ == SliceSeed::central || (seed_rule_ == SliceSeed::automatic &&
+                                                              voxels.size() >= kCentralSeedVoxels);
+    return central ? most_central(voxels, candidates) : candidates.front();
   }
 
-  // Bit a of outward_[v] (a = 0 for x, 1 for y) is set when the edge to v's +a neighbour points
-  // away from v.
-  static constexpr std::uint8_t bit(Axis a) { return static_cast<std::uint8_t>(1u << index(a)); }
+  // The candidate whose largest BFS distance to four extreme voxels of the slice is least, ties by
+  // the least sum of the four distances, then the first in (y, x). The extremes are farthest-point
+  // sweeps: p1 farthest from a candidate, p2 farthest from p1, then p3 and p4 farthest from those
+  // found so far (the largest least distance, ties by the largest sum). On a rectangle they are its
+  // corners, and the candidate is its centre. Five BFS: O(slice).
+  VoxelId most_central(const std::vector<VoxelId>& voxels, const std::vector<VoxelId>& candidates) {
+    for (const VoxelId v : voxels) {
+      nearest_extreme_[v] = kUnvisited;
+      farthest_extreme_[v] = 0;
+      extreme_sum_[v] = 0;
+    }
+    VoxelId extreme = bfs(candidates.front());
+    for (int sweep = 0; sweep < 4; ++sweep) {
+      bfs(extreme);
+      for (const VoxelId v : voxels) {
+        nearest_extreme_[v] = std::min(nearest_extreme_[v], distance_[v]);
+        farthest_extreme_[v] = std::max(farthest_extreme_[v], distance_[v]);
+        extreme_sum_[v] += distance_[v];
+      }
+      for (const VoxelId v : voxels) {
+        if (std::pair(nearest_extreme_[v], extreme_sum_[v]) >
+            std::pair(nearest_extreme_[extreme], extreme_sum_[extreme]))
+          extreme = v;
+      }
+    }
+    VoxelId best = candidates.front();
+    for (const VoxelId v : candidates) {
+      if (std::pair(farthest_extreme_[v], extreme_sum_[v]) <
+          std::pair(farthest_extreme_[best], extreme_sum_[best]))
+        best = v;
+    }
+    return best;
+  }
 
-  void orient_by_bfs(VoxelId seed) {
+  // BFS over the slice from `from` (4-connectivity): distance_ of its voxels, queue_ in BFS order;
+  // returns the last voxel reached (one of the farthest). It clears the previous BFS's distances
+  // (those of queue_) first; distance_ is kUnvisited everywhere else.
+  VoxelId bfs(VoxelId from) {
+    for (const VoxelId v : queue_) distance_[v] = kUnvisited;
     queue_.clear();
-    queue_.push_back(seed);
-    distance_[seed] = 0;
+    queue_.push_back(from);
+    distance_[from] = 0;
     for (std::size_t head = 0; head < queue_.size(); ++head) {
       const VoxelId v = queue_[head];
       for (Direction d : geometry::kLayerDirections) {
@@ -110,6 +150,15 @@ class SliceOrderer {
         }
       }
     }
+    return queue_.back();
+  }
+
+  // Bit a of outward_[v] (a = 0 for x, 1 for y) is set when the edge to v's +a neighbour points
+  // away from v.
+  static constexpr std::uint8_t bit(Axis a) { return static_cast<std::uint8_t>(1u << index(a)); }
+
+  void orient_by_bfs(VoxelId seed) {
+    bfs(seed);
     for (const VoxelId v : queue_) {
       for (Axis a : {Axis::x, Axis::y}) {
         const VoxelId w = configuration_.neighbour(v, geometry::direction(a, true));
@@ -192,7 +241,10 @@ class SliceOrderer {
 
   const Configuration& configuration_;
   const SliceGraph& slices_;
+  SliceSeed seed_rule_;
   std::vector<std::uint32_t> distance_;
+  // most_central's scratch, by voxel id: the least, largest and summed distance to the extremes.
+  std::vector<std::uint32_t> nearest_extreme_, farthest_extreme_, extreme_sum_;
   std::vector<std::uint8_t> outward_;
   std::vector<std::uint8_t> pending_in_;
   std::vector<SliceId> built_before_;
@@ -202,9 +254,27 @@ class SliceOrderer {
 
 }  // namespace
 
+std::string_view to_string(SliceSeed seed) {
+  switch (seed) {
+    case SliceSeed::first:
+      return "first";
+    case SliceSeed::central:
+      return "central";
+    case SliceSeed::automatic:
+      break;
+  }
+  return "auto";
+}
+
+std::optional<SliceSeed> slice_seed_named(std::string_view name) {
+  for (const SliceSeed seed : kSliceSeeds)
+    if (to_string(seed) == name) return seed;
+  return std::nullopt;
+}
+
 void order_node_voxels(const Configuration& configuration, const SliceGraph& slices,
-                       DependencyGraph& graph) {
-  SliceOrderer orderer(configuration, slices);
+                       DependencyGraph& graph, SliceSeed seed) {
+  SliceOrderer orderer(configuration, slices, seed);
   for (NodeId v = 0; v < boost::num_vertices(graph); ++v) {
     DependencyNode& node = graph[v];
     node.voxels.clear();

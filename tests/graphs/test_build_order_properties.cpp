@@ -29,7 +29,8 @@ struct Tally {
 };
 
 Tally check_random_configurations(std::uint64_t seed, int count, std::size_t min_size,
-                                  std::size_t max_size, int extent, bool exhaustive) {
+                                  std::size_t max_size, int extent, bool exhaustive,
+                                  SliceSeed slice_seed = SliceSeed::automatic) {
   std::mt19937_64 rng(seed);
   Tally tally;
   for (int trial = 0; trial < count; ++trial) {
@@ -41,7 +42,8 @@ Tally check_random_configurations(std::uint64_t seed, int count, std::size_t min
     const Configuration configuration(cells);
     SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
     try {
-      const BuildOrder build = compute_build_order(configuration, {.verify = false});
+      const BuildOrder build =
+          compute_build_order(configuration, {.verify = false, .seed = slice_seed});
       ++tally.built;
       const OrderVerdict full = verify_order(configuration, cells_of(configuration, build.order));
       EXPECT_TRUE(full) << full.message;
@@ -81,6 +83,20 @@ TEST(BuildOrderProperties, SmallRandomConfigurationsAgreeWithExhaustiveSearch) {
             << " (of which buildable by "
             << "exhaustive search: " << tally.refused_but_buildable << ")\n";
   EXPECT_EQ(tally.refused_but_buildable, 0);
+}
+
+// Seeds at the slices' centres (SliceSeed::central, which `automatic` uses only on slices of
+// kCentralSeedVoxels voxels or more) give valid orders too, and refuse nothing buildable.
+TEST(BuildOrderProperties, CentralSeedsGiveOnlyValidOrders) {
+  const Tally tally =
+      check_random_configurations(20261225, 1000, 4, 60, 6, false, SliceSeed::central);
+  EXPECT_EQ(tally.built + tally.refused, 1000);
+  EXPECT_GE(tally.built, 950) << tally.refused << " refused";
+  const Tally small = check_random_configurations(8, 1000, 3, 14, 4, true, SliceSeed::central);
+  EXPECT_EQ(small.refused_but_buildable, 0);
+  const Tally larger =
+      check_random_configurations(100, 200, 50, 300, 12, false, SliceSeed::central);
+  EXPECT_GE(larger.built, 190) << larger.refused << " refused";
 }
 
 TEST(BuildOrderProperties, LargerSparseConfigurations) {

@@ -76,6 +76,60 @@ TEST(NodeOrder, ALayerIsSeededAtABracedVoxelRatherThanOnAPedestal) {
             test::position_of(alone, pedestal, {1, 0, 3}));
 }
 
+// The BFS rounds a slice's order takes: the largest in-layer distance from the slice's first voxel
+// in the order (its seed) to any other voxel of the same layer.
+int rounds_of_layer(const Configuration& c, const BuildOrder& b, int z) {
+  const Cell* seed = nullptr;
+  int rounds = 0;
+  for (const geometry::VoxelId v : b.order) {
+    const Cell& cell = c.cell(v);
+    if (cell.z != z) continue;
+    if (!seed) seed = &c.cell(v);
+    rounds = std::max(rounds, std::abs(cell.x - seed->x) + std::abs(cell.y - seed->y));
+  }
+  return rounds;
+}
+
+TEST(NodeOrder, CentralSeedStartsAtTheSlicesCentre) {
+  // A 20 x 20 slab two layers high: the first seed is the corner (0, 0), the central one the
+  // first of the four centre cells; the BFS from it takes 20 rounds, not 38.
+  const Configuration c(box(0, 0, 1, 20, 20, 2));
+  const BuildOrder first = compute_build_order(c, {.seed = SliceSeed::first});
+  const BuildOrder central = compute_build_order(c, {.seed = SliceSeed::central});
+  test::expect_valid_build(c, central);
+  EXPECT_EQ(c.cell(first.order.front()), (Cell{0, 0, 1}));
+  EXPECT_EQ(c.cell(central.order.front()), (Cell{9, 9, 1}));
+  for (const int z : {1, 2}) {
+    EXPECT_EQ(rounds_of_layer(c, first, z), 38);
+    EXPECT_EQ(rounds_of_layer(c, central, z), 20);
+  }
+  // automatic: central from kCentralSeedVoxels voxels a slice on (20 x 20 = 400), first below.
+  static_assert(kCentralSeedVoxels == 400);
+  EXPECT_EQ(compute_build_order(c).order, central.order);
+  const Configuration smaller(box(0, 0, 1, 19, 20, 1));
+  EXPECT_EQ(smaller.cell(compute_build_order(smaller).order.front()), (Cell{0, 0, 1}));
+}
+
+TEST(NodeOrder, CentralSeedOfARingLiesOnTheRingAwayFromItsCorners) {
+  // A 21 x 21 ring around an 11 x 11 hole: the centre is no voxel, so the seed is the ring's
+  // voxel nearest all four extremes, the middle of a side, and the order is valid.
+  const std::vector<Cell> ring = minus(box(0, 0, 1, 21, 21, 1), box(5, 5, 1, 11, 11, 1));
+  Configuration c(ring);
+  const BuildOrder b = compute_build_order(c, {.seed = SliceSeed::central});
+  test::expect_valid_build(c, b);
+  const Cell seed = c.cell(b.order.front());
+  const bool mid_side = (seed.x == 10 && (seed.y <= 4 || seed.y >= 16)) ||
+                        (seed.y == 10 && (seed.x <= 4 || seed.x >= 16));
+  EXPECT_TRUE(mid_side) << seed.x << " " << seed.y;
+  EXPECT_LT(rounds_of_layer(c, b, 1),
+            rounds_of_layer(c, compute_build_order(c, {.seed = SliceSeed::first}), 1));
+}
+
+TEST(NodeOrder, SliceSeedNamesRoundTrip) {
+  for (const SliceSeed seed : kSliceSeeds) EXPECT_EQ(slice_seed_named(to_string(seed)), seed);
+  EXPECT_EQ(slice_seed_named("centre"), std::nullopt);
+}
+
 TEST(NodeOrder, RepairsARowThatTheBfsReachesFromBothEnds) {
   // A ring layer held by one post under the middle of its front side: the BFS from the post
   // reaches the back side from both ends, and (2, 2, 2) would close a unit-wide gap.

@@ -151,6 +151,20 @@ def test_the_yield_hold_is_the_clis(tmp_path):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, yield_hold=-1)
 
 
+def test_the_slice_seed_is_the_clis(tmp_path):
+    out = tmp_path / "plan.json"
+    cli("plan", example("block_6x6x6.json"), "--teams", "4", "--slice-seed", "central",
+        "--no-baseline", "--quiet", "--plan", str(out))
+    p = voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1, slice_seed="central")
+    assert p.to_json() == out.read_text()
+    first = voxplan.plan_file(example("block_6x6x6.json"), teams=4, seed=1, slice_seed="first")
+    assert first.to_json() != p.to_json()  # the 6 x 6 layers start at a corner, not the centre
+    scenario = open(example("block_6x6x6.json")).read()
+    assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+    with pytest.raises(ValueError, match="slice_seed"):
+        voxplan.plan_file(example("block_6x6x6.json"), teams=1, slice_seed="centre")
+
+
 def test_the_claim_spacing_is_the_clis(tmp_path):
     out = tmp_path / "plan.json"
     cli("plan", example("block_6x6x6.json"), "--teams", "8", "--claim-spacing", "1",

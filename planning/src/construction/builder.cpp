@@ -332,6 +332,8 @@ class Builder {
   bool trip_blocked_away_ = false;
   // Teams keep this far (Chebyshev) from the voxels claimed and not yet placed (claim_spacing_for).
   std::int64_t claim_spacing_ = 0;
+  // Where the paper order's BFS starts in each slice (slice_seed_for).
+  graphs::SliceSeed slice_seed_ = graphs::SliceSeed::first;
   // How cargo robots' ways home are planned (way_home_for: never automatic).
   WayHome way_home_ = WayHome::separate;
   // What changes the structure or the claims next: a voxel placed at t, or, with faults, a voxel
@@ -360,7 +362,8 @@ void Builder::set_up_order() {
   closed_from_.assign(cells_.size(), 0);
   failed_in_epoch_.assign(cells_.size(), std::numeric_limits<std::uint64_t>::max());
   enclosed_ = geometry::Configuration(geometry::enclosed_cells(target));
-  order_ = make_order_policy(options_.order, target, options_.teams, placed_);
+  slice_seed_ = slice_seed_for(options_, site_.depots.size());
+  order_ = make_order_policy(options_.order, target, options_.teams, placed_, slice_seed_);
 }
 
 void Builder::set_up_teams() {
@@ -662,6 +665,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.yields_undone = yields_undone_;
   result.claim_spacing = claim_spacing_;
   result.way_home = way_home_;
+  result.slice_seed = slice_seed_;
   result.failed_placements = result.returned_voxels = 0;
   result.build_time = 0;
   for (const PlanEvent& e : result.plan.events) {  // from the plan: stops undo what was planned

@@ -53,6 +53,11 @@ WayHome way_home_for(const ConstructionOptions& options, std::size_t voxels) {
   return voxels >= kYieldingVoxels ? WayHome::yield : WayHome::separate;
 }
 
+graphs::SliceSeed slice_seed_for(const ConstructionOptions& options, std::size_t depots) {
+  if (options.slice_seed != graphs::SliceSeed::automatic) return options.slice_seed;
+  return depots >= 2 ? graphs::SliceSeed::automatic : graphs::SliceSeed::first;
+}
+
 std::int64_t claim_spacing_for(const ConstructionOptions& options) {
   if (options.claim_spacing) return *options.claim_spacing;
   return options.teams >= kSpacedTeams ? 1 : 0;

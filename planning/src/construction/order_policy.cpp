@@ -51,10 +51,10 @@ class SortedOrder final : public OrderPolicy {
 class PaperOrder final : public OrderPolicy {
  public:
   PaperOrder(const geometry::Configuration& target, std::size_t teams,
-             const std::vector<char>& placed)
+             const std::vector<char>& placed, graphs::SliceSeed seed)
       : OrderPolicy(placed),
         target_(target),
-        order_(graphs::compute_build_order(target)),
+        order_(graphs::compute_build_order(target, {.seed = seed})),
         node_of_team_(teams) {
     const auto nodes = boost::num_vertices(order_.graph);
     progress_.resize(nodes);
@@ -208,12 +208,13 @@ void OrderPolicy::unclaimed(VoxelId voxel) {
 
 std::unique_ptr<OrderPolicy> make_order_policy(OrderKind kind,
                                                const geometry::Configuration& target,
-                                               std::size_t teams, const std::vector<char>& placed) {
+                                               std::size_t teams, const std::vector<char>& placed,
+                                               graphs::SliceSeed seed) {
   std::unique_ptr<OrderPolicy> order;
   if (kind == OrderKind::sorted) {
     order = std::make_unique<SortedOrder>(target, placed);
   } else {
-    order = std::make_unique<PaperOrder>(target, teams, placed);
+    order = std::make_unique<PaperOrder>(target, teams, placed, seed);
   }
   order->count_earlier_neighbours(target.size());
   return order;

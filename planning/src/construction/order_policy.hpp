@@ -116,10 +116,12 @@ class OrderPolicy {
   void offer_if_ready(geometry::VoxelId voxel);
 };
 
-/// The policy of `kind` for building `target` with `teams` teams.
+/// The policy of `kind` for building `target` with `teams` teams; `seed` says where the paper
+/// order's BFS starts in each slice (unused by the sorted order).
 /// @throws SortedOrderCannotBuild (sorted) or graphs::UnbuildableConfiguration (paper).
 std::unique_ptr<OrderPolicy> make_order_policy(OrderKind kind,
                                                const geometry::Configuration& target,
-                                               std::size_t teams, const std::vector<char>& placed);
+                                               std::size_t teams, const std::vector<char>& placed,
+                                               graphs::SliceSeed seed);
 
 }  // namespace voxplan::planning::detail

@@ -792,5 +792,35 @@ TEST(Construction, TheWayHomeLeftAutomaticFollowsTheTargetsSize) {
   EXPECT_EQ(plan_construction(block, options).way_home, WayHome::yield);
 }
 
+// The slice seed left automatic is the graphs' automatic (the centre of slices of
+// kCentralSeedVoxels voxels or more) with two depots or more and the first with one; one asked for
+// is kept. A 20 x 20 slab with 4 depots is built from its centre, with a valid plan.
+TEST(Construction, TheSliceSeedLeftAutomaticFollowsTheDepots) {
+  ConstructionOptions options;
+  EXPECT_EQ(options.slice_seed, graphs::SliceSeed::automatic);
+  EXPECT_EQ(slice_seed_for(options, 1), graphs::SliceSeed::first);
+  EXPECT_EQ(slice_seed_for(options, 2), graphs::SliceSeed::automatic);
+  for (const graphs::SliceSeed seed : {graphs::SliceSeed::first, graphs::SliceSeed::central}) {
+    options.slice_seed = seed;
+    EXPECT_EQ(slice_seed_for(options, 1), seed);
+    EXPECT_EQ(slice_seed_for(options, 4), seed);
+  }
+  options.slice_seed = graphs::SliceSeed::automatic;
+  options.teams = 4;
+  const Scenario slab = scenario_of("slab", testing::box(0, 0, 1, 20, 20, 1));
+  for (const std::size_t depots : {1u, 4u}) {
+    const Scenario s = with_default_depots(slab, depots);
+    const ConstructionResult r = plan_construction(s, options);
+    testing::expect_valid_build(s, r, std::to_string(depots) + " depots");
+    const PlanEvent* first = nullptr;
+    for (const PlanEvent& e : r.plan.events)
+      if (e.type == PlanEvent::place && (!first || e.t < first->t)) first = &e;
+    ASSERT_NE(first, nullptr);
+    const Cell expected = depots == 1 ? Cell{0, 0, 1} : Cell{9, 9, 1};
+    EXPECT_EQ(r.slice_seed, depots == 1 ? graphs::SliceSeed::first : graphs::SliceSeed::automatic);
+    EXPECT_EQ(first->cell, expected) << depots << " depots";
+  }
+}
+
 }  // namespace
 }  // namespace voxplan::planning

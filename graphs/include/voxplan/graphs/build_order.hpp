@@ -6,6 +6,7 @@
 
 #include "voxplan/graphs/dependency_graph.hpp"
 #include "voxplan/graphs/ground_reachability.hpp"
+#include "voxplan/graphs/node_order.hpp"
 #include "voxplan/graphs/order_verifier.hpp"
 #include "voxplan/graphs/unbuildable.hpp"
 
@@ -17,6 +18,8 @@ struct BuildOrderOptions {
   /// throw UnbuildableConfiguration instead of returning an order that fails. Costs about as much
   /// as the rest of the pipeline; switch off only where the caller verifies itself.
   bool verify = true;
+  /// Where each slice's BFS starts (SliceSeed; the default: automatic).
+  SliceSeed seed = SliceSeed::automatic;
 };
 
 /// Everything the pipeline computes, for callers that want more than the order.

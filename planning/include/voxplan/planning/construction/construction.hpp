@@ -114,6 +114,9 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
+  /// With OrderKind::paper: where the BFS inside each slice of G_C's nodes starts
+  /// (graphs::SliceSeed; the default: automatic, slice_seed_for).
+  graphs::SliceSeed slice_seed = graphs::SliceSeed::automatic;
   /// How a cargo robot's way home is planned (WayHome; the default: automatic, way_home_for).
   WayHome way_home = WayHome::automatic;
   /// With WayHome::yield: a robot whose way home gives way to a placement stands where it is for
@@ -159,6 +162,13 @@ struct ConstructionOptions {
 /// kSpacedTeams teams on and 0 below. O(1).
 std::int64_t claim_spacing_for(const ConstructionOptions& options);
 
+/// The slice seed a build on a site with `depots` depots uses: `options.slice_seed` unless it is
+/// automatic; then graphs::SliceSeed::automatic (the centre of slices of
+/// graphs::kCentralSeedVoxels voxels or more) with two depots or more, and the first seed with
+/// one: from the centre, the built region grows towards every side, and with one depot half of
+/// its front faces away from it (measured: docs/results.md, "Seeds at the slices' centres"). O(1).
+graphs::SliceSeed slice_seed_for(const ConstructionOptions& options, std::size_t depots);
+
 /// The way home a build of a target of `voxels` voxels with `options` uses: `options.way_home`
 /// unless it is automatic, then yield from kYieldingVoxels voxels on and separate below. O(1).
 WayHome way_home_for(const ConstructionOptions& options, std::size_t voxels);
@@ -196,6 +206,9 @@ struct ConstructionResult {
   std::int64_t claim_spacing = 0;
   /// The way home the build used (way_home_for: never automatic).
   WayHome way_home = WayHome::separate;
+  /// The slice seed the build's paper order used (slice_seed_for; automatic means central for
+  /// slices of graphs::kCentralSeedVoxels voxels or more).
+  graphs::SliceSeed slice_seed = graphs::SliceSeed::first;
   /// With faults: boltings that failed (`fail` events), and voxels carried back to a depot
   /// (`unload` events: after a failed bolt, or held by a running robot when another stopped).
   std::size_t failed_placements = 0;
