@@ -440,7 +440,8 @@ void add_slice_seed_option(CLI::App& command, std::string& slice_seed) {
                   "a corner), central (its centre, longer fronts for more teams) or auto: central "
                   "for slices of " +
                       std::to_string(graphs::kCentralSeedVoxels) +
-                      " voxels or more (docs/algorithms.md, \"Where a slice's BFS starts\")")
+                      " voxels or more, and for a build only with 2 depots or more "
+                      "(docs/algorithms.md, \"Where a slice's BFS starts\")")
       ->check(CLI::IsMember(names_of(graphs::kSliceSeeds)))
       ->capture_default_str();
 }

@@ -247,6 +247,35 @@ TEST(Cli, OrderTakesAMeshWithGridOptions) {
   expect_bad_input("order " + mesh + " --pitch 1 --rotate 1,2", "--rotate: At least 3 required");
 }
 
+// --slice-seed picks where each slice's BFS starts: the order JSON of a 20 x 20 slab starts at its
+// corner with first and at its centre with central (and auto, a 400-voxel slice); a plan with
+// central seeds passes verify-plan and says what it used.
+TEST(Cli, SliceSeedChoosesWhereEachSliceStarts) {
+  std::string voxels;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x)
+      voxels += (voxels.empty() ? "" : ",") + std::string("[") + std::to_string(x) + "," +
+                std::to_string(y) + ",1]";
+  const std::string slab =
+      write_temp("slab.json", R"({"name": "slab", "voxels": [)" + voxels + "]}");
+  for (const auto& [seed, start] :
+       {std::pair{"first", "[[0,0,1]"}, {"central", "[[9,9,1]"}, {"auto", "[[9,9,1]"}}) {
+    const std::string json = temp(std::string("slab_order_") + seed + ".json");
+    const CommandResult r = voxplan("order " + slab + " --slice-seed " + seed + " --json " + json);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(slurp(json).find(std::string("\"order\": ") + start), std::string::npos) << seed;
+  }
+  const std::string plan = temp("slab_plan.json");
+  const CommandResult r =
+      voxplan("plan " + slab + " --teams 4 --depots 4 --no-baseline --plan " + plan);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("slice seeds: central in slices of 400 voxels or more (automatic"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(voxplan("verify-plan " + slab + " " + plan).exit_code, 0);
+  expect_bad_input("plan " + slab + " --teams 1 --slice-seed centre", "--slice-seed");
+}
+
 TEST(Cli, VoxelizeReportsAndDropsFloatingParts) {
   const std::string mesh = box_mesh("two.off", true);
   const CommandResult kept = voxplan("voxelize " + mesh + " --pitch 1 -o " + temp("all.json"));
