@@ -36,9 +36,11 @@ std::string_view to_string(SliceSeed seed);
 std::optional<SliceSeed> slice_seed_named(std::string_view name);
 
 /// The slice size from which SliceSeed::automatic starts the BFS at the centre. Measured
-/// (docs/results.md, "Seeds at the slices' centres"): on 10 x 10 and 14 x 14 slices the centre
-/// builds 1-8 % slower than the corner with 8-32 teams; from 20 x 20 on it builds as fast or faster
-/// and plans with far fewer expansions when many teams crowd one front.
+/// (docs/results.md, "Seeds at the slices' centres", blocks ten layers high): on 10 x 10 and
+/// 14 x 14 slices the centre builds from 6 % faster to 12 % slower than the corner, and with 32
+/// teams and four depots on 10 x 10 it expands three times as much; from 20 x 20 on, with four
+/// depots, it builds within -8 % to +3 % with 8 and 32 teams and 14-20 % shorter with 100, where
+/// many teams crowd a corner's front.
 inline constexpr std::size_t kCentralSeedVoxels = 400;
 
 /// Fills `DependencyNode::voxels` of every node with an order that never places a voxel into a
@@ -67,7 +69,7 @@ inline constexpr std::size_t kCentralSeedVoxels = 400;
 /// @throws UnbuildableConfiguration naming the voxels if a slice has a voxel sandwiched vertically
 /// by
 ///         built cells, or the repaired G_v has a cycle (no valid order found for the slice).
-/// Complexity: O(n) for n voxels (five BFS over a slice with a central seed, one otherwise).
+/// Complexity: O(n) for n voxels (six BFS over a slice with a central seed, one otherwise).
 void order_node_voxels(const geometry::Configuration& configuration, const SliceGraph& slices,
                        DependencyGraph& graph, SliceSeed seed = SliceSeed::automatic);
 
