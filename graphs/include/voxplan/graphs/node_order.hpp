@@ -39,7 +39,7 @@ std::optional<SliceSeed> slice_seed_named(std::string_view name);
 /// (docs/results.md, "Seeds at the slices' centres", blocks ten layers high): on 10 x 10 and
 /// 14 x 14 slices the centre builds from 6 % faster to 12 % slower than the corner, and with 32
 /// teams and four depots on 10 x 10 it expands three times as much; from 20 x 20 on, with four
-/// depots, it builds within -8 % to +3 % with 8 and 32 teams and 14-20 % shorter with 100, where
+/// depots, it builds within -8 % to +3 % with 8 and 32 teams and 10-20 % shorter with 100, where
 /// many teams crowd a corner's front.
 inline constexpr std::size_t kCentralSeedVoxels = 400;
 
