@@ -28,9 +28,6 @@ class SliceOrderer {
         slices_(slices),
         seed_rule_(seed),
         distance_(configuration.size(), kUnvisited),
-        nearest_extreme_(configuration.size()),
-        farthest_extreme_(configuration.size()),
-        extreme_sum_(configuration.size()),
         outward_(configuration.size(), 0),
         pending_in_(configuration.size(), 0),
         built_before_(boost::num_vertices(slices.graph), kUnvisited) {}
@@ -104,19 +101,26 @@ class SliceOrderer {
   // found so far (the largest least distance, ties by the largest sum). On a rectangle they are its
   // corners, and the candidate is its centre. Five BFS: O(slice).
   VoxelId most_central(const std::vector<VoxelId>& voxels, const std::vector<VoxelId>& candidates) {
+    if (nearest_extreme_.empty()) {  // allocated by the first central seed, not for every order
+      nearest_extreme_.resize(configuration_.size());
+      farthest_extreme_.resize(configuration_.size());
+      extreme_sum_.resize(configuration_.size());
+    }
     for (const VoxelId v : voxels) {
       nearest_extreme_[v] = kUnvisited;
       farthest_extreme_[v] = 0;
       extreme_sum_[v] = 0;
     }
+    constexpr int kExtremes = 4;
     VoxelId extreme = bfs(candidates.front());
-    for (int sweep = 0; sweep < 4; ++sweep) {
+    for (int found = 1;; ++found) {
       bfs(extreme);
       for (const VoxelId v : voxels) {
         nearest_extreme_[v] = std::min(nearest_extreme_[v], distance_[v]);
         farthest_extreme_[v] = std::max(farthest_extreme_[v], distance_[v]);
         extreme_sum_[v] += distance_[v];
       }
+      if (found == kExtremes) break;
       for (const VoxelId v : voxels) {
         if (std::pair(nearest_extreme_[v], extreme_sum_[v]) >
             std::pair(nearest_extreme_[extreme], extreme_sum_[extreme]))
@@ -243,7 +247,8 @@ class SliceOrderer {
   const SliceGraph& slices_;
   SliceSeed seed_rule_;
   std::vector<std::uint32_t> distance_;
-  // most_central's scratch, by voxel id: the least, largest and summed distance to the extremes.
+  // most_central's scratch, by voxel id (empty until a central seed is chosen): the least, largest
+  // and summed distance to the extremes.
   std::vector<std::uint32_t> nearest_extreme_, farthest_extreme_, extreme_sum_;
   std::vector<std::uint8_t> outward_;
   std::vector<std::uint8_t> pending_in_;
