@@ -25,6 +25,7 @@ namespace {
 
 using geometry::Cell;
 using geometry::Direction;
+using geometry::Face;
 using geometry::VoxelId;
 
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
@@ -275,7 +276,9 @@ class Builder {
   LandmarkDistances<SolleSpace> from_depots_;
   std::size_t placed_since_landmark_ = 0, placed_total_ = 0;
   std::int64_t forgotten_before_ = 0;  // the reservations before this step are forgotten
+  std::vector<Stance> new_stances_;  // scratch of lower_landmark
   void refresh_landmark();
+  void lower_landmark(const Cell& cell);
   Plan plan_;
   std::vector<Team> teams_;
   std::size_t searches_ = 0, expansions_ = 0, failed_searches_ = 0, failed_expansions_ = 0,
@@ -1552,10 +1555,13 @@ void Builder::apply_placements_until(std::int64_t t) {
     ++placed_total_;
     ++epoch_;
     order_->placed(v);
-    // Every kLandmarkRefresh placements, and no more often than every 1/32 of those made so far,
-    // so the searches of the whole build cost O(n log n) (each is O(structure)).
+    // The landmark takes in the stances on the new voxel at once (it stays a valid bound), and is
+    // recomputed every kLandmarkRefresh placements, and no more often than every 1/32 of those
+    // made so far, so the searches of the whole build cost O(n log n) (each is O(structure)).
     if (++placed_since_landmark_ >= std::max(kLandmarkRefresh, placed_total_ / 32))
       refresh_landmark();
+    else
+      lower_landmark(cells_[v]);
   }
 }
 
@@ -1584,6 +1590,22 @@ void Builder::forget_the_past(std::int64_t now) {
 void Builder::refresh_landmark() {
   from_depots_ = LandmarkDistances<SolleSpace>(solle_space_, depot_.loading_stances());
   placed_since_landmark_ = 0;
+}
+
+// A voxel placed at `cell` makes footholds of its own free faces only (the faces it covers stop
+// being ones), and two footholds are a stance if they are edge-adjacent, whatever else is there:
+// every new stance has a foot on the new voxel.
+void Builder::lower_landmark(const Cell& cell) {
+  new_stances_.clear();
+  for (const Direction d : geometry::kDirections) {
+    const Face f{cell, d};
+    if (!structure_.is_foothold(f)) continue;
+    for_each_adjacent_foothold(structure_, f, solle_space_.model,
+                               [&](const Face& g, Adjacency) {
+                                 new_stances_.push_back(Stance::of(f, g));
+                               });
+  }
+  from_depots_.lower(solle_space_, new_stances_);
 }
 
 // --- Searches and reservations ------------------------------------------------------------

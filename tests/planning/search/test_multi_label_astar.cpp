@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <deque>
 #include <random>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -470,6 +472,66 @@ TEST(LandmarkDistances, AreBreadthFirstDistancesAndBoundTheMovesBetweenAnyTwoSta
   EXPECT_GT(exact, 0);  // it is exact along shortest paths from the landmark
   // A pose the search did not reach has no distance (and MultiLabelAStar then takes no bound).
   EXPECT_EQ(from.to(Stance::of({{100, 100, 0}, kUp}, {{101, 100, 0}, kUp})), -1);
+}
+
+// Checks the landmark table against a breadth-first search of the current graph: every stance
+// connected to the landmarks has a distance, none above the search's (a lower bound; a stance cut
+// off from them may keep any), and no move changes it by more than one (so |d(p) - d(q)| bounds the moves between any two stances). Returns
+// the first property broken, or "".
+std::string landmark_bound_broken(const Structure& structure,
+                                  const LandmarkDistances<SolleSpace>& table,
+                                  std::span<const Stance> landmarks) {
+  const SolleSpace space{structure, {}};
+  const LandmarkDistances<SolleSpace> exact(space, landmarks);
+  std::vector<Stance> around;
+  for (const Stance& s : all_stances(structure, {})) {
+    const int d = table.to(s), e = exact.to(s);
+    if (e >= 0 && d < 0) return "a connected stance has no distance";
+    if (e >= 0 && d > e) return "a distance above the breadth-first search's";
+    around.clear();
+    space.neighbours(s, around);
+    for (const Stance& q : around)
+      if (d >= 0 && table.to(q) >= 0 && std::abs(d - table.to(q)) > 1)
+        return "a move that changes the distance by more than one";
+  }
+  return "";
+}
+
+// LandmarkDistances::lower keeps the table a consistent lower bound as a structure grows (the
+// construction planner calls it with the stances on each new voxel), where the table of the first
+// graph alone does not stay one. Voxels placed in random orders, fixed seeds; every placement
+// checked against a fresh breadth-first search.
+TEST(LandmarkDistances, LoweredAfterEachPlacementTheyStayAConsistentLowerBound) {
+  const Scenario scenario =
+      make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 4, 4, 3)));
+  // Landmarks on the base beyond the target, which no voxel covers.
+  const std::vector<Stance> landmarks{Stance::of({{-1, -1, 0}, kUp}, {{0, -1, 0}, kUp}),
+                                      Stance::of({{4, 4, 0}, kUp}, {{4, 3, 0}, kUp})};
+  int unlowered_broken = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    Structure structure{scenario}, stale_structure{scenario};
+    const SolleSpace space{structure, {}};
+    LandmarkDistances<SolleSpace> table(space, landmarks);
+    const LandmarkDistances<SolleSpace> stale(SolleSpace{stale_structure, {}}, landmarks);
+    std::vector<Cell> cells(scenario.target.cells().begin(), scenario.target.cells().end());
+    std::mt19937_64 rng(seed);
+    std::shuffle(cells.begin(), cells.end(), rng);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      structure.place(cells[i]);
+      std::vector<Stance> fresh;
+      for (const Direction d : geometry::kDirections) {
+        const Face f{cells[i], d};
+        if (!structure.is_foothold(f)) continue;
+        for (const auto& [g, how] : adjacent_footholds(structure, f, {}))
+          fresh.push_back(Stance::of(f, g));
+      }
+      table.lower(space, fresh);
+      ASSERT_EQ(landmark_bound_broken(structure, table, landmarks), "")
+          << "seed " << seed << ", placement " << i;
+      unlowered_broken += !landmark_bound_broken(structure, stale, landmarks).empty();
+    }
+  }
+  EXPECT_GT(unlowered_broken, 0);  // the check can fail: the first graph's table breaks it
 }
 
 // With landmark distances in the heuristic, the search still arrives exactly when the step-by-step

@@ -3,6 +3,7 @@
 // to every pose of the pose graph, found once by a breadth-first search and looked up in O(1).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <type_traits>
@@ -33,10 +34,9 @@ struct PoseKeysOf<Space> {
 /// heuristic (MultiLabelRequest::landmark).
 ///
 /// The distances hold for the pose graph they were computed on. The construction planner's graph
-/// changes as voxels are placed, so it recomputes them every few placements; between, a bound may
-/// be a little off (a new foothold can shorten a way), which can cost a search a few steps of path
-/// length but never makes a path invalid: every move and wait is still checked on the current
-/// graph and the reservations.
+/// grows poses and loses others as voxels are placed: `lower` after each placement brings the new
+/// poses in, so the table stays a valid bound on the current graph (see there), and the planner
+/// recomputes it from scratch every few placements to tighten what lost poses made loose.
 template <PoseSpace Space>
 class LandmarkDistances {
  public:
@@ -59,6 +59,52 @@ class LandmarkDistances {
           if (insert(q, d)) next.push_back(q);
       }
       frontier.swap(next);
+    }
+  }
+
+  /// Brings poses new to the graph into the table: each of `new_poses` gets one more than its
+  /// nearest neighbour's distance, and what that lowers is lowered in turn (a Dijkstra search from
+  /// the lowered poses, decreases only).
+  ///
+  /// Why it holds: the table is 1-Lipschitz on the graph's moves (|d(p) - d(q)| <= 1 for every move
+  /// p-q) and 0 on L, and every pose connected to L has a distance. Then d(p) <= d(L, p), and
+  /// |d(p) - d(q)| <= d(p, q) for any two poses: the landmark bound stays a lower bound, and a
+  /// consistent one. A breadth-first search gives such a table; a graph that loses poses keeps it
+  /// (it loses moves), and moves it gains all touch a new pose (`new_poses` must be all of them:
+  /// every pose with a move it did not have before), which this relaxes until every move is
+  /// 1-Lipschitz again. Poses lost keep their stale entries, never looked up (no move reaches them).
+  /// Distances only fall: on a graph that lost poses they can be below d(L, p), never above.
+  /// O((new poses + poses lowered) · moves per pose · log).
+  void lower(const Space& space, std::span<const Pose> new_poses) {
+    if (slots_.empty()) return;
+    std::vector<Pose> around;
+    std::vector<std::pair<int, Pose>> heap;  // (distance, pose), a min-heap
+    const auto later = [](const auto& x, const auto& y) { return x.first > y.first; };
+    for (const Pose& p : new_poses) {
+      around.clear();
+      space.neighbours(p, around);
+      int best = -1;
+      for (const Pose& q : around) {
+        const int d = to(q);
+        if (d >= 0 && (best < 0 || d < best)) best = d;
+      }
+      if (best >= 0 && set_if_lower(p, best + 1)) {
+        heap.emplace_back(best + 1, p);
+        std::push_heap(heap.begin(), heap.end(), later);
+      }
+    }
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const auto [d, p] = heap.back();
+      heap.pop_back();
+      if (to(p) != d) continue;  // lowered again since
+      around.clear();
+      space.neighbours(p, around);
+      for (const Pose& q : around)
+        if (set_if_lower(q, d + 1)) {
+          heap.emplace_back(d + 1, q);
+          std::push_heap(heap.begin(), heap.end(), later);
+        }
     }
   }
 
@@ -107,6 +153,22 @@ class LandmarkDistances {
     return static_cast<std::size_t>(h) & (slots_.size() - 1);
   }
   bool insert(const Pose& p, int distance) { return insert_key(key_of(p), distance); }
+  // Sets p's distance if it has none or a larger one; true if it did.
+  bool set_if_lower(const Pose& p, int distance) {
+    const Key key = key_of(p);
+    if constexpr (NumberedPoses<Space>) {
+      if (key == kNoPoseKey) return false;
+    }
+    for (std::size_t i = slot_index(key);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (s.distance < 0) return insert_key(key, distance);
+      if (s.key == key) {
+        if (s.distance <= distance) return false;
+        s.distance = distance;
+        return true;
+      }
+    }
+  }
   bool insert_key(const Key& key, int distance) {
     if constexpr (NumberedPoses<Space>) {
       if (key == kNoPoseKey) return false;  // not a pose of the graph (never one the search meets)
