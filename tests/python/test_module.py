@@ -252,11 +252,14 @@ def test_progress_reports_and_cancel_returns_at_once():
 
 
 def test_ctrl_c_interrupts_a_long_plan():
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    # 4,608 voxels: about 2.4 s with 8 teams, well past the signal (big_block's 1,152 took about
+    # 0.5 s, the signal's own delay, and the signal could come after the plan had returned).
+    longer_block = np.array([[x, y, z] for z in range(1, 9) for y in range(24) for x in range(24)])
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     started = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        voxplan.plan(big_block(), teams=8)
+        voxplan.plan(longer_block, teams=8)
     assert time.perf_counter() - started < 10
     timer.join()
 
