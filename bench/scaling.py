@@ -34,7 +34,7 @@ from pathlib import Path
 
 FIELDS = ["target", "kind", "voxels", "teams", "depots", "claim_spacing", "status", "wall_seconds",
           "cpu_seconds", "peak_mb", "makespan", "lower_bound", "searches", "gave_up", "expansions",
-          "verified"]
+          "verified", "moves"]
 
 
 def block(size):
@@ -84,9 +84,11 @@ def run_case(voxplan, scenario, teams, depots, timeout, plan_path, directory, cl
         p = re.search(r"planning: ([\d.]+) s, (\d+) searches \((\d+) gave up\), (\d+) A\* "
                       r"expansions", out)
         spacing = re.search(r"claims: spacing (\d+)", out)
+        moves = re.search(r"moves +(\d+)", out)
         row.update(makespan=m.group(1), lower_bound=b.group(1), searches=p.group(2),
                    gave_up=p.group(3), expansions=p.group(4),
-                   claim_spacing=spacing.group(1) if spacing else "0")
+                   claim_spacing=spacing.group(1) if spacing else "0",
+                   moves=moves.group(1) if moves else "")
     return row
 
 
@@ -112,6 +114,8 @@ def main():
     if args.from_csv:
         rows = [r for path in args.from_csv.split(",") for r in csv.DictReader(open(path))]
         print(markdown(rows))
+        print()
+        print(growth(rows))
         if args.plot:
             plot(rows, args.plot)
         return 0
@@ -165,6 +169,8 @@ def main():
                     write(args.csv, rows)
     write(args.csv, rows)
     print(markdown(rows))
+    print()
+    print(growth(rows))
     if args.plot:
         plot(rows, args.plot)
     return 1 if any(r.get("verified") == "INVALID" or r["status"].startswith("exit") for r in rows) else 0
@@ -181,26 +187,55 @@ def write(path, rows):
 def markdown(rows):
     """The table of docs/results.md: one row per case."""
     lines = ["| target | voxels | teams | depots | spacing | planning (CPU s) | peak MB | "
-             "build / bound | searches (gave up) | expansions | plan |",
-             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
+             "build / bound | searches (gave up) | expansions | moves | plan |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
     for r in rows:
         spacing = r.get("claim_spacing") or ""  # CSVs from before the column: unknown
         if r["status"] != "ok":
             lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
                          f"{spacing} | {r['status']} ({r.get('wall_seconds', '')} s) "
-                         "| | | | | |")
+                         "| | | | | | |")
             continue
         ratio = int(r["makespan"]) / max(1, int(r["lower_bound"]))
         lines.append(f"| {r['target']} | {r['voxels']} | {r['teams']} | {r['depots']} | "
                      f"{spacing} | {r['cpu_seconds']} | {r['peak_mb']} | "
                      f"{r['makespan']} / {r['lower_bound']} "
                      f"= {ratio:.2f} | {r['searches']} ({r['gave_up']}) | {r['expansions']} | "
-                     f"{r.get('verified') or 'not verified'} |")
+                     f"{r.get('moves') or ''} | {r.get('verified') or 'not verified'} |")
+    return "\n".join(lines)
+
+
+def growth(rows):
+    """The table of growth exponents, one row per series of two sizes or more: of the planning CPU
+    seconds, of the plan's moves (what any planner has to write out: it grows at least as n^(4/3),
+    docs/results.md "Scaling") and of the seconds per move (the planner's own growth)."""
+    series = {}
+    for r in rows:
+        if r["status"] == "ok":
+            series.setdefault((r["kind"], int(r["teams"]), int(r["depots"])), []).append(r)
+    lines = ["| series | sizes | CPU s | moves | CPU s per move |",
+             "| --- | --- | ---: | ---: | ---: |"]
+    for (kind, teams, depots), points in sorted(series.items()):
+        if len(points) < 2:
+            continue
+        points.sort(key=lambda r: int(r["voxels"]))
+        cpu = exponent([(int(r["voxels"]), float(r["cpu_seconds"])) for r in points])
+        with_moves = [r for r in points if r.get("moves")]
+        if len(with_moves) == len(points):
+            moves = exponent([(int(r["voxels"]), int(r["moves"])) for r in points])
+            per_move = exponent([(int(r["voxels"]), float(r["cpu_seconds"]) / int(r["moves"]))
+                                 for r in points])
+            moves, per_move = f"{moves:.2f}", f"{per_move:.2f}"
+        else:
+            moves = per_move = ""  # a CSV from before the column
+        sizes = f"{points[0]['voxels']}-{points[-1]['voxels']}"
+        lines.append(f"| {kind}, {teams} teams, {depots} depot{'s' if depots > 1 else ''} | "
+                     f"{sizes} | {cpu:.2f} | {moves} | {per_move} |")
     return "\n".join(lines)
 
 
 def exponent(points):
-    """Least-squares slope of log(seconds) on log(voxels)."""
+    """Least-squares slope of log(y) on log(voxels), for points (voxels, y)."""
     xs = [math.log(v) for v, _ in points]
     ys = [math.log(s) for _, s in points]
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)

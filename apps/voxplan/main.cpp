@@ -1049,6 +1049,12 @@ struct PlanCommand {
                   std::string(planning::to_string(role)).c_str(), 100 * u.busy, 100 * u.waiting,
                   100 * (1 - u.busy - u.waiting));
     }
+    const auto moves = planning::role_moves(result.plan);
+    const std::size_t all_moves = moves[0] + moves[1] + moves[2];
+    std::printf("moves   %zu (cargo %zu, crane %zu, bolter %zu; %.1f per voxel)\n", all_moves,
+                moves[0], moves[1], moves[2],
+                static_cast<double>(all_moves) /
+                    static_cast<double>(std::max<std::size_t>(1, target.target.size())));
     print_depot_usage(planning::depot_usage(result.plan));
     std::printf(
         "planning: %.3f s, %zu searches (%zu gave up), %zu A* expansions "

@@ -90,6 +90,17 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   return bounds;
 }
 
+std::array<std::size_t, 3> role_moves(const Plan& plan) {
+  std::array<std::size_t, 3> moves{};
+  for (const RobotTrajectory& r : plan.robots) {
+    if (r.role == Role::free) continue;
+    const std::size_t runs =
+        r.kind == RobotKind::soll_e ? r.stances.runs().size() : r.cells.runs().size();
+    moves[static_cast<std::size_t>(r.role)] += runs > 0 ? runs - 1 : 0;
+  }
+  return moves;
+}
+
 std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time) {
   std::array<RoleUsage, 3> usage{};
   if (build_time <= 0) return usage;

@@ -734,6 +734,27 @@ TEST(Construction, UsageFractionsAddUp) {
   EXPECT_GT(role_usage(r.plan, r.build_time)[0].busy, 0.5);  // cargo robots carry all the time
 }
 
+// The moves of each role are the steps at which a robot's pose differs from the step before,
+// counted step by step; the cargo robots move most (they walk to the depot for every voxel).
+TEST(Construction, MovesAreTheStepsAtWhichARobotsPoseChanges) {
+  const Scenario s = scenario_of("block", testing::box(0, 0, 1, 3, 3, 2));
+  const auto r = build(s, 2, OrderKind::paper);
+  std::array<std::size_t, 3> counted{};
+  for (const RobotTrajectory& robot : r.plan.robots) {
+    if (robot.role == Role::free) continue;
+    for (std::size_t t = 1; t < robot.steps(); ++t) {
+      const bool moved = robot.kind == RobotKind::soll_e
+                             ? !(robot.stances.at(t) == robot.stances.at(t - 1))
+                             : robot.cells.at(t) != robot.cells.at(t - 1);
+      counted[static_cast<std::size_t>(robot.role)] += moved;
+    }
+  }
+  EXPECT_EQ(role_moves(r.plan), counted);
+  EXPECT_GT(counted[0], counted[1]);
+  EXPECT_GT(counted[1], 0u);
+  EXPECT_GT(counted[2], 0u);
+}
+
 // The depots' figures: every load counted at the depot it was made at, and the steps a robot
 // stands in a depot's cell counted step by step over its span.
 TEST(Construction, DepotUsageCountsEveryLoadAndTheStepsARobotHoldsEachDepot) {

@@ -42,6 +42,11 @@ struct RoleUsage {
 /// plan's trajectories and events alone. O(robots · build_time).
 std::array<RoleUsage, 3> role_usage(const Plan& plan, std::int64_t build_time);
 
+/// The moves each role's robots make (index: Role::cargo, crane, bolter), a move being a change of
+/// pose from one step to the next: what any plan of the build must write out, so a planner's time
+/// is at least proportional to their sum (docs/results.md, "Scaling"). O(runs).
+std::array<std::size_t, 3> role_moves(const Plan& plan);
+
 /// How one depot was used: the loads (and unloads) done at it, and the steps from the start of the
 /// first to the end of the last at which a robot stood in the depot's cell (loading, or moving in
 /// and out) and at which none did. Between two loads a robot takes at least a step to leave the
