@@ -34,7 +34,7 @@ from pathlib import Path
 
 FIELDS = ["target", "kind", "voxels", "teams", "depots", "claim_spacing", "status", "wall_seconds",
           "cpu_seconds", "peak_mb", "makespan", "lower_bound", "searches", "gave_up", "expansions",
-          "verified", "moves"]
+          "verified", "moves", "work_bound"]
 
 
 def block(size):
@@ -85,10 +85,12 @@ def run_case(voxplan, scenario, teams, depots, timeout, plan_path, directory, cl
                       r"expansions", out)
         spacing = re.search(r"claims: spacing (\d+)", out)
         moves = re.search(r"moves +(\d+)", out)
+        work = re.search(r"lower bound: \d+ steps \(depot \d+, work (\d+)", out)
         row.update(makespan=m.group(1), lower_bound=b.group(1), searches=p.group(2),
                    gave_up=p.group(3), expansions=p.group(4),
                    claim_spacing=spacing.group(1) if spacing else "0",
-                   moves=moves.group(1) if moves else "")
+                   moves=moves.group(1) if moves else "",
+                   work_bound=work.group(1) if work else "")
     return row
 
 
@@ -207,14 +209,16 @@ def markdown(rows):
 
 def growth(rows):
     """The table of growth exponents, one row per series of two sizes or more: of the planning CPU
-    seconds, of the plan's moves (what any planner has to write out: it grows at least as n^(4/3),
-    docs/results.md "Scaling") and of the seconds per move (the planner's own growth)."""
+    seconds; of the work bound (teams x it bounds the cargo robots' moves and work in every plan of
+    the build, so no planner writes its plan in less: it grows at least as n^(4/3), docs/results.md
+    "Scaling"); of the plan's moves (what this planner wrote out) and of the seconds per move (the
+    planner's own growth)."""
     series = {}
     for r in rows:
         if r["status"] == "ok":
             series.setdefault((r["kind"], int(r["teams"]), int(r["depots"])), []).append(r)
-    lines = ["| series | sizes | CPU s | moves | CPU s per move |",
-             "| --- | --- | ---: | ---: | ---: |"]
+    lines = ["| series | sizes | CPU s | work bound | moves | CPU s per move |",
+             "| --- | --- | ---: | ---: | ---: | ---: |"]
     for (kind, teams, depots), points in sorted(series.items()):
         if len(points) < 2:
             continue
@@ -228,9 +232,12 @@ def growth(rows):
             moves, per_move = f"{moves:.2f}", f"{per_move:.2f}"
         else:
             moves = per_move = ""  # a CSV from before the column
+        work = ""
+        if all(r.get("work_bound") for r in points):
+            work = f"{exponent([(int(r['voxels']), int(r['work_bound'])) for r in points]):.2f}"
         sizes = f"{points[0]['voxels']}-{points[-1]['voxels']}"
         lines.append(f"| {kind}, {teams} teams, {depots} depot{'s' if depots > 1 else ''} | "
-                     f"{sizes} | {cpu:.2f} | {moves} | {per_move} |")
+                     f"{sizes} | {cpu:.2f} | {work} | {moves} | {per_move} |")
     return "\n".join(lines)
 
 
