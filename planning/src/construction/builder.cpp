@@ -25,7 +25,6 @@ namespace {
 
 using geometry::Cell;
 using geometry::Direction;
-using geometry::Face;
 using geometry::VoxelId;
 
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
@@ -1592,19 +1591,10 @@ void Builder::refresh_landmark() {
   placed_since_landmark_ = 0;
 }
 
-// A voxel placed at `cell` makes footholds of its own free faces only (the faces it covers stop
-// being ones), and two footholds are a stance if they are edge-adjacent, whatever else is there:
-// every new stance has a foot on the new voxel.
+// Every stance the placement at `cell` made has a foot on the new voxel (append_stances_on).
 void Builder::lower_landmark(const Cell& cell) {
   new_stances_.clear();
-  for (const Direction d : geometry::kDirections) {
-    const Face f{cell, d};
-    if (!structure_.is_foothold(f)) continue;
-    for_each_adjacent_foothold(structure_, f, solle_space_.model,
-                               [&](const Face& g, Adjacency) {
-                                 new_stances_.push_back(Stance::of(f, g));
-                               });
-  }
+  append_stances_on(structure_, cell, solle_space_.model, new_stances_);
   from_depots_.lower(solle_space_, new_stances_);
 }
 

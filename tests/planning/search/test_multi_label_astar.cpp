@@ -497,9 +497,9 @@ std::string landmark_bound_broken(const Structure& structure,
   return "";
 }
 
-// LandmarkDistances::lower keeps the table a consistent lower bound as a structure grows (the
-// construction planner calls it with the stances on each new voxel), where the table of the first
-// graph alone does not stay one. Voxels placed in random orders, fixed seeds; every placement
+// LandmarkDistances::lower keeps the table a consistent lower bound as a structure grows, given
+// the stances on each new voxel (append_stances_on, as the construction planner calls it), where
+// the table of the first graph alone does not stay one. Voxels placed in random orders, fixed seeds; every placement
 // checked against a fresh breadth-first search.
 TEST(LandmarkDistances, LoweredAfterEachPlacementTheyStayAConsistentLowerBound) {
   const Scenario scenario =
@@ -519,12 +519,7 @@ TEST(LandmarkDistances, LoweredAfterEachPlacementTheyStayAConsistentLowerBound) 
     for (std::size_t i = 0; i < cells.size(); ++i) {
       structure.place(cells[i]);
       std::vector<Stance> fresh;
-      for (const Direction d : geometry::kDirections) {
-        const Face f{cells[i], d};
-        if (!structure.is_foothold(f)) continue;
-        for (const auto& [g, how] : adjacent_footholds(structure, f, {}))
-          fresh.push_back(Stance::of(f, g));
-      }
+      append_stances_on(structure, cells[i], {}, fresh);  // as the construction planner does
       table.lower(space, fresh);
       ASSERT_EQ(landmark_bound_broken(structure, table, landmarks), "")
           << "seed " << seed << ", placement " << i;

@@ -58,6 +58,22 @@ void for_each_adjacent_foothold(const Structure& s, const geometry::Face& f,
   }
 }
 
+/// Appends to `out` the stances with a foot on a foothold face of the voxel at `cell`. Called
+/// right after Structure::place(cell), these are all the stances the placement made: it makes
+/// footholds of the new voxel's free faces only (the faces it covers stop being ones), and two
+/// footholds are a stance whenever they are edge-adjacent. So every move the placement made has
+/// one of them at an end (LandmarkDistances::lower). O(1) (at most 6 · 12 stances).
+inline void append_stances_on(const Structure& s, const geometry::Cell& cell,
+                              const SolleModel& model, std::vector<Stance>& out) {
+  for (const geometry::Direction d : geometry::kDirections) {
+    const geometry::Face f{cell, d};
+    if (!s.is_foothold(f)) continue;
+    for_each_adjacent_foothold(s, f, model, [&](const geometry::Face& g, Adjacency) {
+      out.push_back(Stance::of(f, g));
+    });
+  }
+}
+
 /// The footholds edge-adjacent to foothold `f`, with how, for the stance kinds `model` allows:
 /// for each d perpendicular to the normal n of f = (c, n): flat (c + d, n), convex (c, d), concave
 /// (c + n + d, -d), whichever are footholds. @pre f is a foothold. O(1) (at most 12 candidates).
