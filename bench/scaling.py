@@ -250,6 +250,9 @@ def exponent(points):
 
 
 def plot(rows, path):
+    """Planning CPU seconds against voxels, log-log, a line per series with its growth exponent;
+    beside it, where the rows have the plan's moves, the CPU microseconds per move (the planner's
+    own growth, once the plan's size is taken out)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -258,8 +261,11 @@ def plot(rows, path):
         if r["status"] == "ok":
             series.setdefault((r["kind"], int(r["teams"]), int(r["depots"]),
                                int(r.get("claim_spacing") or 0)), []).append(
-                (int(r["voxels"]), float(r["cpu_seconds"])))
-    fig, ax = plt.subplots(figsize=(9.5, 4.8))
+                (int(r["voxels"]), float(r["cpu_seconds"]), int(r.get("moves") or 0)))
+    per_move = any(m for points in series.values() for _, _, m in points)
+    fig, axes = plt.subplots(1, 2 if per_move else 1, figsize=(14 if per_move else 9.5, 4.8),
+                             squeeze=False)
+    ax, ax_moves = axes[0][0], axes[0][1] if per_move else None
     # A colour per team and depot count, the same for the block and the bunny (line style tells
     # them apart), so a dozen series stay readable.
     settings = sorted({(teams, depots) for _, teams, depots, _ in series})
@@ -270,14 +276,25 @@ def plot(rows, path):
         if spacing:
             label += f", spacing {spacing}"
         if len(points) >= 2:
-            label += f" (n^{exponent(points):.2f})"
-        ax.loglog([v for v, _ in points], [s for _, s in points],
-                  "o-" if kind == "block" else "s--", label=label, markersize=4,
-                  color=colours(settings.index((teams, depots)) % 10))
+            label += f" (n^{exponent([(v, c) for v, c, _ in points]):.2f})"
+        style = dict(markersize=4, color=colours(settings.index((teams, depots)) % 10))
+        line = "o-" if kind == "block" else "s--"
+        ax.loglog([v for v, _, _ in points], [c for _, c, _ in points], line, label=label, **style)
+        if ax_moves is not None and all(m for _, _, m in points):
+            ax_moves.semilogx([v for v, _, _ in points], [1e6 * c / m for _, c, m in points], line,
+                              **style)
     ax.set_xlabel("voxels")
     ax.set_ylabel("planning CPU seconds")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    if ax_moves is not None:
+        ax_moves.set_xlabel("voxels")
+        ax_moves.set_ylabel("planning CPU microseconds per move in the plan")
+        ax_moves.set_ylim(bottom=0)
+        ax_moves.grid(alpha=0.3, which="both")
+        ax_moves.legend(*ax.get_legend_handles_labels(), fontsize=7, loc="upper left",
+                        bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    else:
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
