@@ -101,7 +101,7 @@ if(VOXPLAN_BUILD_C_API)
   target_link_libraries(test_c_api PRIVATE voxplan_c)
   set(c_api_plan ${CMAKE_CURRENT_BINARY_DIR}/c_api_block.plan.json)
   add_test(NAME CApi.CliPlan
-           COMMAND voxplan plan ${PROJECT_SOURCE_DIR}/examples/block_6x6x6.json --teams 4 --seed 0
+           COMMAND voxplan plan ${PROJECT_SOURCE_DIR}/examples/block_6x6x6.json --teams 4
                    --no-baseline --quiet --plan ${c_api_plan})
   set_tests_properties(CApi.CliPlan PROPERTIES FIXTURES_SETUP c_api_plan)
   add_test(NAME CApi.FromC COMMAND test_c_api ${PROJECT_SOURCE_DIR}/examples ${c_api_plan})

@@ -70,7 +70,7 @@ typedef struct voxplan_plan voxplan_plan;
 typedef struct voxplan_plan_options {
   size_t teams;       /* teams asked for (>= 1) */
   const char* order;  /* "paper" (G_C) or "sorted"; NULL: "paper" */
-  uint64_t seed;
+  uint64_t seed;      /* draws the endpoints (voxplan plan --seed); voxplan_plan_options_init: 1 */
   size_t depots;      /* 0: the scenario's depots */
   int all_teams;      /* non-zero: no cap at about 3 k* (voxplan plan --all-teams) */
 } voxplan_plan_options;

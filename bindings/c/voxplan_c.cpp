@@ -173,7 +173,7 @@ voxplan_status voxplan_read_voxels(const char* path, const voxplan_voxelize_opti
 }
 
 void voxplan_plan_options_init(voxplan_plan_options* o) {
-  if (o != nullptr) *o = {1, "paper", 0, 0, 0};
+  if (o != nullptr) *o = {1, "paper", 1, 0, 0};  // the seed is the CLI's default
 }
 
 voxplan_status voxplan_plan_voxels(const int32_t* voxels, size_t count, const char* name,

@@ -42,7 +42,7 @@ def cell_corners(result, cells, up):
     return corners
 
 
-def build_voxels(doc, mesh_object, *, resolution=None, pitch=None, up="z", teams=4, seed=0,
+def build_voxels(doc, mesh_object, *, resolution=None, pitch=None, up="z", teams=4, seed=1,
                  repair=False, progress=None):
     """Voxelises `mesh_object` (a Mesh::Feature), plans the build and adds, in a group named
     "<label>_voxplan", one Part::Feature per node of G_C (a compound of its voxels' cubes), with

@@ -536,6 +536,18 @@ PYBIND11_MODULE(voxplan, m) {
           "the step at which the last voxel is placed")
       .def_property_readonly("lower_bound",
                              [](const PlanResult& p) { return p.built.result.bounds.lower(); })
+      .def_property_readonly(
+          "moves",
+          [](const PlanResult& p) {
+            const auto moves = planning::role_moves(p.built.result.plan);
+            py::dict out;
+            out["cargo"] = moves[0];
+            out["crane"] = moves[1];
+            out["bolter"] = moves[2];
+            return out;
+          },
+          "each role's changes of pose over the plan, as `plan`'s moves line: {'cargo', 'crane', "
+          "'bolter'}")
       .def_property_readonly("teams", [](const PlanResult& p) { return p.built.result.teams; })
       .def_property_readonly("teams_held_back",
                              [](const PlanResult& p) { return p.built.choice.held_back; })
@@ -565,7 +577,7 @@ PYBIND11_MODULE(voxplan, m) {
             yield_hold, slice_seed, std::move(progress));
       },
       py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
-      py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
+      py::arg("seed") = 1, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
       py::arg("yield_hold") = kDefaultYieldHold, py::arg("slice_seed") = kDefaultSliceSeed,
@@ -583,7 +595,7 @@ PYBIND11_MODULE(voxplan, m) {
                              slice_seed, std::move(progress));
       },
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
-      py::arg("seed") = 0, py::arg("depots") = 0, py::arg("all_teams") = false,
+      py::arg("seed") = 1, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
       py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
       py::arg("yield_hold") = kDefaultYieldHold, py::arg("slice_seed") = kDefaultSliceSeed,

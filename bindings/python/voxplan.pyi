@@ -92,6 +92,10 @@ class Plan:
     @property
     def lower_bound(self) -> int: ...
     @property
+    def moves(self) -> dict[str, int]:
+        """Each role's changes of pose over the plan ('cargo', 'crane', 'bolter'), as the CLI's
+        moves line."""
+    @property
     def teams(self) -> int: ...
     @property
     def teams_held_back(self) -> str: ...
@@ -106,7 +110,7 @@ class Plan:
     def to_html(self, viewer_page: str) -> str:
         """The viewer page for this plan (docs/viewer.md)."""
 
-def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int = 0, depots: int = 0,
+def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int = 1, depots: int = 0,
          all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
          claim_spacing: Optional[int] = None, way_home: str = "auto", yield_hold: int = 4,
          progress: Optional[Progress] = None, name: str = "voxels") -> Plan:
@@ -116,7 +120,7 @@ def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int =
     `--yield-hold` (docs/robot-model.md):
     24 and 48 give shorter builds for more planning time; `claim_spacing=None` is automatic."""
 
-def plan_file(path: str, *, teams: int, order: str = "paper", seed: int = 0, depots: int = 0,
+def plan_file(path: str, *, teams: int, order: str = "paper", seed: int = 1, depots: int = 0,
               all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
               claim_spacing: Optional[int] = None, way_home: str = "auto", yield_hold: int = 4,
               progress: Optional[Progress] = None) -> Plan:

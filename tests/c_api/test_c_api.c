@@ -101,11 +101,10 @@ int main(int argc, char** argv) {
   CHECK(s == VOXPLAN_BAD_INPUT && none == NULL && strstr(voxplan_last_error(), "not closed"),
         "an open mesh is refused: \"%s\"", voxplan_last_error());
 
-  /* Plan a scenario file as the CLI did (same seed), and compare the JSON. */
+  /* Plan a scenario file as the CLI did (both with their default seed, 1), and compare the JSON. */
   voxplan_plan_options options;
   voxplan_plan_options_init(&options);
   options.teams = 4;
-  options.seed = 0;
   snprintf(path, sizeof path, "%s/block_6x6x6.json", argv[1]);
   voxplan_plan* plan = NULL;
   s = voxplan_plan_file(path, &options, NULL, NULL, &plan);

@@ -2,6 +2,7 @@
 the GIL released. Run by ctest with Debian's /usr/bin/python3 (numpy, pytest)."""
 import json
 import os
+import re
 import signal
 import subprocess
 import threading
@@ -249,6 +250,20 @@ def test_progress_reports_and_cancel_returns_at_once():
     print(f"cancel returned {latency * 1000:.1f} ms after the callback said stop "
           f"({time.perf_counter() - started:.2f} s into the plan)")
     assert latency < 1.0  # generous: it returns from the callback's own call
+
+
+def test_the_moves_are_the_clis_and_the_runs():
+    # No seed on either side: the module's default seed is the CLI's (1).
+    out = cli("plan", example("block_6x6x6.json"), "--teams", "3", "--no-baseline").stdout
+    total, cargo, crane, bolter = map(int, re.search(
+        r"moves +(\d+) \(cargo (\d+), crane (\d+), bolter (\d+);", out).groups())
+    p = voxplan.plan_file(example("block_6x6x6.json"), teams=3)
+    assert p.moves == {"cargo": cargo, "crane": crane, "bolter": bolter}
+    assert total == cargo + crane + bolter
+    changes = {"cargo": 0, "crane": 0, "bolter": 0}
+    for robot in p.robot_runs:
+        changes[robot["role"]] += len(robot["from"]) - 1
+    assert changes == p.moves and cargo > crane > 0
 
 
 def test_ctrl_c_interrupts_a_long_plan():
