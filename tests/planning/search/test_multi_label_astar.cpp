@@ -476,8 +476,8 @@ TEST(LandmarkDistances, AreBreadthFirstDistancesAndBoundTheMovesBetweenAnyTwoSta
 
 // Checks the landmark table against a breadth-first search of the current graph: every stance
 // connected to the landmarks has a distance, none above the search's (a lower bound; a stance cut
-// off from them may keep any), and no move changes it by more than one (so |d(p) - d(q)| bounds the moves between any two stances). Returns
-// the first property broken, or "".
+// off from them may keep any), and no move changes it by more than one (so |d(p) - d(q)| bounds
+// the moves between any two stances). Returns the first property broken, or "".
 std::string landmark_bound_broken(const Structure& structure,
                                   const LandmarkDistances<SolleSpace>& table,
                                   std::span<const Stance> landmarks) {
@@ -499,8 +499,8 @@ std::string landmark_bound_broken(const Structure& structure,
 
 // LandmarkDistances::lower keeps the table a consistent lower bound as a structure grows, given
 // the stances on each new voxel (append_stances_on, as the construction planner calls it), where
-// the table of the first graph alone does not stay one. Voxels placed in random orders, fixed seeds; every placement
-// checked against a fresh breadth-first search.
+// the table of the first graph alone does not stay one. Voxels placed in random orders, fixed
+// seeds; every placement checked against a fresh breadth-first search.
 TEST(LandmarkDistances, LoweredAfterEachPlacementTheyStayAConsistentLowerBound) {
   const Scenario scenario =
       make_scenario("block", geometry::Configuration(testing::box(0, 0, 1, 4, 4, 3)));
@@ -509,10 +509,10 @@ TEST(LandmarkDistances, LoweredAfterEachPlacementTheyStayAConsistentLowerBound) 
                                       Stance::of({{4, 4, 0}, kUp}, {{4, 3, 0}, kUp})};
   int unlowered_broken = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    Structure structure{scenario}, stale_structure{scenario};
+    Structure structure{scenario};
     const SolleSpace space{structure, {}};
     LandmarkDistances<SolleSpace> table(space, landmarks);
-    const LandmarkDistances<SolleSpace> stale(SolleSpace{stale_structure, {}}, landmarks);
+    const LandmarkDistances<SolleSpace> stale = table;  // of the bare base, never lowered
     std::vector<Cell> cells(scenario.target.cells().begin(), scenario.target.cells().end());
     std::mt19937_64 rng(seed);
     std::shuffle(cells.begin(), cells.end(), rng);

@@ -112,12 +112,8 @@ class LandmarkDistances {
   /// O(1).
   int to(const Pose& p) const {
     if (slots_.empty()) return -1;
-    const Key key = key_of(p);
-    for (std::size_t i = slot_index(key);; i = (i + 1) & (slots_.size() - 1)) {
-      const Slot& s = slots_[i];
-      if (s.distance < 0) return -1;
-      if (s.key == key) return s.distance;
-    }
+    const std::size_t i = find(key_of(p));
+    return i == kAbsent ? -1 : slots_[i].distance;
   }
   /// Poses reached.
   std::size_t size() const { return size_; }
@@ -153,21 +149,22 @@ class LandmarkDistances {
     return static_cast<std::size_t>(h) & (slots_.size() - 1);
   }
   bool insert(const Pose& p, int distance) { return insert_key(key_of(p), distance); }
+  // The index of the slot holding `key`, or kAbsent. @pre slots_ is not empty.
+  static constexpr std::size_t kAbsent = ~std::size_t{0};
+  std::size_t find(const Key& key) const {
+    for (std::size_t i = slot_index(key);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i].distance < 0) return kAbsent;
+      if (slots_[i].key == key) return i;
+    }
+  }
   // Sets p's distance if it has none or a larger one; true if it did.
   bool set_if_lower(const Pose& p, int distance) {
     const Key key = key_of(p);
-    if constexpr (NumberedPoses<Space>) {
-      if (key == kNoPoseKey) return false;
-    }
-    for (std::size_t i = slot_index(key);; i = (i + 1) & (slots_.size() - 1)) {
-      Slot& s = slots_[i];
-      if (s.distance < 0) return insert_key(key, distance);
-      if (s.key == key) {
-        if (s.distance <= distance) return false;
-        s.distance = distance;
-        return true;
-      }
-    }
+    const std::size_t i = find(key);
+    if (i == kAbsent) return insert_key(key, distance);  // refuses kNoPoseKey
+    if (slots_[i].distance <= distance) return false;
+    slots_[i].distance = distance;
+    return true;
   }
   bool insert_key(const Key& key, int distance) {
     if constexpr (NumberedPoses<Space>) {
