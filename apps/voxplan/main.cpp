@@ -732,6 +732,7 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   std::int64_t depot_lead = 8;
   std::int64_t claim_ahead = 0;
+  std::int64_t relay_moves = 0;
   std::int64_t yield_hold = planning::kDefaultYieldHold;
   std::optional<std::int64_t> claim_spacing;  ///< nullopt: automatic (claim_spacing_for)
   std::string way_home{to_string(planning::ConstructionOptions{}.way_home)};
@@ -797,6 +798,13 @@ struct BuildOptions {
         ->capture_default_str()
         ->check(CLI::Range(std::int64_t{0}, planning::kMaxPacingSteps));
     command
+        .add_option("--relay-moves", relay_moves,
+                    "relays by choice: a crane takes a voxel up to this many moves nearer the "
+                    "depots and carries it the rest of the way (0: only where no hand-off is "
+                    "possible beside the voxel)")
+        ->capture_default_str()
+        ->check(CLI::Range(std::int64_t{0}, planning::kMaxRelayMoves));
+    command
         .add_option("--claim-spacing", claim_spacing,
                     "with --claims ready: a team claims no voxel within R cells (Chebyshev) of "
                     "one claimed and not yet placed, so sites do not crowd each other (0: none; "
@@ -851,6 +859,7 @@ struct BuildOptions {
     o.seed = seed;
     o.depot_lead = depot_lead;
     o.claim_ahead = claim_ahead;
+    o.relay_moves = relay_moves;
     o.claim_spacing = claim_spacing;
     o.way_home = *planning::way_home_named(way_home);
     o.slice_seed = *graphs::slice_seed_named(slice_seed);
@@ -1078,6 +1087,13 @@ struct PlanCommand {
           "would change)\n",
           result.relaxed_claims);
     }
+    if (options.relay_moves > 0) {
+      std::printf(
+          "relays: %zu of %zu voxels taken by their crane up to %lld moves nearer the depots "
+          "(--relay-moves)\n",
+          result.relays_by_choice, result.site.target.size(),
+          static_cast<long long>(options.relay_moves));
+    }
     for (const planning::RobotStop& s : result.stops)
       std::printf("fault: robot %u stopped for good at step %lld; its team took no more work\n",
                   static_cast<unsigned>(s.robot), static_cast<long long>(s.t));
@@ -1251,7 +1267,8 @@ struct ViewCommand {
     io::PlanViewFigures figures;
     if (!plan.prebuilt && !cargo_endpoints.empty())
       figures.bounds =
-          planning::build_time_bounds(site, cargo_endpoints, cargo_endpoints.size(), plan.timings);
+          planning::build_time_bounds(site, cargo_endpoints, cargo_endpoints.size(), plan.timings,
+                                      planning::may_relay(plan) ? planning::kAnyRelay : 0);
     // Colours by G_C node where the target has an order (a prebuilt structure may not).
     std::optional<graphs::BuildOrder> order;
     try {

@@ -350,9 +350,9 @@ const std::int64_t kDefaultYieldHold = planning::ConstructionOptions{}.yield_hol
 PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const std::string& order,
                          std::uint64_t seed, std::size_t depots, bool all_teams,
                          std::int64_t depot_lead, std::int64_t claim_ahead,
-                         std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-                         std::int64_t yield_hold, const std::string& slice_seed,
-                         py::object progress) {
+                         std::int64_t relay_moves, std::optional<std::int64_t> claim_spacing,
+                         const std::string& way_home, std::int64_t yield_hold,
+                         const std::string& slice_seed, py::object progress) {
   planning::ConstructionOptions options;
   const auto way = planning::way_home_named(way_home);
   if (!way)
@@ -372,6 +372,10 @@ PlanResult plan_scenario(planning::Scenario scenario, std::size_t teams, const s
   options.depot_lead = depot_lead;
   options.claim_ahead = claim_ahead;
   options.yield_hold = yield_hold;
+  if (relay_moves < 0 || relay_moves > planning::kMaxRelayMoves)
+    throw py::value_error("relay_moves must be in [0, " + std::to_string(planning::kMaxRelayMoves) +
+                          "]");
+  options.relay_moves = relay_moves;
   if (claim_spacing && (*claim_spacing < 0 || *claim_spacing > planning::kMaxClaimSpacing))
     throw py::value_error("claim_spacing must be in [0, " +
                           std::to_string(planning::kMaxClaimSpacing) + "] or None (automatic)");
@@ -568,38 +572,41 @@ PYBIND11_MODULE(voxplan, m) {
       "plan",
       [](py::handle voxels, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
-         std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-         std::int64_t yield_hold, const std::string& slice_seed, py::object progress,
-         const std::string& name) {
+         std::int64_t relay_moves, std::optional<std::int64_t> claim_spacing,
+         const std::string& way_home, std::int64_t yield_hold, const std::string& slice_seed,
+         py::object progress, const std::string& name) {
         return plan_scenario(
             planning::make_scenario(name, geometry::Configuration(cells_from(voxels))), teams,
-            order, seed, depots, all_teams, depot_lead, claim_ahead, claim_spacing, way_home,
-            yield_hold, slice_seed, std::move(progress));
+            order, seed, depots, all_teams, depot_lead, claim_ahead, relay_moves, claim_spacing,
+            way_home, yield_hold, slice_seed, std::move(progress));
       },
       py::arg("voxels"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 1, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
-      py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
-      py::arg("yield_hold") = kDefaultYieldHold, py::arg("slice_seed") = kDefaultSliceSeed,
-      py::arg("progress") = py::none(), py::arg("name") = "voxels",
+      py::arg("relay_moves") = 0, py::arg("claim_spacing") = py::none(),
+      py::arg("way_home") = kDefaultWayHome, py::arg("yield_hold") = kDefaultYieldHold,
+      py::arg("slice_seed") = kDefaultSliceSeed, py::arg("progress") = py::none(),
+      py::arg("name") = "voxels",
       "Builds the voxels with `teams` teams as `voxplan plan` does (same plan for the same input "
       "and seed).");
   m.def(
       "plan_file",
       [](const std::string& path, std::size_t teams, const std::string& order, std::uint64_t seed,
          std::size_t depots, bool all_teams, std::int64_t depot_lead, std::int64_t claim_ahead,
-         std::optional<std::int64_t> claim_spacing, const std::string& way_home,
-         std::int64_t yield_hold, const std::string& slice_seed, py::object progress) {
+         std::int64_t relay_moves, std::optional<std::int64_t> claim_spacing,
+         const std::string& way_home, std::int64_t yield_hold, const std::string& slice_seed,
+         py::object progress) {
         return plan_scenario(io::read_target(path), teams, order, seed, depots, all_teams,
-                             depot_lead, claim_ahead, claim_spacing, way_home, yield_hold,
-                             slice_seed, std::move(progress));
+                             depot_lead, claim_ahead, relay_moves, claim_spacing, way_home,
+                             yield_hold, slice_seed, std::move(progress));
       },
       py::arg("path"), py::kw_only(), py::arg("teams"), py::arg("order") = "paper",
       py::arg("seed") = 1, py::arg("depots") = 0, py::arg("all_teams") = false,
       py::arg("depot_lead") = kDefaultDepotLead, py::arg("claim_ahead") = 0,
-      py::arg("claim_spacing") = py::none(), py::arg("way_home") = kDefaultWayHome,
-      py::arg("yield_hold") = kDefaultYieldHold, py::arg("slice_seed") = kDefaultSliceSeed,
-      py::arg("progress") = py::none(), "plan() for a scenario JSON or a voxel file.");
+      py::arg("relay_moves") = 0, py::arg("claim_spacing") = py::none(),
+      py::arg("way_home") = kDefaultWayHome, py::arg("yield_hold") = kDefaultYieldHold,
+      py::arg("slice_seed") = kDefaultSliceSeed, py::arg("progress") = py::none(),
+      "plan() for a scenario JSON or a voxel file.");
   m.def(
       "sweep",
       [](const std::vector<std::string>& paths, std::pair<std::size_t, std::size_t> teams,

@@ -11,6 +11,7 @@
 #include <span>
 #include <tuple>
 #include <type_traits>
+#include <unordered_set>
 
 #include "order_policy.hpp"
 #include "voxplan/geometry/shape_analysis.hpp"
@@ -55,6 +56,9 @@ constexpr std::size_t kEscapePoses = 64;
 /// are looked for within, and how many of them are tried.
 constexpr int kRelayMoves = 8;
 constexpr std::size_t kRelayStances = 8;
+/// A relay by choice (ConstructionOptions::relay_moves) saves the cargo robot fewer moves than
+/// this each way: not worth the crane's walk.
+constexpr int kMinRelayMoves = 2;
 /// Steps the earliest start of any search must have moved on before the reservations behind it are
 /// forgotten again (see Builder::forget_the_past).
 constexpr std::int64_t kForgetEvery = 1024;
@@ -201,7 +205,10 @@ class Builder {
                                              std::int64_t now);
   std::optional<std::size_t> claim_in_another_list(const std::vector<std::size_t>& idle,
                                                    std::int64_t now);
-  std::optional<PlacementSite> find_site(const Cell& cell, const Team& team) const;
+  std::optional<PlacementSite> find_site(const Cell& cell, const Team& team,
+                                         bool by_choice = false) const;
+  bool place_at_a_site(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now,
+                       std::int64_t handoff_after);
 
   // One placement, step by step (the steps of docs/robot-model.md).
   bool place(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now,
@@ -275,7 +282,7 @@ class Builder {
   LandmarkDistances<SolleSpace> from_depots_;
   std::size_t placed_since_landmark_ = 0, placed_total_ = 0;
   std::int64_t forgotten_before_ = 0;  // the reservations before this step are forgotten
-  std::vector<Stance> new_stances_;  // scratch of lower_landmark
+  std::vector<Stance> new_stances_;    // scratch of lower_landmark
   void refresh_landmark();
   void lower_landmark(const Cell& cell);
   Plan plan_;
@@ -286,6 +293,7 @@ class Builder {
   std::size_t fresh_looks_ = 0;   // times every team was idle and looked again
   std::size_t budget_scale_ = 1;  // search limits times this (kFreshLookBudget in a fresh look)
   std::mt19937_64 faults_;        // draws of the fault model
+  std::size_t relays_by_choice_ = 0;
   // Faults: the placements planned (a claim's steps), the voxels carried back, the robot stops.
   struct Attempt {
     std::size_t team = 0;
@@ -653,7 +661,8 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   ConstructionResult result;
   std::vector<Stance> cargo_endpoints;
   for (const Team& team : teams_) cargo_endpoints.push_back(team.cargo.endpoint);
-  result.bounds = build_time_bounds(site_, cargo_endpoints, teams_.size(), timings());
+  result.bounds =
+      build_time_bounds(site_, cargo_endpoints, teams_.size(), timings(), options_.relay_moves);
   result.plan = std::move(plan_);
   result.site = std::move(site_);
   result.searches = searches_;
@@ -662,6 +671,7 @@ ConstructionResult Builder::result(std::chrono::steady_clock::time_point started
   result.failed_expansions = failed_expansions_;
   result.undone_claims = undone_claims_;
   result.relaxed_claims = relaxed_claims_;
+  result.relays_by_choice = relays_by_choice_;
   result.fresh_looks = fresh_looks_;
   result.ways_home_yielded = ways_home_yielded_;
   result.yields_undone = yields_undone_;
@@ -725,7 +735,7 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
       if (handoff_after == kNever || handoff_after > now + options_.claim_ahead) continue;
     }
     if (const auto site = find_site(cells_[v], teams_[k])) {
-      if (place(k, v, *site, now, handoff_after)) return true;
+      if (place_at_a_site(k, v, *site, now, handoff_after)) return true;
       // Undone: no team is likely to do better until something changes (a placement, a robot
       // leaving a park), so no one tries this voxel again before that.
       failed_in_epoch_[v] = epoch_;
@@ -764,9 +774,24 @@ bool Builder::claim_next_in_order(std::size_t k, std::int64_t now, const ClaimLi
   if (after == kNever) return false;  // an earlier neighbour is not claimed yet
   const auto site = find_site(cells_[v], teams_[k]);
   if (!site) return false;
-  if (place(k, v, *site, now, after)) return true;
+  if (place_at_a_site(k, v, *site, now, after)) return true;
   failed_in_epoch_[v] = epoch_;
   return false;
+}
+
+// A relay by choice where one applies (ConstructionOptions::relay_moves), else, or if that cannot
+// be planned, the voxel's own site.
+bool Builder::place_at_a_site(std::size_t k, VoxelId v, const PlacementSite& site, std::int64_t now,
+                              std::int64_t handoff_after) {
+  if (options_.relay_moves > 0) {
+    if (const auto relay = find_site(cells_[v], teams_[k], true)) {
+      if (place(k, v, *relay, now, handoff_after)) {
+        ++relays_by_choice_;
+        return true;
+      }
+    }
+  }
+  return place(k, v, site, now, handoff_after);
 }
 
 // The first idle team that can claim a ready voxel of its order (as ClaimRule::ready would) claims
@@ -820,7 +845,8 @@ bool eventually_free(const ReservationTable& table, const Cell& c, RobotId owner
 }
 }  // namespace
 
-std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& team) const {
+std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& team,
+                                                bool by_choice) const {
   if (soll_.free_for_ever_from(cell) == kForever) return std::nullopt;
   PlacementSite site;
   for (const Direction d : geometry::kDirections) {
@@ -895,38 +921,67 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
     site.crane_stances.push_back(crane);
     site.handoffs.push_back(std::move(handoffs));
   }
-  if (site.crane_stances.empty() && !served_directly && !holds.empty()) {
-    // A relay, where the structure as it stands has no hand-off stance beside any crane stance of
-    // the cell (not only none free now: then the team waits, as elsewhere): the crane takes the
-    // voxel where a cargo robot can reach it, a few moves from a holding stance (breadth first,
-    // never through the voxel's cell), and walks back holding it. The walk itself is searched in
-    // space and time.
-    std::vector<Stance> seen = holds, frontier = holds, next, around;
-    for (int depth = 1;
-         depth <= kRelayMoves && !frontier.empty() && site.crane_stances.size() < kRelayStances;
-         ++depth) {
+  // Stances breadth first from `from` (never through the voxel's cell), up to `depth` moves, in
+  // the order found: those `accept` takes, with the hand-off stances beside them, go into `relay`
+  // (at most `limit`).
+  auto receiving = [&](const std::vector<Stance>& from, int depth, std::size_t limit,
+                       PlacementSite& relay, auto&& accept) {
+    std::unordered_set<Stance, StanceHash> seen(from.begin(), from.end());
+    std::vector<Stance> frontier = from, next, around;
+    for (int d = 1; d <= depth && !frontier.empty() && relay.crane_stances.size() < limit; ++d) {
       next.clear();
       for (const Stance& p : frontier) {
         around.clear();
         solle_space_.neighbours(p, around);
         for (const Stance& q : around) {
-          if (std::find(seen.begin(), seen.end(), q) != seen.end()) continue;
-          if (cells_of(q).contains(cell)) continue;
-          seen.push_back(q);
+          if (cells_of(q).contains(cell) || !seen.insert(q).second) continue;
           next.push_back(q);
-          if (site.crane_stances.size() == kRelayStances || in_a_cavity(q) ||
-              !usable(q, team.crane.id, {}))
+          if (relay.crane_stances.size() == limit || in_a_cavity(q) ||
+              !usable(q, team.crane.id, {}) || !accept(q))
             continue;
           bool unused = false;
           std::vector<Stance> handoffs = handoffs_to(q, unused);
           if (handoffs.empty()) continue;
-          site.crane_stances.push_back(q);
-          site.handoffs.push_back(std::move(handoffs));
+          relay.crane_stances.push_back(q);
+          relay.handoffs.push_back(std::move(handoffs));
         }
       }
       frontier.swap(next);
     }
+  };
+  if (site.crane_stances.empty() && !served_directly && !holds.empty()) {
+    // A relay, where the structure as it stands has no hand-off stance beside any crane stance of
+    // the cell (not only none free now: then the team waits, as elsewhere): the crane takes the
+    // voxel where a cargo robot can reach it, a few moves from a holding stance, and walks back
+    // holding it. The walk itself is searched in space and time.
+    receiving(holds, kRelayMoves, kRelayStances, site, [](const Stance&) { return true; });
     if (!site.crane_stances.empty()) site.holds = std::move(holds);
+  }
+  if (by_choice) {
+    // A relay by choice (ConstructionOptions::relay_moves): the crane holds the voxel from a
+    // crane stance of the cell (those out of the way if any), takes it about halfway along the
+    // cargo robot's trip — at a stance up to `reach` moves from one, that many nearer the depots
+    // by the landmark distances, less one — and walks back holding it.
+    if (!site.holds.empty() || site.crane_stances.empty()) return std::nullopt;
+    PlacementSite relay;
+    relay.bolter_cells = site.bolter_cells;
+    for (const Stance& s : site.crane_stances)
+      if (!in_the_way(s)) relay.holds.push_back(s);
+    if (relay.holds.empty()) relay.holds = site.crane_stances;
+    int hold_distance = std::numeric_limits<int>::max();
+    for (const Stance& s : relay.holds)
+      if (const int d = from_depots_.to(s); d >= 0) hold_distance = std::min(hold_distance, d);
+    if (hold_distance == std::numeric_limits<int>::max()) return std::nullopt;
+    const int reach =
+        static_cast<int>(std::min<std::int64_t>(options_.relay_moves, hold_distance / 2));
+    if (reach < kMinRelayMoves) return std::nullopt;
+    receiving(relay.holds, reach, kRelayStances, relay, [&](const Stance& q) {
+      const int d = from_depots_.to(q);
+      return d >= 0 && d <= hold_distance - reach + 1;
+    });
+    if (relay.crane_stances.empty()) return std::nullopt;
+    relay.preferred = relay.crane_stances.size();
+    return relay;
   }
   if (site.crane_stances.empty()) return std::nullopt;
   site.preferred = static_cast<std::size_t>(

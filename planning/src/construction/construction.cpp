@@ -30,6 +30,9 @@ ConstructionResult plan_construction(const Scenario& scenario, const Constructio
   if (options.yield_hold < 0 || options.yield_hold > kMaxPacingSteps)
     throw std::invalid_argument("yield_hold must be in [0, " + std::to_string(kMaxPacingSteps) +
                                 "], not " + std::to_string(options.yield_hold));
+  if (options.relay_moves < 0 || options.relay_moves > kMaxRelayMoves)
+    throw std::invalid_argument("relay_moves must be in [0, " + std::to_string(kMaxRelayMoves) +
+                                "], not " + std::to_string(options.relay_moves));
   if (options.order == OrderKind::sorted) sorted_build_order(scenario.target);  // refuse early
   std::vector<std::size_t> stalled;
   for (ConstructionOptions attempt = options;;

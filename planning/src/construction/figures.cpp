@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -22,7 +23,8 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 }  // namespace
 
 BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> cargo_endpoints,
-                                  std::size_t teams, const Timings& timings) {
+                                  std::size_t teams, const Timings& timings,
+                                  std::int64_t relay_moves) {
   BuildTimeBounds bounds;
   const auto cells = site.target.cells();
   if (cells.empty() || teams == 0) return bounds;
@@ -63,13 +65,25 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
     }
   }
   if (first == kNever) first = 0;
-  std::int64_t nearest = kNever, farthest = 0, total = 0;
+  // With relays (the crane takes the voxel at a stance up to R moves from a crane stance of v and
+  // walks the rest holding it) the cargo robot's trip is at least m(v) - R - 1 moves each way, and
+  // its trip and the crane's walk together at least m(v) - 1 (docs/algorithms.md, "Bounds").
+  const bool relays = relay_moves > 0;
+  auto cargo_trip = [&](std::int64_t m) {
+    if (!relays) return m;
+    if (relay_moves >= m) return std::int64_t{0};
+    return std::max<std::int64_t>(0, m - relay_moves - 1);
+  };
+  std::int64_t nearest = kNever, farthest = 0, total = 0, shared_walks = 0, farthest_walk = 0;
   int closest_to_depot = std::numeric_limits<int>::max();
   for (const Cell& v : cells) {
     const std::int64_t m = trip(v);
-    nearest = std::min(nearest, m);
-    farthest = std::max(farthest, m);
-    total += timings.load + timings.handoff + 2 * m;
+    nearest = std::min(nearest, relays ? std::max<std::int64_t>(0, m - 1) : m);
+    farthest = std::max(farthest, cargo_trip(m));
+    total += timings.load + timings.handoff + 2 * cargo_trip(m);
+    shared_walks += timings.load + 3 * timings.handoff + 2 * timings.bolt +
+                    2 * std::max<std::int64_t>(0, m - 1);
+    farthest_walk = std::max<std::int64_t>(farthest_walk, m - 1);
     closest_to_depot = std::min(closest_to_depot, to_nearest_depot(v));
   }
   // A loading robot holds the depot cell from the move in to the move out: load + 2 steps between
@@ -85,9 +99,36 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   const auto k = static_cast<std::int64_t>(teams);
   const std::int64_t shared = total - k * farthest;
   bounds.work = first + timings.bolt + std::max<std::int64_t>(0, (shared + k - 1) / k);
+  if (relays) {
+    // A team's cargo robot works A = load + hand-off + its trips there and back, its crane at
+    // least B = hand-off + its walk holding the voxel + bolting, both after the first load:
+    // k (T - first) >= max(sum A, sum B) >= (sum A + 2 sum B) / 3, where the cargo robot's trip
+    // and the crane's walk come to at least m(v) - 1 each way, less each cargo robot's last
+    // return.
+    const std::int64_t split = shared_walks - k * farthest_walk;
+    bounds.work =
+        std::max(bounds.work, first + std::max<std::int64_t>(0, (split + 3 * k - 1) / (3 * k)));
+  }
   bounds.work =
       std::max(bounds.work, first + timings.load + nearest + timings.handoff + timings.bolt);
   return bounds;
+}
+
+bool may_relay(const Plan& plan) {
+  std::map<std::pair<int, std::uint64_t>, std::int64_t> handed;  // by team and packed cell
+  auto key = [](int team, const Cell& c) { return std::pair(team, geometry::pack(c)); };
+  for (const PlanEvent& e : plan.events) {
+    if (!e.cell) continue;
+    if (e.type == PlanEvent::handoff) {
+      for (const RobotTrajectory& r : plan.robots)
+        if (r.id == e.robot && r.team) handed[key(*r.team, *e.cell)] = e.t;
+    } else if (e.type == PlanEvent::place && e.team) {
+      const auto it = handed.find(key(*e.team, *e.cell));
+      if (it != handed.end() && e.t - it->second > plan.timings.handoff + plan.timings.bolt)
+        return true;
+    }
+  }
+  return false;
 }
 
 std::array<std::size_t, 3> role_moves(const Plan& plan) {

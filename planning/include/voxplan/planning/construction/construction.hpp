@@ -48,6 +48,10 @@ inline constexpr std::int64_t kMaxPacingSteps = 1'000'000;
 
 /// The largest claim spacing the CLI and the bindings accept.
 inline constexpr std::int64_t kMaxClaimSpacing = 64;
+
+/// The largest relay_moves (ConstructionOptions) accepted: a relay's receiving stances are found
+/// by a breadth-first search that many moves deep, once for each claim.
+inline constexpr std::int64_t kMaxRelayMoves = 16;
 /// The team count from which ConstructionOptions::claim_spacing is 1 when left automatic
 /// (measured: docs/results.md, "Claim spacing").
 inline constexpr std::size_t kSpacedTeams = 64;
@@ -114,6 +118,12 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
+  /// Relays by choice: a voxel whose crane stances are at least 2 * relay_moves moves from the
+  /// depots' loading stances is taken by its crane up to this many moves nearer the depots and
+  /// carried up the rest of the way, so the cargo robot's trip is that much shorter each way
+  /// (docs/robot-model.md, "Relays by choice"). 0: a crane relays only where no hand-off is
+  /// possible beside the voxel. In [0, kMaxRelayMoves].
+  std::int64_t relay_moves = 0;
   /// With OrderKind::paper: where the BFS inside each slice of G_C's nodes starts
   /// (graphs::SliceSeed; the default: automatic, slice_seed_for).
   graphs::SliceSeed slice_seed = graphs::SliceSeed::automatic;
@@ -194,6 +204,9 @@ struct ConstructionResult {
   /// With ClaimRule::in_order: claims that took a later ready voxel because no team could serve
   /// its next one and nothing would change (the strict rule would have stalled).
   std::size_t relaxed_claims = 0;
+  /// With relay_moves > 0: placements whose crane took the voxel nearer the depots and carried it
+  /// the rest of the way (relays by choice).
+  std::size_t relays_by_choice = 0;
   /// Times every team was idle with voxels left and nothing about to change, and all looked again
   /// with larger search budgets once every robot was done (instead of stalling).
   std::size_t fresh_looks = 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -25,10 +26,21 @@ struct BuildTimeBounds {
   std::int64_t lower() const { return std::max(depot, work); }
 };
 
-/// The bounds for `teams` teams whose cargo robots start at `cargo_endpoints` on `site`.
-/// O(n + endpoints).
+/// Relays of unknown reach (a plan read from a file): build_time_bounds' relay_moves.
+inline constexpr std::int64_t kAnyRelay = std::numeric_limits<std::int64_t>::max();
+
+/// The bounds for `teams` teams whose cargo robots start at `cargo_endpoints` on `site`. With
+/// `relay_moves` > 0 they hold for builds in which cranes relay (take a voxel at a stance up to
+/// that many moves from a crane stance of its cell and carry it the rest; kAnyRelay: any number),
+/// where the cargo robots' trips are shorter. O(n + endpoints).
 BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> cargo_endpoints,
-                                  std::size_t teams, const Timings& timings);
+                                  std::size_t teams, const Timings& timings,
+                                  std::int64_t relay_moves = 0);
+
+/// True if some crane of `plan` held a voxel for longer than the hand-off and the bolting, as a
+/// crane that relays does (it may also have waited for its bolter): build_time_bounds for such a
+/// plan, not knowing the relays' reach, takes kAnyRelay. O(events · robots).
+bool may_relay(const Plan& plan);
 
 /// How one role's robots spent the build time, as fractions of it, averaged over the role's robots:
 /// busy (moving or working: loading, handing off, holding, bolting), and waiting (standing still
