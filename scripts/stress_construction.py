@@ -12,7 +12,7 @@ with `voxplan plan` and checked with `voxplan verify-plan` (exit 1 if one fails 
 
   scripts/stress_construction.py [--voxplan build/apps/voxplan] [--heightmaps 40]
       [--growths 30] [--teams 10] [--verify-teams 4] [--seed 2026] [--jobs 2]
-      [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S] [--claim-spacing R]
+      [--depots 1,2,4] [--claims ready] [--depot-lead L] [--claim-ahead S] [--relay-moves K] [--claim-spacing R]
       [--way-home auto|separate|joint|yield]
 """
 import csv
@@ -41,6 +41,7 @@ def main():
     parser.add_argument("--claims", default="ready")
     parser.add_argument("--depot-lead", type=int, help="passed to voxplan (default: voxplan's)")
     parser.add_argument("--claim-ahead", type=int, help="passed to voxplan (default: voxplan's)")
+    parser.add_argument("--relay-moves", type=int, help="passed to voxplan (default: voxplan's)")
     parser.add_argument("--claim-spacing", type=int, help="passed to voxplan (default: voxplan's)")
     parser.add_argument("--way-home", help="passed to voxplan (default: voxplan's)")
     args = parser.parse_args()
@@ -49,6 +50,8 @@ def main():
         tuning += ["--depot-lead", str(args.depot_lead)]
     if args.claim_ahead is not None:
         tuning += ["--claim-ahead", str(args.claim_ahead)]
+    if args.relay_moves is not None:
+        tuning += ["--relay-moves", str(args.relay_moves)]
     if args.claim_spacing is not None:
         tuning += ["--claim-spacing", str(args.claim_spacing)]
     if args.way_home is not None:

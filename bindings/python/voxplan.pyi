@@ -111,18 +111,19 @@ class Plan:
         """The viewer page for this plan (docs/viewer.md)."""
 
 def plan(voxels: npt.ArrayLike, *, teams: int, order: str = "paper", seed: int = 1, depots: int = 0,
-         all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
+         all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0, relay_moves: int = 0,
          claim_spacing: Optional[int] = None, way_home: str = "auto", yield_hold: int = 4,
          progress: Optional[Progress] = None, name: str = "voxels") -> Plan:
     """Builds the voxels with `teams` teams as `voxplan plan` does (on the default site; `name`
-    is the plan's scenario name). `depot_lead`, `claim_ahead`, `claim_spacing`, `way_home` and
-    `yield_hold` are `--depot-lead`, `--claim-ahead`, `--claim-spacing`, `--way-home` and
-    `--yield-hold` (docs/robot-model.md):
-    24 and 48 give shorter builds for more planning time; `claim_spacing=None` is automatic."""
+    is the plan's scenario name). `depot_lead`, `claim_ahead`, `relay_moves`, `claim_spacing`,
+    `way_home` and `yield_hold` are `--depot-lead`, `--claim-ahead`, `--relay-moves`,
+    `--claim-spacing`, `--way-home` and `--yield-hold` (docs/robot-model.md):
+    24 and 48 give shorter builds for more planning time; `relay_moves=8` shortens builds with
+    few teams; `claim_spacing=None` is automatic."""
 
 def plan_file(path: str, *, teams: int, order: str = "paper", seed: int = 1, depots: int = 0,
               all_teams: bool = False, depot_lead: int = 8, claim_ahead: int = 0,
-              claim_spacing: Optional[int] = None, way_home: str = "auto", yield_hold: int = 4,
+              relay_moves: int = 0, claim_spacing: Optional[int] = None, way_home: str = "auto", yield_hold: int = 4,
               progress: Optional[Progress] = None) -> Plan:
     """plan() for a scenario JSON or a voxel file."""
 

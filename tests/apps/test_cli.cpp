@@ -457,6 +457,14 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
   EXPECT_EQ(voxplan("verify-plan " + scenario + " " + plan + " --deliveries").exit_code, 0);
   expect_bad_input("plan " + scenario + " --teams 2 --plan-poses every --plan " + plan,
                    "--plan-poses");
+  // Relays by choice: the block's cranes take voxels nearer the depot, and the plan is valid.
+  const std::string block = example("block_6x6x6.json");
+  const CommandResult relayed =
+      voxplan("plan " + block + " --teams 2 --relay-moves 8 --no-baseline --plan " + plan);
+  ASSERT_EQ(relayed.exit_code, 0) << relayed.err;
+  EXPECT_NE(relayed.out.find("relays: "), std::string::npos) << relayed.out;
+  EXPECT_EQ(voxplan("verify-plan " + block + " " + plan).exit_code, 0);
+  expect_bad_input("plan " + block + " --teams 2 --relay-moves 17", "--relay-moves");
 }
 
 // Not on a terminal (here stderr is a file), plan writes a line every --progress-every seconds,

@@ -139,6 +139,20 @@ def test_the_depot_lead_and_claims_ahead_are_the_clis(tmp_path):
         voxplan.plan_file(example("block_6x6x6.json"), teams=1, claim_ahead=-1)
 
 
+def test_relays_by_choice_are_the_clis(tmp_path):
+    out = tmp_path / "plan.json"
+    cli("plan", example("block_6x6x6.json"), "--teams", "2", "--relay-moves", "8",
+        "--no-baseline", "--quiet", "--plan", str(out))
+    p = voxplan.plan_file(example("block_6x6x6.json"), teams=2, relay_moves=8)
+    assert p.to_json() == out.read_text()
+    direct = voxplan.plan_file(example("block_6x6x6.json"), teams=2)
+    assert p.moves["cargo"] < direct.moves["cargo"]
+    scenario = open(example("block_6x6x6.json")).read()
+    assert voxplan.verify_plan(scenario, p.to_json()) == (True, "valid")
+    with pytest.raises(ValueError, match="relay_moves"):
+        voxplan.plan_file(example("block_6x6x6.json"), teams=1, relay_moves=17)
+
+
 def test_the_yield_hold_is_the_clis(tmp_path):
     out = tmp_path / "plan.json"
     cli("plan", example("block_6x6x6.json"), "--teams", "6", "--way-home", "yield",

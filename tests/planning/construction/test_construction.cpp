@@ -13,6 +13,7 @@
 #include "support/builds.hpp"
 #include "support/configurations.hpp"
 #include "voxplan/planning/construction/construction.hpp"
+#include "voxplan/planning/construction/figures.hpp"
 #include "voxplan/planning/construction/sweep.hpp"
 #include "voxplan/planning/verify/plan_verifier.hpp"
 
@@ -179,6 +180,66 @@ TEST(Construction, APedestalsTopIsBuiltByACraneThatWalksWithTheVoxel) {
   // Elsewhere the crane holds still from the hand-off: a voxel with a hand-off stance at one of
   // its crane stances is built as before.
   EXPECT_EQ(crane_moves_holding(build(s, 1, OrderKind::paper).plan, {3, 3, 2}), 0u);
+}
+
+// Relays by choice (ConstructionOptions::relay_moves): with few teams the cranes stand idle while
+// the cargo robots walk, so a crane takes the voxel nearer the depots and carries it the rest of
+// the way. The plans pass the verifier and stay above their bounds (which allow for the shorter
+// cargo trips), the cranes walk holding voxels, and the cargo robots walk less.
+TEST(Construction, RelaysByChoiceShortenTheCargoRobotsTrips) {
+  const Scenario block = scenario_of("block", testing::box(0, 0, 1, 4, 4, 3));
+  for (const OrderKind order : {OrderKind::paper, OrderKind::sorted}) {
+    for (const std::size_t teams : {1u, 2u, 4u}) {
+      ConstructionOptions options;
+      options.teams = teams;
+      options.order = order;
+      const auto direct = plan_construction(block, options);
+      options.relay_moves = 8;
+      const auto relayed = plan_construction(block, options);
+      const std::string what =
+          std::string(to_string(order)) + ", " + std::to_string(teams) + " teams, relays by choice";
+      expect_valid(block, relayed, what);
+      EXPECT_GT(relayed.relays_by_choice, 0u) << what;
+      EXPECT_EQ(direct.relays_by_choice, 0u) << what;
+      std::size_t walked_with = 0;
+      for (const Cell& c : block.target.cells())
+        walked_with += crane_moves_holding(relayed.plan, c);
+      EXPECT_GT(walked_with, 0u) << what;
+      EXPECT_LT(role_moves(relayed.plan)[0], role_moves(direct.plan)[0]) << what;
+      // A plan read back does not say how far its cranes relayed: its bounds allow any reach.
+      EXPECT_TRUE(may_relay(relayed.plan)) << what;
+      std::vector<Stance> cargo;
+      for (const RobotTrajectory& r : relayed.plan.robots)
+        if (r.role == Role::cargo) cargo.push_back(r.stances.at(0));
+      const BuildTimeBounds any =
+          build_time_bounds(relayed.site, cargo, teams, relayed.plan.timings, kAnyRelay);
+      EXPECT_LE(any.lower(), relayed.bounds.lower()) << what;
+      EXPECT_GE(relayed.build_time, any.lower()) << what;
+    }
+  }
+  ConstructionOptions options;
+  options.teams = 1;
+  for (const std::int64_t bad : {std::int64_t{-1}, kMaxRelayMoves + 1}) {
+    options.relay_moves = bad;
+    EXPECT_THROW(plan_construction(block, options), std::invalid_argument) << bad;
+  }
+}
+
+// Random grounded configurations (fixed seeds) with relays by choice of every reach: every plan
+// is valid and above its bound.
+TEST(Construction, RandomConfigurationsBuildWithRelaysByChoice) {
+  std::mt19937_64 rng(20261225);
+  const std::int64_t reaches[] = {2, 3, 5, 8, kMaxRelayMoves};
+  for (int k = 0; k < 10; ++k) {
+    const Scenario s = scenario_of("random" + std::to_string(k),
+                                   testing::random_grounded_cells(rng, 15 + rng() % 25, 5));
+    ConstructionOptions options;
+    options.teams = 1 + k % 4;
+    options.seed = static_cast<std::uint64_t>(k);
+    options.relay_moves = reaches[k % 5];
+    expect_valid(s, plan_construction(s, options),
+                 s.name + ", relay moves " + std::to_string(options.relay_moves));
+  }
 }
 
 // The verifier on a relay: the crane that took the voxel must hold it still beside the cell for
