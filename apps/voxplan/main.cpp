@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -1056,7 +1057,7 @@ struct PlanCommand {
       const auto& u = usage[static_cast<std::size_t>(role)];
       std::printf("%-6s  busy %5.1f%%  waiting %5.1f%%  at endpoint %5.1f%%\n",
                   std::string(planning::to_string(role)).c_str(), 100 * u.busy, 100 * u.waiting,
-                  100 * (1 - u.busy - u.waiting));
+                  100 * std::max(0.0, 1 - u.busy - u.waiting));  // never "-0.0%"
     }
     const auto moves = planning::role_moves(result.plan);
     const std::size_t all_moves = moves[0] + moves[1] + moves[2];
