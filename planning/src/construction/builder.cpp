@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -233,8 +234,14 @@ class Builder {
                                                std::int64_t bolter_arrival, std::int64_t cell_ready,
                                                std::int64_t now, const Saved<Stance>& crane_before);
   std::int64_t placed_after(VoxelId voxel) const;
+  // With a relay: the crane's walk from the receiving stance once the hand-off's step is known
+  // (walk, false if it cannot be planned), and its undoing.
+  struct WalkAfter {
+    std::function<bool(std::int64_t handed_at)> walk;
+    std::function<void()> undo;
+  };
   Leg<Stance> send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
-                         std::int64_t now);
+                         std::int64_t now, const WalkAfter& walk_after = {});
   void record_bolting(std::size_t team, VoxelId voxel, const Delivery& delivery);
   bool bolt_fails();
   bool carry_back(Member<Stance>& robot, const Cell& cell, std::int64_t from);
@@ -959,9 +966,11 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
   }
   if (by_choice) {
     // A relay by choice (ConstructionOptions::relay_moves): the crane holds the voxel from a
-    // crane stance of the cell (those out of the way if any), takes it about halfway along the
-    // cargo robot's trip — at a stance up to `reach` moves from one, that many nearer the depots
-    // by the landmark distances, less one — and walks back holding it.
+    // crane stance of the cell (those out of the way if any), takes it a third of the way along
+    // the cargo robot's trip — at a stance up to `reach` moves from one, that many nearer the
+    // depots by the landmark distances, less one — and walks back holding it. Not halfway: the
+    // crane also hands over, bolts and walks between sites, and with half the walk it became the
+    // slower of the two (docs/results.md, "Relays by choice").
     if (!site.holds.empty() || site.crane_stances.empty()) return std::nullopt;
     PlacementSite relay;
     relay.bolter_cells = site.bolter_cells;
@@ -973,7 +982,7 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
       if (const int d = from_depots_.to(s); d >= 0) hold_distance = std::min(hold_distance, d);
     if (hold_distance == std::numeric_limits<int>::max()) return std::nullopt;
     const int reach =
-        static_cast<int>(std::min<std::int64_t>(options_.relay_moves, hold_distance / 2));
+        static_cast<int>(std::min<std::int64_t>(options_.relay_moves, hold_distance / 3));
     if (reach < kMinRelayMoves) return std::nullopt;
     receiving(relay.holds, reach, kRelayStances, relay, [&](const Stance& q) {
       const int d = from_depots_.to(q);
@@ -1169,13 +1178,36 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
           std::max({crane.arrival(), bolter_arrival - time.handoff, cell_ready});
       std::optional<Saved<Stance>> cargo_before;  // a relay may have to undo the cargo's trip
       if (!site.holds.empty()) cargo_before.emplace(team.cargo, now);
-      const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now);
       Leg<Stance> relay;  // a relay's walk, holding the voxel, from the hand-off to a hold
+      bool walked = false;
+      // The crane's walk, planned as soon as the hand-off's time is known: before the cargo
+      // robot's way home where that is planned on its own, so that the way home does not go
+      // round a crane parked at the receiving stance for ever.
+      std::optional<Saved<Stance>> receiving;  // the crane before its walk
+      WalkAfter walk_after;
+      if (!site.holds.empty() && options_.relay_moves > 0) {
+        walk_after.walk = [&](std::int64_t handed_at) {
+          MultiLabelRequest<Stance> walk;
+          walk.park = site.holds;
+          receiving.emplace(team.crane, handed_at + time.handoff);
+          relay = plan(solle_space_, soll_, team.crane, handed_at + time.handoff, walk, true);
+          walked = true;
+          return static_cast<bool>(relay);
+        };
+        walk_after.undo = [&] {
+          if (relay) restore<SolleSpace>(soll_, team.crane, *receiving);
+          relay = {};
+          walked = false;
+        };
+      }
+      const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now, walk_after);
       if (cargo && !site.holds.empty()) {
-        MultiLabelRequest<Stance> walk;
-        walk.park = site.holds;
-        relay = plan(solle_space_, soll_, team.crane, cargo.path.goal_times[1] + time.handoff, walk,
-                     true);
+        if (!walked) {
+          MultiLabelRequest<Stance> walk;
+          walk.park = site.holds;
+          relay = plan(solle_space_, soll_, team.crane, cargo.path.goal_times[1] + time.handoff,
+                       walk, true);
+        }
         if (!relay) restore<SolleSpace>(soll_, team.cargo, *cargo_before);
       }
       if (cargo && (site.holds.empty() || relay)) {
@@ -1199,7 +1231,7 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
 // once crane and bolter are in place (`ready`), then on towards its endpoint. It sets out so as to
 // reach the hand-off about then (the depot's own pacing is already in the claim's time).
 Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs, std::int64_t ready,
-                                std::int64_t now) {
+                                std::int64_t now, const WalkAfter& walk_after) {
   const Timings& time = timings();
   // A hand-off stance the crane's park and the closed cell wall in would leave the cargo robot no
   // way home: the search would exhaust every safe interval around it to find that out (41 % of
@@ -1237,8 +1269,12 @@ Leg<Stance> Builder::send_cargo(Team& team, const std::vector<Stance>& handoffs,
   request.ends_at_last_goal = true;
   Leg<Stance> trip = plan(solle_space_, soll_, team.cargo, start, request, false);
   if (!trip) return noted(std::move(trip));
+  // A relay's walk that cannot be planned undoes the placement anyway: the trip is kept for the
+  // caller to undo.
+  if (walk_after.walk && !walk_after.walk(trip.path.goal_times[1])) return trip;
   const Leg<Stance> home = plan(solle_space_, soll_, team.cargo, trip.arrival(), {}, false);
   if (!home) {
+    if (walk_after.undo) walk_after.undo();  // planned again below, after the joint search
     restore<SolleSpace>(soll_, team.cargo, before);
     request.ends_at_last_goal = false;
     return noted(plan(solle_space_, soll_, team.cargo, start, request, false));

@@ -118,10 +118,11 @@ struct ConstructionOptions {
   /// claimed but not yet placed, if the last of them is placed within this many steps; its
   /// hand-off waits for them (as ClaimRule::in_order's does). 0: only voxels ready now.
   std::int64_t claim_ahead = 0;
-  /// Relays by choice: a voxel whose crane stances are at least 2 * relay_moves moves from the
-  /// depots' loading stances is taken by its crane up to this many moves nearer the depots and
-  /// carried up the rest of the way, so the cargo robot's trip is that much shorter each way
-  /// (docs/robot-model.md, "Relays by choice"). 0: a crane relays only where no hand-off is
+  /// Relays by choice: the crane takes the voxel min(relay_moves, d / 3) moves nearer the depots,
+  /// d being its crane stances' moves from the depots' loading stances (if that is 2 or more),
+  /// and carries it the rest of the way, so the cargo robot's trip is that much shorter each way
+  /// (docs/robot-model.md, "Relays by choice"). Shortens builds where the teams bind (up to k*
+  /// teams), not where the depots do. 0: a crane relays only where no hand-off is
   /// possible beside the voxel. In [0, kMaxRelayMoves].
   std::int64_t relay_moves = 0;
   /// With OrderKind::paper: where the BFS inside each slice of G_C's nodes starts
