@@ -62,8 +62,11 @@ def main():
     for s in scenarios:
         for order in ("paper", "sorted"):
             keys = sorted(k for k in median_r if k[:2] == (s, order))
-            cells = [f"{median_r[(s, order, t)]:,.0f} ({median_r[(s, order, t)] / median[(s, order, t)]:.2f})"
-                     for t in SHOWN_TEAMS if (s, order, t) in median_r]
+            cells = []
+            for t in SHOWN_TEAMS:
+                if (s, order, t) in median_r:
+                    with_, without_ = median_r[(s, order, t)], median[(s, order, t)]
+                    cells.append(f"{with_:,.0f} ({with_ / without_:.2f})")
             best, best_r = min(median[k] for k in keys), min(median_r[k] for k in keys)
             total, total_r = sum(median[k] for k in keys), sum(median_r[k] for k in keys)
             print(f"| {NAMES[s]} | {order} | " + " | ".join(cells) +
@@ -73,7 +76,8 @@ def main():
     fig, axes = plt.subplots(1, len(scenarios), figsize=(5 * len(scenarios), 4), sharey=False)
     for ax, s in zip(axes if len(scenarios) > 1 else [axes], scenarios):
         for order, colour in (("paper", "tab:blue"), ("sorted", "tab:orange")):
-            for data, style, label in ((without, "--", "without"), (relays, "-", "--relay-moves 8")):
+            for data, style, label in ((without, "--", "without"),
+                                       (relays, "-", "--relay-moves 8")):
                 teams = sorted(k[2] for k in data if k[:2] == (s, order))
                 runs = [data[(s, order, t)] for t in teams]
                 ax.plot(teams, [statistics.median(r) for r in runs], style, color=colour,
