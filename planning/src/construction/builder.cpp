@@ -207,9 +207,9 @@ class Builder {
   std::optional<std::size_t> claim_in_another_list(const std::vector<std::size_t>& idle,
                                                    std::int64_t now);
   std::optional<PlacementSite> find_site(const Cell& cell, const Team& team,
-                                         bool by_choice = false) const;
-  bool place_at_a_site(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now,
-                       std::int64_t handoff_after);
+                                         PlacementSite* relay = nullptr) const;
+  bool place_at_a_site(std::size_t team, VoxelId voxel, const PlacementSite& site,
+                       const PlacementSite& relay, std::int64_t now, std::int64_t handoff_after);
 
   // One placement, step by step (the steps of docs/robot-model.md).
   bool place(std::size_t team, VoxelId voxel, const PlacementSite& site, std::int64_t now,
@@ -741,8 +741,9 @@ bool Builder::claim_first_ready(std::size_t k, std::int64_t now, const ClaimList
       handoff_after = placed_after(v);
       if (handoff_after == kNever || handoff_after > now + options_.claim_ahead) continue;
     }
-    if (const auto site = find_site(cells_[v], teams_[k])) {
-      if (place_at_a_site(k, v, *site, now, handoff_after)) return true;
+    PlacementSite relay;
+    if (const auto site = find_site(cells_[v], teams_[k], &relay)) {
+      if (place_at_a_site(k, v, *site, relay, now, handoff_after)) return true;
       // Undone: no team is likely to do better until something changes (a placement, a robot
       // leaving a park), so no one tries this voxel again before that.
       failed_in_epoch_[v] = epoch_;
@@ -779,24 +780,22 @@ bool Builder::claim_next_in_order(std::size_t k, std::int64_t now, const ClaimLi
   if (failed_in_epoch_[v] == epoch_) return false;
   const std::int64_t after = placed_after(v);
   if (after == kNever) return false;  // an earlier neighbour is not claimed yet
-  const auto site = find_site(cells_[v], teams_[k]);
+  PlacementSite relay;
+  const auto site = find_site(cells_[v], teams_[k], &relay);
   if (!site) return false;
-  if (place_at_a_site(k, v, *site, now, after)) return true;
+  if (place_at_a_site(k, v, *site, relay, now, after)) return true;
   failed_in_epoch_[v] = epoch_;
   return false;
 }
 
-// A relay by choice where one applies (ConstructionOptions::relay_moves), else, or if that cannot
-// be planned, the voxel's own site.
-bool Builder::place_at_a_site(std::size_t k, VoxelId v, const PlacementSite& site, std::int64_t now,
+// A relay by choice where find_site found one (`relay` has crane stances), else, or if that
+// cannot be planned, the voxel's own site.
+bool Builder::place_at_a_site(std::size_t k, VoxelId v, const PlacementSite& site,
+                              const PlacementSite& relay, std::int64_t now,
                               std::int64_t handoff_after) {
-  if (options_.relay_moves > 0) {
-    if (const auto relay = find_site(cells_[v], teams_[k], true)) {
-      if (place(k, v, *relay, now, handoff_after)) {
-        ++relays_by_choice_;
-        return true;
-      }
-    }
+  if (!relay.crane_stances.empty() && place(k, v, relay, now, handoff_after)) {
+    ++relays_by_choice_;
+    return true;
   }
   return place(k, v, site, now, handoff_after);
 }
@@ -853,7 +852,7 @@ bool eventually_free(const ReservationTable& table, const Cell& c, RobotId owner
 }  // namespace
 
 std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& team,
-                                                bool by_choice) const {
+                                                PlacementSite* relay_by_choice) const {
   if (soll_.free_for_ever_from(cell) == kForever) return std::nullopt;
   PlacementSite site;
   for (const Direction d : geometry::kDirections) {
@@ -964,33 +963,37 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
     receiving(holds, kRelayMoves, kRelayStances, site, [](const Stance&) { return true; });
     if (!site.crane_stances.empty()) site.holds = std::move(holds);
   }
-  if (by_choice) {
-    // A relay by choice (ConstructionOptions::relay_moves): the crane holds the voxel from a
-    // crane stance of the cell (those out of the way if any), takes it a third of the way along
-    // the cargo robot's trip — at a stance up to `reach` moves from one, that many nearer the
-    // depots by the landmark distances, less one — and walks back holding it. Not halfway: the
-    // crane also hands over, bolts and walks between sites, and with half the walk it became the
-    // slower of the two (docs/results.md, "Relays by choice").
-    if (!site.holds.empty() || site.crane_stances.empty()) return std::nullopt;
-    PlacementSite relay;
-    relay.bolter_cells = site.bolter_cells;
+  // A relay by choice (ConstructionOptions::relay_moves), into `relay_by_choice` if asked for:
+  // the crane holds the voxel from a crane stance of the cell (those out of the way if any), takes
+  // it a third of the way along the cargo robot's trip — at a stance up to `reach` moves from
+  // one, that many nearer the depots by the landmark distances, less one — and walks back holding
+  // it. Not halfway: the crane also hands over, bolts and walks between sites, and with half the
+  // walk it became the slower of the two (docs/results.md, "Relays by choice").
+  if (relay_by_choice && options_.relay_moves > 0 && site.holds.empty() &&
+      !site.crane_stances.empty()) {
+    PlacementSite& relay = *relay_by_choice;
     for (const Stance& s : site.crane_stances)
       if (!in_the_way(s)) relay.holds.push_back(s);
     if (relay.holds.empty()) relay.holds = site.crane_stances;
     int hold_distance = std::numeric_limits<int>::max();
     for (const Stance& s : relay.holds)
       if (const int d = from_depots_.to(s); d >= 0) hold_distance = std::min(hold_distance, d);
-    if (hold_distance == std::numeric_limits<int>::max()) return std::nullopt;
     const int reach =
-        static_cast<int>(std::min<std::int64_t>(options_.relay_moves, hold_distance / 3));
-    if (reach < kMinRelayMoves) return std::nullopt;
-    receiving(relay.holds, reach, kRelayStances, relay, [&](const Stance& q) {
-      const int d = from_depots_.to(q);
-      return d >= 0 && d <= hold_distance - reach + 1;
-    });
-    if (relay.crane_stances.empty()) return std::nullopt;
-    relay.preferred = relay.crane_stances.size();
-    return relay;
+        hold_distance == std::numeric_limits<int>::max()
+            ? 0
+            : static_cast<int>(std::min<std::int64_t>(options_.relay_moves, hold_distance / 3));
+    if (reach >= kMinRelayMoves) {
+      receiving(relay.holds, reach, kRelayStances, relay, [&](const Stance& q) {
+        const int d = from_depots_.to(q);
+        return d >= 0 && d <= hold_distance - reach + 1;
+      });
+    }
+    if (relay.crane_stances.empty()) {
+      relay.holds.clear();  // none: the voxel is placed from its own site
+    } else {
+      relay.bolter_cells = site.bolter_cells;
+      relay.preferred = relay.crane_stances.size();
+    }
   }
   if (site.crane_stances.empty()) return std::nullopt;
   site.preferred = static_cast<std::size_t>(

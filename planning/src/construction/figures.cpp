@@ -115,15 +115,17 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
 }
 
 bool may_relay(const Plan& plan) {
+  std::map<RobotId, int> team_of;
+  for (const RobotTrajectory& r : plan.robots)
+    if (r.team) team_of[r.id] = *r.team;
   std::map<std::pair<int, std::uint64_t>, std::int64_t> handed;  // by team and packed cell
-  auto key = [](int team, const Cell& c) { return std::pair(team, geometry::pack(c)); };
   for (const PlanEvent& e : plan.events) {
     if (!e.cell) continue;
     if (e.type == PlanEvent::handoff) {
-      for (const RobotTrajectory& r : plan.robots)
-        if (r.id == e.robot && r.team) handed[key(*r.team, *e.cell)] = e.t;
+      if (const auto team = team_of.find(e.robot); team != team_of.end())
+        handed[{team->second, geometry::pack(*e.cell)}] = e.t;
     } else if (e.type == PlanEvent::place && e.team) {
-      const auto it = handed.find(key(*e.team, *e.cell));
+      const auto it = handed.find({*e.team, geometry::pack(*e.cell)});
       if (it != handed.end() && e.t - it->second > plan.timings.handoff + plan.timings.bolt)
         return true;
     }

@@ -39,7 +39,7 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
 
 /// True if some crane of `plan` held a voxel for longer than the hand-off and the bolting, as a
 /// crane that relays does (it may also have waited for its bolter): build_time_bounds for such a
-/// plan, not knowing the relays' reach, takes kAnyRelay. O(events · robots).
+/// plan, not knowing the relays' reach, takes kAnyRelay. O((events + robots) log).
 bool may_relay(const Plan& plan);
 
 /// How one role's robots spent the build time, as fractions of it, averaged over the role's robots:
