@@ -71,7 +71,7 @@ BuildTimeBounds build_time_bounds(const Scenario& site, std::span<const Stance> 
   const bool relays = relay_moves > 0;
   auto cargo_trip = [&](std::int64_t m) {
     if (!relays) return m;
-    if (relay_moves >= m) return std::int64_t{0};
+    if (relay_moves >= m) return std::int64_t{0};  // kAnyRelay among them, without overflow
     return std::max<std::int64_t>(0, m - relay_moves - 1);
   };
   std::int64_t nearest = kNever, farthest = 0, total = 0, shared_walks = 0, farthest_walk = 0;
