@@ -969,6 +969,14 @@ struct PlanCommand {
           }
           for (const std::size_t stalled : built.stalled_team_counts)
             std::printf("teams: the build with %zu teams stalled; planning with fewer\n", stalled);
+          if (options.relay_moves == 0 &&
+              static_cast<double>(built.teams) <= choice.depot_binds_from) {
+            std::printf(
+                "hint: with %zu teams the teams, not the depots, bind the build (k* = %.1f); "
+                "--relay-moves 8 lets cranes carry voxels part of the way (docs/robot-model.md, "
+                "\"Relays by choice\")\n",
+                built.teams, choice.depot_binds_from);
+          }
           planning::PaperBaseline base;
           if (no_baseline) {
             base.unavailable = "--no-baseline";

@@ -463,6 +463,14 @@ TEST(Cli, PlanWritesAPlanThatVerifyPlanAccepts) {
       voxplan("plan " + block + " --teams 2 --relay-moves 8 --no-baseline --plan " + plan);
   ASSERT_EQ(relayed.exit_code, 0) << relayed.err;
   EXPECT_NE(relayed.out.find("relays: "), std::string::npos) << relayed.out;
+  EXPECT_EQ(relayed.out.find("hint: "), std::string::npos) << relayed.out;
+  // Without relays, two teams on the block (k* = 2.9) are told of them; eight are not.
+  const CommandResult two = voxplan("plan " + block + " --teams 2 --no-baseline");
+  EXPECT_NE(two.out.find("hint: with 2 teams the teams, not the depots, bind the build"),
+            std::string::npos)
+      << two.out;
+  const CommandResult eight = voxplan("plan " + block + " --teams 8 --no-baseline");
+  EXPECT_EQ(eight.out.find("hint: "), std::string::npos) << eight.out;
   EXPECT_EQ(voxplan("verify-plan " + block + " " + plan).exit_code, 0);
   expect_bad_input("plan " + block + " --teams 2 --relay-moves 17", "--relay-moves");
 }

@@ -84,6 +84,7 @@ TeamChoice choose_teams(const Scenario& scenario, std::size_t asked, const Timin
     const BuildTimeBounds one = build_time_bounds(scenario, {}, 1, timings);
     const double k_star =
         static_cast<double>(one.work) / static_cast<double>(std::max<std::int64_t>(1, one.depot));
+    choice.depot_binds_from = k_star;
     const auto useful = static_cast<std::size_t>(std::max(1.0, std::ceil(useful_factor * k_star)));
     if (useful < choice.teams) {
       choice.teams = useful;

@@ -273,6 +273,9 @@ struct TeamChoice {
   std::size_t teams = 0;
   Limit limit = Limit::none;
   std::string held_back;  ///< empty if every team asked for is used, else the reason
+  /// k* (below), where it was computed (useful_factor > 0), else 0. Up to k* teams the teams, not
+  /// the depots, bind the build, and relays by choice shorten it (ConstructionOptions::relay_moves).
+  double depot_binds_from = 0;
 };
 
 /// The teams to build `scenario` with when `asked` are offered: no more than the site has
