@@ -969,7 +969,7 @@ struct PlanCommand {
           }
           for (const std::size_t stalled : built.stalled_team_counts)
             std::printf("teams: the build with %zu teams stalled; planning with fewer\n", stalled);
-          if (options.relay_moves == 0 &&
+          if (options.relay_moves == 0 && built.site.depots.size() == 1 &&
               static_cast<double>(built.teams) <= choice.depot_binds_from) {
             std::printf(
                 "hint: with %zu teams the teams, not the depots, bind the build (k* = %.1f); "

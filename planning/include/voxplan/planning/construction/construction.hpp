@@ -274,7 +274,8 @@ struct TeamChoice {
   Limit limit = Limit::none;
   std::string held_back;  ///< empty if every team asked for is used, else the reason
   /// k* (below), where it was computed (useful_factor > 0), else 0. Up to k* teams the teams, not
-  /// the depots, bind the build, and relays by choice shorten it (ConstructionOptions::relay_moves).
+  /// the depots, bind the build; with one depot, relays by choice shorten it (measured:
+  /// ConstructionOptions::relay_moves).
   double depot_binds_from = 0;
 };
 
