@@ -1183,20 +1183,22 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
       if (!site.holds.empty()) cargo_before.emplace(team.cargo, now);
       Leg<Stance> relay;  // a relay's walk, holding the voxel, from the hand-off to a hold
       bool walked = false;
-      // The crane's walk, planned as soon as the hand-off's time is known: before the cargo
-      // robot's way home where that is planned on its own, so that the way home does not go
-      // round a crane parked at the receiving stance for ever.
       std::optional<Saved<Stance>> receiving;  // the crane before its walk
+      const auto plan_walk = [&](std::int64_t handed_at) {
+        MultiLabelRequest<Stance> walk;
+        walk.park = site.holds;
+        receiving.emplace(team.crane, handed_at + time.handoff);
+        relay = plan(solle_space_, soll_, team.crane, handed_at + time.handoff, walk, true);
+        walked = true;
+        return static_cast<bool>(relay);
+      };
+      // With relays by choice the crane's walk is planned as soon as the hand-off's step is known,
+      // before the cargo robot's way home where that is planned on its own (so that the way home
+      // does not go round a crane parked at the receiving stance for ever); without them, after
+      // the cargo robot's whole path, as before.
       WalkAfter walk_after;
       if (!site.holds.empty() && options_.relay_moves > 0) {
-        walk_after.walk = [&](std::int64_t handed_at) {
-          MultiLabelRequest<Stance> walk;
-          walk.park = site.holds;
-          receiving.emplace(team.crane, handed_at + time.handoff);
-          relay = plan(solle_space_, soll_, team.crane, handed_at + time.handoff, walk, true);
-          walked = true;
-          return static_cast<bool>(relay);
-        };
+        walk_after.walk = plan_walk;
         walk_after.undo = [&] {
           if (relay) restore<SolleSpace>(soll_, team.crane, *receiving);
           relay = {};
@@ -1205,12 +1207,7 @@ std::optional<Delivery> Builder::send_crane_and_cargo(Team& team, const Placemen
       }
       const Leg<Stance> cargo = send_cargo(team, site.handoffs[chosen], ready, now, walk_after);
       if (cargo && !site.holds.empty()) {
-        if (!walked) {
-          MultiLabelRequest<Stance> walk;
-          walk.park = site.holds;
-          relay = plan(solle_space_, soll_, team.crane, cargo.path.goal_times[1] + time.handoff,
-                       walk, true);
-        }
+        if (!walked) plan_walk(cargo.path.goal_times[1]);
         if (!relay) restore<SolleSpace>(soll_, team.cargo, *cargo_before);
       }
       if (cargo && (site.holds.empty() || relay)) {
