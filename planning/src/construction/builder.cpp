@@ -963,18 +963,21 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
     receiving(holds, kRelayMoves, kRelayStances, site, [](const Stance&) { return true; });
     if (!site.crane_stances.empty()) site.holds = std::move(holds);
   }
+  if (site.crane_stances.empty()) return std::nullopt;
+  site.preferred = static_cast<std::size_t>(
+      std::find_if(site.crane_stances.begin(), site.crane_stances.end(), in_the_way) -
+      site.crane_stances.begin());
+  if (site.preferred == 0) site.preferred = site.crane_stances.size();
   // A relay by choice (ConstructionOptions::relay_moves), into `relay_by_choice` if asked for:
-  // the crane holds the voxel from a crane stance of the cell (those out of the way if any), takes
-  // it a third of the way along the cargo robot's trip — at a stance up to `reach` moves from
-  // one, that many nearer the depots by the landmark distances, less one — and walks back holding
-  // it. Not halfway: the crane also hands over, bolts and walks between sites, and with half the
-  // walk it became the slower of the two (docs/results.md, "Relays by choice").
-  if (relay_by_choice && options_.relay_moves > 0 && site.holds.empty() &&
-      !site.crane_stances.empty()) {
+  // the crane holds the voxel from a preferred crane stance of the cell (out of the way where any
+  // are), takes it a third of the way along the cargo robot's trip — at a stance up to `reach`
+  // moves from one, that many nearer the depots by the landmark distances, less one — and walks
+  // back holding it. Not halfway: the crane also hands over, bolts and walks between sites, and
+  // with half the walk it became the slower of the two (docs/results.md, "Relays by choice").
+  if (relay_by_choice && options_.relay_moves > 0 && site.holds.empty()) {
     PlacementSite& relay = *relay_by_choice;
-    for (const Stance& s : site.crane_stances)
-      if (!in_the_way(s)) relay.holds.push_back(s);
-    if (relay.holds.empty()) relay.holds = site.crane_stances;
+    relay.holds.assign(site.crane_stances.begin(),
+                       site.crane_stances.begin() + static_cast<std::ptrdiff_t>(site.preferred));
     int hold_distance = std::numeric_limits<int>::max();
     for (const Stance& s : relay.holds)
       if (const int d = from_depots_.to(s); d >= 0) hold_distance = std::min(hold_distance, d);
@@ -995,11 +998,6 @@ std::optional<PlacementSite> Builder::find_site(const Cell& cell, const Team& te
       relay.preferred = relay.crane_stances.size();
     }
   }
-  if (site.crane_stances.empty()) return std::nullopt;
-  site.preferred = static_cast<std::size_t>(
-      std::find_if(site.crane_stances.begin(), site.crane_stances.end(), in_the_way) -
-      site.crane_stances.begin());
-  if (site.preferred == 0) site.preferred = site.crane_stances.size();
   return site;
 }
 
